@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(raytrace LANGUAGES CXX VERSION 1.0)
+
+# One build layout for every program: the CLI contract says build/bin/.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_AUTOMOC ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Test)
+find_package(glm CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# OpenImageIO's CMake config on Debian 12 names a missing include dir; pkg-config is clean.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Warnings are errors, per target (no global flags leak into third-party code).
+add_library(rt_warnings INTERFACE)
+target_compile_options(rt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy)
+if(RT_SANITIZE)
+  target_compile_options(rt_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rt_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Where the programs find bundled data (skyboxes, scenes) when run from the build tree.
+set(RT_SOURCE_DATA_DIR ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(raytrace_shaders)
+add_subdirectory(skyboxes)
+add_subdirectory(app)
+add_subdirectory(bounce_demo)
+
+enable_testing()
+add_subdirectory(tests)

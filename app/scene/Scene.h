@@ -1,0 +1,116 @@
+// The validated scene: what every renderer (GLSL tracer, CPU reference, window) reads.
+//
+// A Scene is only ever produced by SceneLoader, which enforces
+// ../shared/spec/scene-format.md (see docs/scene-format.md). Renderers may assume
+// every invariant listed here: radii > 0, non-degenerate planes, min < max on
+// boxes, material indices in range, images loaded and square where required.
+// Coordinates are world units in double precision; the GPU path shifts them by
+// the camera position before converting to float (see gl/SceneBuffers).
+#pragma once
+
+#include "image/Image.h"
+#include "skybox/CubeMap.h"
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+// Limits that keep a hostile file harmless. The loader refuses anything above them
+// with a clear message; the shader's fixed-size arrays are sized from them.
+namespace limits {
+constexpr int maxSpheres = 256;
+constexpr int maxPlanes = 256;
+constexpr int maxBoxes = 64;
+constexpr int maxLights = 16;
+constexpr int maxMaterials = 256;
+constexpr int maxTextures = 16;
+constexpr int maxLightSamples = 256;
+constexpr int maxSamplesPerPixel = 256;
+constexpr int maxDepth = 64;
+constexpr int maxQueueSize = 64;
+constexpr int maxImageSide = 4096;
+constexpr int maxJsonNesting = 16;
+constexpr long long maxSceneFileBytes = 4 * 1024 * 1024;
+}  // namespace limits
+
+struct Camera {
+    glm::dvec3 position{0.0};
+    glm::dvec3 target{0.0, 0.0, -1.0};
+    glm::dvec3 up{0.0, 1.0, 0.0};
+    double fovYDegrees = 45.0;  // full vertical field of view
+};
+
+struct Light {
+    glm::dvec3 position{0.0};
+    glm::dvec3 color{1.0};
+    double radius = 0.0;  // 0: point light (hard shadows); > 0: spherical area light
+    int samples = 1;      // shadow rays per shading point when radius > 0
+};
+
+struct Material {
+    std::string name;
+    double phongFactor = 0.0;  // share of the local (Phong) term, in [0, 1]
+    double eta = 0.0;          // 0: perfect mirror; > 0: dielectric of relative index eta
+    glm::dvec3 ambient{0.0};
+    glm::dvec3 diffuse{0.0};
+    glm::dvec3 specular{0.0};
+    double shininess = 1.0;
+    int texture = -1;  // index into Scene::textures, or -1; the texture replaces diffuse
+};
+
+struct Sphere {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+    int material = 0;
+};
+
+// A bounded parallelogram from point spanned by width and height. Its outward
+// normal is normalize(width x height); both sides are surfaces.
+struct Plane {
+    glm::dvec3 point{0.0};
+    glm::dvec3 width{1.0, 0.0, 0.0};
+    glm::dvec3 height{0.0, 1.0, 0.0};
+    int material = 0;
+};
+
+// Axis-aligned box: the six bounded planes of its faces, normals outward.
+struct Box {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{1.0};
+    int material = 0;
+};
+
+// The box's six faces as planes whose width x height points out of the box,
+// in the order -X +X -Y +Y -Z +Z.
+std::array<Plane, 6> boxFaces(const Box &box);
+
+enum class Shading { RayTrace, Phong };
+
+struct RenderSettings {
+    int maxDepth = 8;
+    int queueSize = 16;
+    double minPower = 0.001;
+    int samplesPerPixel = 1;
+    Shading shading = Shading::RayTrace;
+};
+
+struct Scene {
+    std::string fileName;  // as given by the user, for messages
+    Camera camera;
+    std::optional<CubeMap> skybox;  // empty: black background
+    glm::dvec3 ambient{0.0};
+    std::vector<Light> lights;
+    std::vector<Material> materials;
+    std::vector<Image> textures;
+    std::vector<Sphere> spheres;
+    std::vector<Plane> planes;
+    std::vector<Box> boxes;
+    RenderSettings render;
+};
+
+}  // namespace rt

@@ -1,0 +1,22 @@
+# One Qt Test executable per module, named test_<module>, run by ctest.
+# Each test gets a scratch folder for images of failed comparisons:
+#   build/test-output/<test>/  (rendered, expected and difference images)
+add_library(rt_test_support STATIC support/TestSupport.cpp)
+target_include_directories(rt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rt_test_support PUBLIC rt_image Qt5::Core Qt5::Test PRIVATE rt_warnings)
+target_compile_definitions(rt_test_support PRIVATE
+  RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+
+function(rt_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE rt_test_support rt_warnings ${T_LIBS})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
+endfunction()
+
+rt_add_test(test_image_compare SOURCES test_image_compare.cpp)

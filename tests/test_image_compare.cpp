@@ -1,0 +1,95 @@
+// Tests for app/image: the metrics every render comparison relies on, and file round trips.
+#include "image/ImageCompare.h"
+#include "image/ImageFile.h"
+#include "support/TestSupport.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <limits>
+
+using namespace rt;
+
+class ImageCompareTest : public QObject {
+    Q_OBJECT
+private slots:
+    void identicalImagesHaveInfinitePsnr()
+    {
+        Image a(4, 3);
+        a.set(1, 1, {0.5f, 0.25f, 1.0f});
+        const ImageDifference d = compareImages(a, a, 0.0);
+        QVERIFY(std::isinf(d.psnr));
+        QCOMPARE(d.maxAbs, 0.0);
+        QCOMPARE(d.fractionOver, 0.0);
+    }
+
+    void uniformOffsetGivesAnalyticPsnr()
+    {
+        // Every channel off by 0.01: RMSE 0.01, PSNR = -20 log10(0.01) = 40 dB.
+        Image a(8, 8), b(8, 8);
+        for (float &v : a.pixels)
+            v = 0.5f;
+        for (float &v : b.pixels)
+            v = 0.51f;
+        const ImageDifference d = compareImages(a, b, 0.005);
+        QVERIFY2(std::abs(d.psnr - 40.0) < 1e-3, qPrintable(QString::fromStdString(d.summary())));
+        QCOMPARE(d.fractionOver, 1.0);
+    }
+
+    void onePixelOverThresholdIsCounted()
+    {
+        Image a(10, 10), b(10, 10);
+        b.set(3, 7, {0.0f, 0.2f, 0.0f});
+        const ImageDifference d = compareImages(a, b, 0.1);
+        QCOMPARE(d.fractionOver, 0.01);
+        QCOMPARE(d.worstX, 3);
+        QCOMPARE(d.worstY, 7);
+    }
+
+    void nanIsCountedAndNeverPasses()
+    {
+        Image a(2, 2), b(2, 2);
+        a.pixels[4] = std::numeric_limits<float>::quiet_NaN();
+        const ImageDifference d = compareImages(a, b, 1.0);
+        QCOMPARE(d.nonFinite, 1LL);
+        QVERIFY(d.fractionOver > 0.0);
+    }
+
+    void exrRoundTripKeepsFloatsAndTopRowFirst()
+    {
+        Image a(3, 2);
+        a.set(0, 0, {2.5f, -1.0f, 0.125f});  // top-left, out of [0,1] on purpose
+        a.set(2, 1, {0.0f, 0.75f, 1.0f});
+        const std::string path = (test::outputDir() + QStringLiteral("/roundtrip.exr")).toStdString();
+        writeImage(path, a);
+        const Image b = readImage(path, 64);
+        QCOMPARE(b.width, 3);
+        QCOMPARE(b.height, 2);
+        QCOMPARE(compareImages(a, b, 0.0).maxAbs, 0.0);
+    }
+
+    void pngIsClampedAndQuantisedTo8Bits()
+    {
+        Image a(2, 1);
+        a.set(0, 0, {2.0f, -1.0f, 0.5f});
+        const std::string path = (test::outputDir() + QStringLiteral("/clamped.png")).toStdString();
+        writeImage(path, a);
+        const Image b = readImage(path, 64);
+        QCOMPARE(b.at(0, 0).r, 1.0f);
+        QCOMPARE(b.at(0, 0).g, 0.0f);
+        QVERIFY(std::abs(b.at(0, 0).b - 128.0f / 255.0f) < 1e-6f);
+    }
+
+    void unreadableFileThrowsWithItsName()
+    {
+        try {
+            readImage("/nonexistent/face.png", 64);
+            QFAIL("no exception");
+        } catch (const ImageError &e) {
+            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("/nonexistent/face.png")));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(ImageCompareTest)
+#include "test_image_compare.moc"
