@@ -1,0 +1,49 @@
+// Headless GL contexts: EGL surfaceless (the default) and OSMesa, neither needing X.
+//
+// A context here has no default framebuffer worth using: renderers draw into their
+// own FBO. Every GL function must be resolved through resolver(): with OSMesa the
+// gl* symbols on the link line go to GLVND's stub and silently do nothing
+// (see docs/headless-gl.md).
+#pragma once
+
+#include "context/GlProcResolver.h"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace rt {
+
+enum class Backend { Egl, OsMesa };
+enum class GlProfile { Core45, Compatibility45 };
+
+// No context could be created or made current; what() says which backend and why.
+class GlContextError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class HeadlessContext {
+public:
+    virtual ~HeadlessContext() = default;
+    HeadlessContext(const HeadlessContext &) = delete;
+    HeadlessContext &operator=(const HeadlessContext &) = delete;
+
+    virtual void makeCurrent() = 0;
+    virtual void doneCurrent() = 0;
+    virtual GlProcResolver resolver() const = 0;
+    virtual Backend backend() const = 0;
+
+protected:
+    HeadlessContext() = default;
+};
+
+// Creates the context and makes it current on the calling thread. Throws GlContextError.
+std::unique_ptr<HeadlessContext> createHeadlessContext(Backend backend, GlProfile profile);
+
+// "egl" / "osmesa"; empty for anything else.
+std::optional<Backend> parseBackend(const std::string &name);
+std::string backendName(Backend backend);
+
+}  // namespace rt
