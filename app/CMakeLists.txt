@@ -14,3 +14,6 @@ foreach(module image skybox scene context shader gl reference cli window)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+add_executable(raytrace main.cpp)
+target_link_libraries(raytrace PRIVATE rt_cli Qt5::Core rt_warnings)

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 
 namespace rt {
@@ -11,8 +12,9 @@ namespace {
 
 std::string lowerExtension(const std::string &path)
 {
-    const auto dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+    std::string ext = std::filesystem::path(path).extension().string();
+    if (!ext.empty())
+        ext.erase(0, 1);  // the dot
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
@@ -43,6 +45,11 @@ Image readImage(const std::string &path, int maxSide)
             image.pixels[p * 3 + c] = channels >= 3 ? src[c] : src[0];
     }
     return image;
+}
+
+bool canWriteImageFormat(const std::string &path)
+{
+    return !lowerExtension(path).empty() && OIIO::ImageOutput::create(path) != nullptr;
 }
 
 void writeImage(const std::string &path, const Image &image)

@@ -25,4 +25,7 @@ Image readImage(const std::string &path, int maxSide);
 // unclamped; any other extension OpenImageIO writes, as it converts. Throws ImageError.
 void writeImage(const std::string &path, const Image &image);
 
+// Whether writeImage knows a format for path's extension (checked before long renders).
+bool canWriteImageFormat(const std::string &path);
+
 }  // namespace rt

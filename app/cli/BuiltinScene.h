@@ -1,0 +1,15 @@
+// The scene built into the program (scenes/default.json, compiled in as a resource),
+// shown when raytrace is started without a scene.
+#pragma once
+
+#include "scene/Scene.h"
+
+namespace rt {
+
+// Throws SceneError only if the built-in file itself is broken (a test guards that).
+Scene loadBuiltinScene();
+
+// The folder of sample scenes: $RAYTRACE_SCENE_DIR if set, else the project's scenes/.
+std::string sampleSceneDir();
+
+}  // namespace rt

@@ -1,0 +1,37 @@
+// The command-line contract (docs/cli.md, from shared/spec/cli.md), parsed into options.
+#pragma once
+
+#include "context/HeadlessContext.h"
+
+#include <QStringList>
+
+#include <stdexcept>
+#include <string>
+
+namespace rt {
+
+// Bad arguments: exit status 2 with this one-line message.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct CliOptions {
+    enum class Mode { Window, Render, Reference, Help };
+    Mode mode = Mode::Window;
+    std::string scenePath;  // empty: the built-in scene
+    std::string outputPath;
+    int width = 0, height = 0;
+    Backend backend = Backend::Egl;
+    int frames = 1;
+    bool stats = false;
+    bool specialize = true;  // --no-specialize compiles every effect in (the baseline)
+    int threads = 0;         // CPU reference: 0 = all cores
+};
+
+// Throws UsageError for anything the contract does not allow.
+CliOptions parseCommandLine(const QStringList &arguments);
+
+std::string usageText();
+
+}  // namespace rt

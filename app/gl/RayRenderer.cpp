@@ -1,0 +1,253 @@
+#include "gl/RayRenderer.h"
+
+#include "gl/GlFunctions.h"
+#include "gl/SceneBuffers.h"
+#include "shader/ShaderSource.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace rt {
+
+namespace {
+
+enum BufferBinding { Materials, Spheres, Planes, Boxes, Lights, Textures, Texels, BufferCount };
+
+std::string shaderLog(const GlFunctions &gl, GLuint shader)
+{
+    GLint length = 0;
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+    return log.c_str();
+}
+
+GLuint compileShader(const GlFunctions &gl, GLenum stage, const std::string &source, const char *name)
+{
+    const GLuint shader = gl.CreateShader(stage);
+    const char *text = source.c_str();
+    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = GL_FALSE;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        const std::string log = shaderLog(gl, shader);
+        gl.DeleteShader(shader);
+        throw GlError(std::string("cannot compile ") + name + ":\n" + log);
+    }
+    return shader;
+}
+
+template<typename T> void upload(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data)
+{
+    // An empty SSBO binding is an error in some drivers: keep at least one element.
+    static const T empty{};
+    const void *bytes = data.empty() ? static_cast<const void *>(&empty) : data.data();
+    const GLsizeiptr size = static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T));
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, size, bytes, GL_STATIC_DRAW);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
+}
+
+}  // namespace
+
+RayRenderer::RayRenderer(const GlProcResolver &resolver) : m_gl(std::make_unique<GlFunctions>(resolver))
+{
+    m_gl->GenVertexArrays(1, &m_vertexArray);
+    m_gl->GenBuffers(BufferCount, m_buffers);
+    m_gl->GenTextures(1, &m_skybox);
+    m_gl->check("creating the renderer's GL objects");
+}
+
+RayRenderer::~RayRenderer()
+{
+    for (const auto &entry : m_programs)
+        m_gl->DeleteProgram(entry.second);
+    m_gl->DeleteBuffers(BufferCount, m_buffers);
+    m_gl->DeleteTextures(1, &m_skybox);
+    m_gl->DeleteVertexArrays(1, &m_vertexArray);
+    if (m_targetFramebuffer) {
+        m_gl->DeleteFramebuffers(1, &m_targetFramebuffer);
+        m_gl->DeleteTextures(1, &m_targetTexture);
+    }
+}
+
+std::string RayRenderer::glRenderer() const
+{
+    return reinterpret_cast<const char *>(m_gl->GetString(GL_RENDERER));
+}
+
+std::string RayRenderer::glVersion() const
+{
+    return reinterpret_cast<const char *>(m_gl->GetString(GL_VERSION));
+}
+
+unsigned RayRenderer::programFor(const ShaderFeatures &features)
+{
+    const std::string defines = features.defines();
+    if (const auto found = m_programs.find(defines); found != m_programs.end())
+        return found->second;
+    const GlFunctions &gl = *m_gl;
+    const GLuint vertex = compileShader(gl, GL_VERTEX_SHADER, assembleShader("fullscreen.vert", ""), "fullscreen.vert");
+    GLuint fragment = 0;
+    try {
+        fragment = compileShader(gl, GL_FRAGMENT_SHADER, assembleShader("glsl.frag", defines), "glsl.frag");
+    } catch (...) {
+        gl.DeleteShader(vertex);
+        throw;
+    }
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, vertex);
+    gl.AttachShader(program, fragment);
+    gl.LinkProgram(program);
+    gl.DeleteShader(vertex);
+    gl.DeleteShader(fragment);
+    GLint ok = GL_FALSE;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        gl.GetProgramInfoLog(program, length, nullptr, log.data());
+        gl.DeleteProgram(program);
+        throw GlError("cannot link the ray-tracing program:\n" + std::string(log.c_str()));
+    }
+    m_programs.emplace(defines, program);
+    return program;
+}
+
+void RayRenderer::setScene(const Scene &scene, bool specialize)
+{
+    const ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
+    const unsigned program = programFor(features);  // may throw: keep the old scene then
+    m_scene = scene;
+    m_features = features;
+    m_program = program;
+    uploadImages();
+    uploadGeometry();
+}
+
+void RayRenderer::setCamera(const Camera &camera)
+{
+    m_scene.camera = camera;
+    uploadGeometry();
+}
+
+void RayRenderer::uploadGeometry()
+{
+    const PackedScene packed = packScene(m_scene, m_scene.camera.position);
+    const GlFunctions &gl = *m_gl;
+    upload(gl, m_buffers[Materials], Materials, packed.materials);
+    upload(gl, m_buffers[Spheres], Spheres, packed.spheres);
+    upload(gl, m_buffers[Planes], Planes, packed.planes);
+    upload(gl, m_buffers[Boxes], Boxes, packed.boxes);
+    upload(gl, m_buffers[Lights], Lights, packed.lights);
+    m_freePlaneCount = packed.freePlaneCount;
+    gl.check("uploading the scene");
+}
+
+void RayRenderer::uploadImages()
+{
+    const GlFunctions &gl = *m_gl;
+    // Textures live in storage buffers and are filtered by glsl.frag itself, with the
+    // weights the CPU reference uses (docs/tracing-conventions.md).
+    const PackedScene packed = packScene(m_scene, glm::dvec3(0.0));
+    upload(gl, m_buffers[Textures], Textures, packed.textures);
+    upload(gl, m_buffers[Texels], Texels, packed.texels);
+
+    // The skybox as a float cube map: GL_LINEAR within a face, clamped at its edges, no
+    // mipmaps, seamless filtering off (the conventions). No skybox: one black texel.
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int face = 0; face < 6; ++face) {
+        const float black[3] = {0.0f, 0.0f, 0.0f};
+        const Image *image = m_scene.skybox ? &m_scene.skybox->faces[static_cast<std::size_t>(face)] : nullptr;
+        gl.TexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGB32F, image ? image->width : 1,
+                      image ? image->height : 1, 0, GL_RGB, GL_FLOAT, image ? image->pixels.data() : black);
+    }
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, 0);
+    gl.Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    // Checked here, right after the uploads: a failed face upload would otherwise show
+    // only as a black sky.
+    gl.check("uploading the skybox");
+}
+
+void RayRenderer::draw(unsigned framebuffer, int width, int height)
+{
+    const GlFunctions &gl = *m_gl;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.Viewport(0, 0, width, height);
+    gl.UseProgram(m_program);
+    const CameraFrame frame = cameraFrame(m_scene.camera, static_cast<double>(width) / height);
+    auto location = [&](const char *name) { return gl.GetUniformLocation(m_program, name); };
+    gl.Uniform2f(location("image_size"), static_cast<float>(width), static_cast<float>(height));
+    gl.Uniform3f(location("camera_right"), frame.right.x, frame.right.y, frame.right.z);
+    gl.Uniform3f(location("camera_up"), frame.up.x, frame.up.y, frame.up.z);
+    gl.Uniform3f(location("camera_forward"), frame.forward.x, frame.forward.y, frame.forward.z);
+    gl.Uniform1i(location("sphere_count"), static_cast<int>(m_scene.spheres.size()));
+    gl.Uniform1i(location("plane_count"), m_freePlaneCount);
+    gl.Uniform1i(location("box_count"), static_cast<int>(m_scene.boxes.size()));
+    gl.Uniform1i(location("light_count"), static_cast<int>(m_scene.lights.size()));
+    const glm::vec3 ambient(m_scene.ambient);
+    gl.Uniform3f(location("scene_ambient"), ambient.x, ambient.y, ambient.z);
+    gl.Uniform1i(location("max_depth"), m_scene.render.maxDepth);
+    gl.Uniform1f(location("min_power"), static_cast<float>(m_scene.render.minPower));
+    gl.Uniform1i(location("samples_per_pixel"), m_scene.render.samplesPerPixel);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
+    gl.Uniform1i(location("skybox"), 0);
+    for (GLuint binding = 0; binding < BufferCount; ++binding)
+        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, m_buffers[binding]);
+    gl.BindVertexArray(m_vertexArray);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.check("drawing the ray-traced frame");
+}
+
+void RayRenderer::ensureFloatTarget(int width, int height)
+{
+    if (m_targetFramebuffer && m_targetWidth == width && m_targetHeight == height)
+        return;
+    const GlFunctions &gl = *m_gl;
+    if (!m_targetFramebuffer) {
+        gl.GenFramebuffers(1, &m_targetFramebuffer);
+        gl.GenTextures(1, &m_targetTexture);
+    }
+    gl.BindTexture(GL_TEXTURE_2D, m_targetTexture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_targetFramebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_targetTexture, 0);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw GlError("the float framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is not complete");
+    gl.check("creating the float framebuffer");
+    m_targetWidth = width;
+    m_targetHeight = height;
+}
+
+Image RayRenderer::renderImage(int width, int height)
+{
+    ensureFloatTarget(width, height);
+    draw(m_targetFramebuffer, width, height);
+    const GlFunctions &gl = *m_gl;
+    std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
+    gl.check("reading the frame back");
+    // GL's rows count from the bottom; images are stored top row first.
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        const float *row = &rgba[static_cast<std::size_t>(height - 1 - y) * width * 4];
+        for (int x = 0; x < width; ++x)
+            image.set(x, y, {row[x * 4], row[x * 4 + 1], row[x * 4 + 2]});
+    }
+    return image;
+}
+
+}  // namespace rt

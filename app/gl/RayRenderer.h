@@ -1,0 +1,68 @@
+// The one GL renderer of the ray tracer: shader program, scene buffers, cube map,
+// full-screen pass and readback. Every context provider uses it unchanged: the
+// RayWindow (Qt), and the headless EGL and OSMesa contexts of the command line.
+//
+// All calls need the renderer's GL context current on the calling thread; GL objects
+// are created in the constructor / setScene and released in the destructor.
+#pragma once
+
+#include "context/GlProcResolver.h"
+#include "image/Image.h"
+#include "scene/Scene.h"
+#include "shader/ShaderFeatures.h"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace rt {
+
+struct GlFunctions;
+
+class RayRenderer {
+public:
+    explicit RayRenderer(const GlProcResolver &resolver);
+    ~RayRenderer();
+    RayRenderer(const RayRenderer &) = delete;
+    RayRenderer &operator=(const RayRenderer &) = delete;
+
+    // Compiles (or takes from the cache) the program for the scene's features, or for
+    // every feature when specialize is false, and uploads scene, textures and skybox.
+    // Throws GlError (with the compiler's log) or ShaderSourceError.
+    void setScene(const Scene &scene, bool specialize = true);
+
+    // Moves the viewpoint without re-uploading images: geometry is re-packed relative
+    // to the new camera position.
+    void setCamera(const Camera &camera);
+
+    // Traces the scene into framebuffer (0 or a window's FBO) at width x height pixels.
+    void draw(unsigned framebuffer, int width, int height);
+
+    // Traces into the renderer's own float framebuffer and reads it back, top row first.
+    Image renderImage(int width, int height);
+
+    const ShaderFeatures &features() const { return m_features; }
+    std::string glRenderer() const;
+    std::string glVersion() const;
+    std::size_t cachedProgramCount() const { return m_programs.size(); }
+
+private:
+    unsigned programFor(const ShaderFeatures &features);
+    void uploadGeometry();
+    void uploadImages();
+    void ensureFloatTarget(int width, int height);
+
+    std::unique_ptr<GlFunctions> m_gl;
+    std::map<std::string, unsigned> m_programs;  // by the feature defines they were built with
+    unsigned m_program = 0;
+    unsigned m_vertexArray = 0;
+    unsigned m_buffers[7] = {};  // materials spheres planes boxes lights textures texels
+    unsigned m_skybox = 0;
+    unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
+    int m_targetWidth = 0, m_targetHeight = 0;
+    Scene m_scene;
+    ShaderFeatures m_features;
+    int m_freePlaneCount = 0;
+};
+
+}  // namespace rt

@@ -1,0 +1,70 @@
+// The scene as the GPU reads it: std430 arrays in camera-relative single precision.
+//
+// Pure C++ (no GL) so the packing is testable. Positions are shifted by the camera
+// position in double precision before they become floats: a scene far from the origin
+// keeps the precision of one near it (floats near 1e3 have steps of 6e-5; near the
+// viewer they have steps of 1e-7 of the distance).
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace rt {
+
+// Each struct mirrors the one of the same name in glsl.frag (std430, vec4-aligned).
+struct GpuMaterial {
+    glm::vec4 ambientPhong;       // xyz ambient, w phong_factor
+    glm::vec4 diffuseEta;         // xyz diffuse, w eta
+    glm::vec4 specularShininess;  // xyz specular, w shininess
+    glm::ivec4 textureIndex;      // x texture or -1
+};
+struct GpuSphere {
+    glm::vec4 centerRadius;
+    glm::ivec4 materialIndex;
+};
+struct GpuPlane {
+    glm::vec4 pointMaterial;  // w: material index as a float (exact below 2^24)
+    glm::vec4 width;
+    glm::vec4 height;
+    glm::vec4 normal;
+};
+struct GpuBox {
+    glm::vec4 minFirstFace;  // w: index in planes of its first face
+    glm::vec4 max;
+};
+struct GpuLight {
+    glm::vec4 positionRadius;
+    glm::vec4 colorSamples;  // w: shadow samples
+};
+struct GpuTexture {
+    glm::ivec4 offsetSize;  // x first texel, y width, z height
+};
+
+struct PackedScene {
+    std::vector<GpuMaterial> materials;
+    std::vector<GpuSphere> spheres;
+    std::vector<GpuPlane> planes;  // the free planes, then six faces per box
+    std::vector<GpuBox> boxes;
+    std::vector<GpuLight> lights;
+    std::vector<GpuTexture> textures;
+    std::vector<glm::vec4> texels;  // all textures' RGB texels, top row first
+    int freePlaneCount = 0;
+};
+
+// Geometry and lights relative to cameraPosition; textures and materials as they are.
+PackedScene packScene(const Scene &scene, const glm::dvec3 &cameraPosition);
+
+// The contract's pinhole camera for an image of aspect W/H, as the shader uses it:
+// direction = normalize(x * right + y * up + forward) for x, y in [-1, 1], with right
+// and up already scaled by aspect * tan(fov/2) and tan(fov/2).
+struct CameraFrame {
+    glm::vec3 right, up, forward;
+};
+CameraFrame cameraFrame(const Camera &camera, double aspect);
+
+}  // namespace rt

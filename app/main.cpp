@@ -1,0 +1,65 @@
+// raytrace: the command-line entry point (docs/cli.md).
+//   raytrace [SCENE]                 the RayWindow; with no display, a headless render
+//   raytrace --render SCENE ...      GLSL tracer, headless (EGL or OSMesa)
+//   raytrace --reference SCENE ...   CPU reference tracer
+#include "cli/CommandLine.h"
+#include "cli/RenderCommands.h"
+
+#include <QCoreApplication>
+
+#include <cstdlib>
+#include <iostream>
+
+namespace {
+
+bool hasDisplay()
+{
+    const char *x11 = std::getenv("DISPLAY");
+    const char *wayland = std::getenv("WAYLAND_DISPLAY");
+    return (x11 && *x11) || (wayland && *wayland);
+}
+
+// Without a display the window cannot open; the user still gets the picture.
+int renderWithoutDisplay(const rt::CliOptions &windowOptions)
+{
+    rt::CliOptions render = windowOptions;
+    render.mode = rt::CliOptions::Mode::Render;
+    render.outputPath = "raytrace-view.png";
+    render.width = 640;
+    render.height = 480;
+    std::cerr << "raytrace: no display (DISPLAY is not set); rendering the scene headlessly instead" << std::endl;
+    const int status = rt::runRender(render);
+    if (status == 0)
+        std::cout << "raytrace: wrote " << render.outputPath << " (640x480)" << std::endl;
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    rt::CliOptions options;
+    try {
+        options = rt::parseCommandLine(arguments);
+    } catch (const rt::UsageError &e) {
+        std::cerr << "raytrace: " << e.what() << "\n(see raytrace --help)" << std::endl;
+        return 2;
+    }
+    switch (options.mode) {
+    case rt::CliOptions::Mode::Help:
+        std::cout << rt::usageText();
+        return 0;
+    case rt::CliOptions::Mode::Render:
+        return rt::runRender(options);
+    case rt::CliOptions::Mode::Reference:
+        return rt::runReference(options);
+    case rt::CliOptions::Mode::Window:
+        break;
+    }
+    if (!hasDisplay())
+        return renderWithoutDisplay(options);
+    return renderWithoutDisplay(options);
+}

@@ -1,0 +1,93 @@
+#include "shader/ShaderFeatures.h"
+
+#include <algorithm>
+#include <tuple>
+
+namespace rt {
+
+namespace {
+
+auto asTuple(const ShaderFeatures &f)
+{
+    return std::tie(f.spheres, f.planes, f.boxes, f.local, f.shadows, f.softShadows, f.transport, f.refraction,
+                    f.textures, f.skybox, f.supersampling, f.phongShading, f.queueSize);
+}
+
+}  // namespace
+
+bool ShaderFeatures::operator==(const ShaderFeatures &other) const { return asTuple(*this) == asTuple(other); }
+
+std::vector<std::string> ShaderFeatures::names() const
+{
+    const std::pair<bool, const char *> all[] = {
+        {spheres, "spheres"},         {planes, "planes"},         {boxes, "boxes"},
+        {local, "local_shading"},     {shadows, "shadows"},       {softShadows, "soft_shadows"},
+        {transport, "reflection"},    {refraction, "refraction"}, {textures, "textures"},
+        {skybox, "skybox"},           {supersampling, "supersampling"}, {phongShading, "phong_only"},
+    };
+    std::vector<std::string> result;
+    for (const auto &[on, name] : all) {
+        if (on)
+            result.emplace_back(name);
+    }
+    return result;
+}
+
+std::string ShaderFeatures::defines() const
+{
+    const std::pair<bool, const char *> all[] = {
+        {spheres, "FEATURE_SPHERES"},     {planes, "FEATURE_PLANES"},         {boxes, "FEATURE_BOXES"},
+        {local, "FEATURE_LOCAL"},         {shadows, "FEATURE_SHADOWS"},       {softShadows, "FEATURE_SOFT_SHADOWS"},
+        {transport, "FEATURE_TRANSPORT"}, {refraction, "FEATURE_REFRACTION"}, {textures, "FEATURE_TEXTURES"},
+        {skybox, "FEATURE_SKYBOX"},       {supersampling, "FEATURE_SUPERSAMPLING"}, {phongShading, "SHADING_PHONG"},
+    };
+    std::string text;
+    for (const auto &[on, name] : all) {
+        if (on)
+            text += std::string("#define ") + name + "\n";
+    }
+    text += "#define QMAX " + std::to_string(std::max(queueSize, 1)) + "\n";
+    return text;
+}
+
+ShaderFeatures featuresFor(const Scene &scene)
+{
+    ShaderFeatures f;
+    const bool phong = scene.render.shading == Shading::Phong;
+    f.phongShading = phong;
+    f.spheres = !scene.spheres.empty();
+    f.planes = !scene.planes.empty();
+    f.boxes = !scene.boxes.empty();
+    f.local = std::any_of(scene.materials.begin(), scene.materials.end(),
+                          [](const Material &m) { return m.phongFactor > 0.0; });
+    f.shadows = f.local && !phong && !scene.lights.empty();
+    f.softShadows = f.shadows && std::any_of(scene.lights.begin(), scene.lights.end(),
+                                             [](const Light &l) { return l.radius > 0.0 && l.samples > 1; });
+    f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(),
+                                        [](const Material &m) { return m.phongFactor < 1.0; });
+    f.refraction = f.transport && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
+        return m.phongFactor < 1.0 && m.eta > 0.0;
+    });
+    f.textures = std::any_of(scene.materials.begin(), scene.materials.end(),
+                             [](const Material &m) { return m.texture >= 0; });
+    f.skybox = scene.skybox.has_value();
+    f.supersampling = scene.render.samplesPerPixel > 1;
+    // Without refraction every hit spawns at most one ray, which is taken before the
+    // next is spawned: one entry is all the queue can ever hold.
+    f.queueSize = !f.transport ? 1 : (f.refraction ? scene.render.queueSize : 1);
+    return f;
+}
+
+ShaderFeatures allFeatures(const Scene &scene)
+{
+    ShaderFeatures f;
+    f.phongShading = scene.render.shading == Shading::Phong;
+    f.spheres = f.planes = f.boxes = true;
+    f.local = f.shadows = f.softShadows = true;
+    f.transport = f.refraction = true;
+    f.textures = f.skybox = f.supersampling = true;
+    f.queueSize = scene.render.queueSize;
+    return f;
+}
+
+}  // namespace rt

@@ -1,0 +1,45 @@
+// What a scene calls for, as the shader effects to compile in (one #define each).
+//
+// Derived from the validated scene only, so the GLSL tracer compiles exactly the
+// effects the picture needs; `allFeatures` is the unspecialised baseline that must give
+// the same image (--no-specialize).
+#pragma once
+
+#include "scene/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct ShaderFeatures {
+    bool spheres = false;
+    bool planes = false;        // free planes
+    bool boxes = false;
+    bool local = false;         // some material has phong_factor > 0
+    bool shadows = false;       // local shading with lights and ray-traced shading
+    bool softShadows = false;   // some light with radius > 0 and samples > 1
+    bool transport = false;     // some material has phong_factor < 1: the ray queue
+    bool refraction = false;    // ... with eta > 0
+    bool textures = false;
+    bool skybox = false;
+    bool supersampling = false; // samples_per_pixel > 1
+    bool phongShading = false;  // render.shading "phong"
+    int queueSize = 1;          // QMAX: entries the queue needs
+
+    bool operator==(const ShaderFeatures &other) const;
+    bool operator!=(const ShaderFeatures &other) const { return !(*this == other); }
+
+    // The effects compiled in, by their --stats names ("spheres", "soft_shadows", ...).
+    std::vector<std::string> names() const;
+    // The preprocessor lines that go after #version.
+    std::string defines() const;
+};
+
+// Exactly the effects the scene calls for.
+ShaderFeatures featuresFor(const Scene &scene);
+
+// Every effect compiled in: the baseline. Its image equals the specialised one.
+ShaderFeatures allFeatures(const Scene &scene);
+
+}  // namespace rt

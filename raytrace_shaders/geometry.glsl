@@ -1,0 +1,116 @@
+// Geometry of the tracer: the design document's structs and its two intersection
+// routines (sections 4.2.1, 5.3, 5.4). Included by glsl.frag and by the shader unit
+// harness (tests), so both run this very code.
+//
+// Numerics: the GPU works in single precision in camera-relative coordinates (the
+// host shifts the scene by the camera position in double precision), so |origin| is
+// small for everything near the viewer. Directions are unit length.
+
+// A surface's optical properties (section 4.2.1). `texture` is an index into the
+// texture table, -1 for none; where set, its colour replaces `diffuse`.
+struct material {
+    float phong_factor; // between 0 and 1: share of the local (Phong) term
+    vec3 ambiant;       // the document's spelling, kept
+    vec3 diffuse;
+    vec3 specular;
+    float shininess;
+    float eta;          // 0: perfect mirror; > 0: relative index n2/n1 (section 5.5)
+    int texture;
+};
+
+// The document's sphere and plane hold their material; the scene format names
+// materials and shares them between objects, so here `mat` is the index into the
+// material table.
+struct sphere {
+    vec3 center;
+    float radius;
+    int mat;
+};
+
+// A bounded parallelogram from `point` spanned by `width` and `height`;
+// normal = normalize(width x height) (right-handed, section 4.2.1).
+struct plane {
+    vec3 point;
+    vec3 normal;
+    vec3 width;
+    vec3 height;
+    int mat;
+};
+
+struct ray {
+    float power;   // share of the pixel this ray still carries (the primary ray 1)
+    vec3 origin;
+    vec3 direction;
+    int depth;     // 0 for the primary ray, k + 1 for a ray spawned by a ray of depth k
+};
+
+// Section 5.3: |O + tD - C| = R with |D| = 1, so a = 1 and b/2 = D.(O - C).
+// Returns the nearest t > 0; from inside the sphere (c < 0) that is the far root.
+bool line_sphere_intersection(in vec3 origin, in vec3 direction, in sphere s, out float dist)
+{
+    vec3 f = origin - s.center;
+    float half_b = dot(direction, f);
+    // Discriminant/4 = R^2 - |f - (f.D)D|^2, the squared distance of the centre from the
+    // line, as a product: the textbook b^2 - 4ac subtracts two nearly equal large numbers
+    // when |f| >> R and loses every digit (pbrt-v4, Ray Tracing Gems ch. 7).
+    float miss_distance = length(f - half_b * direction);
+    float discriminant = (s.radius - miss_distance) * (s.radius + miss_distance);
+    dist = 0.0;
+    if (discriminant < 0.0)
+        return false;
+    // c = |f|^2 - R^2, as a product for the same reason.
+    float center_distance = length(f);
+    float c = (center_distance - s.radius) * (center_distance + s.radius);
+    // q = -(b/2 + sign(b) sqrt(disc)); the roots are q and c/q (a = 1): no cancellation.
+    float q = -(half_b + (half_b >= 0.0 ? 1.0 : -1.0) * sqrt(discriminant));
+    if (q == 0.0)
+        return false; // the line touches the sphere exactly at its own origin
+    float t_near = min(q, c / q);
+    float t_far = max(q, c / q);
+    // The document's rule: origin inside (c < 0) -> the root beyond it; else the nearer.
+    dist = c < 0.0 ? t_far : t_near;
+    return dist > 0.0;
+}
+
+// Section 5.4: solve O + tD = P + u w + v h by Cramer's rule with the triple products
+// the document rearranges; the hit is inside for 0 <= u, v <= 1 (edges included).
+bool line_plane_intersection(in vec3 origin, in vec3 direction, in plane p, out float dist)
+{
+    vec3 d_cross_h = cross(direction, p.height);
+    float det = dot(p.width, d_cross_h); // = -(w x h).D: zero when the ray is parallel
+    dist = 0.0;
+    if (det == 0.0)
+        return false;
+    float inv_det = 1.0 / det;
+    vec3 e = origin - p.point;
+    float u = dot(e, d_cross_h) * inv_det;
+    if (u < 0.0 || u > 1.0)
+        return false;
+    vec3 e_cross_w = cross(e, p.width);
+    float v = dot(direction, e_cross_w) * inv_det;
+    if (v < 0.0 || v > 1.0)
+        return false;
+    dist = dot(p.height, e_cross_w) * inv_det;
+    return dist > 0.0;
+}
+
+// Where on a plane a point lies, as (u, v) over width and height (for textures).
+vec2 plane_uv(in plane p, in vec3 hit)
+{
+    vec3 e = hit - p.point;
+    vec3 n = cross(p.width, p.height);
+    float inv_n2 = 1.0 / dot(n, n);
+    return vec2(dot(cross(e, p.height), n), dot(cross(p.width, e), n)) * inv_n2;
+}
+
+// Offset for a ray that starts on a surface (docs/tracing-conventions.md): 1e-4 of the
+// point's magnitude plus one, far above the float rounding of the hit point (about
+// 1e-7 relative) and far below any feature of a scene. Applied along the normal, not
+// the ray, so grazing rays do not re-hit their own surface.
+const float SURFACE_OFFSET_RELATIVE = 1e-4;
+
+vec3 offset_from_surface(in vec3 hit, in vec3 side_normal)
+{
+    vec3 a = abs(hit);
+    return hit + side_normal * (SURFACE_OFFSET_RELATIVE * (1.0 + max(a.x, max(a.y, a.z))));
+}

@@ -1,0 +1,450 @@
+// glsl.frag: the per-pixel ray tracer of the design document (sections 4.2.1, 5.7).
+//
+// Each fragment traces its pixel's rays breadth-first through a circular queue of
+// QMAX entries (no recursion, which GLSL forbids): a ray that meets nothing gains the
+// pixel its power times the skybox; at a hit, the local Phong term (section 5.6) with
+// shadow rays is added, and a mirror or dielectric spawns reflected and refracted rays
+// (section 5.5). The rules are those of docs/scene-format.md and
+// docs/tracing-conventions.md; the CPU reference (app/reference) follows the same.
+//
+// The host (app/shader/ShaderSource) puts `#version`, then one #define per effect the
+// scene calls for (app/shader/ShaderFeatures), then QMAX, before this text, and expands
+// the #include lines. An effect not defined is compiled out.
+//   FEATURE_SPHERES FEATURE_PLANES FEATURE_BOXES   geometry present
+//   FEATURE_LOCAL          some material has phong_factor > 0
+//   FEATURE_SHADOWS        ... and there are lights: shadow rays
+//   FEATURE_SOFT_SHADOWS   some light has a radius > 0
+//   FEATURE_TRANSPORT      some material has phong_factor < 1: the ray queue
+//   FEATURE_REFRACTION     some such material has eta > 0
+//   FEATURE_TEXTURES       some material has a texture
+//   FEATURE_SKYBOX         a skybox, else black
+//   FEATURE_SUPERSAMPLING  samples_per_pixel > 1
+//   SHADING_PHONG          render.shading "phong": local term of the first hit only
+
+#include "geometry.glsl"
+#include "optics.glsl"
+
+// --- Scene buffers (std430; layout written by app/gl/SceneBuffers.cpp) -------------
+struct GpuMaterial {
+    vec4 ambient_phong;        // xyz ambient, w phong_factor
+    vec4 diffuse_eta;          // xyz diffuse, w eta
+    vec4 specular_shininess;   // xyz specular, w shininess
+    ivec4 texture_index;       // x texture (-1 none)
+};
+struct GpuSphere {
+    vec4 center_radius;
+    ivec4 material_index;
+};
+struct GpuPlane {
+    vec4 point_material;       // w: material index (exact as a float below 2^24)
+    vec4 width;
+    vec4 height;
+    vec4 normal;
+};
+struct GpuBox {
+    vec4 min_first_face;       // w: index in planes[] of the first of its six faces
+    vec4 max;
+};
+struct GpuLight {
+    vec4 position_radius;
+    vec4 color_samples;        // w: shadow samples (exact as a float)
+};
+struct GpuTexture {
+    ivec4 offset_size;         // x first texel in texels[], y width, z height
+};
+
+layout(std430, binding = 0) readonly restrict buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = 1) readonly restrict buffer Spheres { GpuSphere spheres[]; };
+layout(std430, binding = 2) readonly restrict buffer Planes { GpuPlane planes[]; };
+layout(std430, binding = 3) readonly restrict buffer Boxes { GpuBox boxes[]; };
+layout(std430, binding = 4) readonly restrict buffer Lights { GpuLight lights[]; };
+layout(std430, binding = 5) readonly restrict buffer Textures { GpuTexture textures[]; };
+layout(std430, binding = 6) readonly restrict buffer Texels { vec4 texels[]; };
+
+uniform samplerCube skybox;
+
+uniform vec2 image_size;       // the image in pixels (the camera's W x H)
+uniform vec3 camera_right;     // R, U, F of the contract's pinhole camera, scaled:
+uniform vec3 camera_up;        // right by aspect * tan(fov/2), up by tan(fov/2)
+uniform vec3 camera_forward;
+uniform int sphere_count;
+uniform int plane_count;       // free planes; box faces follow them in planes[]
+uniform int box_count;
+uniform int light_count;
+uniform vec3 scene_ambient;
+uniform int max_depth;
+uniform float min_power;
+uniform int samples_per_pixel;
+
+out vec4 frag_color;
+
+material material_at(int index)
+{
+    GpuMaterial m = materials[index];
+    return material(m.ambient_phong.w, m.ambient_phong.xyz, m.diffuse_eta.xyz, m.specular_shininess.xyz,
+                    m.specular_shininess.w, m.diffuse_eta.w, m.texture_index.x);
+}
+
+sphere sphere_at(int index)
+{
+    GpuSphere s = spheres[index];
+    return sphere(s.center_radius.xyz, s.center_radius.w, s.material_index.x);
+}
+
+plane plane_at(int index)
+{
+    GpuPlane p = planes[index];
+    return plane(p.point_material.xyz, p.normal.xyz, p.width.xyz, p.height.xyz, int(p.point_material.w));
+}
+
+#ifdef FEATURE_BOXES
+// Slab test against a box's bounds: rays that miss it skip its six faces.
+bool ray_meets_box(in vec3 origin, in vec3 inv_direction, in GpuBox b, in float max_dist)
+{
+    vec3 t0 = (b.min_first_face.xyz - origin) * inv_direction;
+    vec3 t1 = (b.max.xyz - origin) * inv_direction;
+    vec3 lo = min(t0, t1), hi = max(t0, t1);
+    float enter = max(max(lo.x, lo.y), lo.z);
+    float leave = min(min(hi.x, hi.y), hi.z);
+    // A relative slack keeps rays that graze an edge (or start on a face) from being culled.
+    float slack = 1e-4 * (1.0 + abs(leave));
+    return leave + slack >= max(enter, 0.0) && enter <= max_dist;
+}
+#endif
+
+#ifdef FEATURE_TEXTURES
+vec3 texel(in GpuTexture t, int x, int y)
+{
+    // Wrap-around (repeat) addressing on both axes.
+    int w = t.offset_size.y, h = t.offset_size.z;
+    x = ((x % w) + w) % w;
+    y = ((y % h) + h) % h;
+    return texels[t.offset_size.x + y * w + x].rgb;
+}
+
+// Bilinear, texel centres at (x + 0.5)/W, v = 1 the image's top row (conventions doc).
+vec3 texture_color(int index, vec2 uv)
+{
+    GpuTexture t = textures[index];
+    vec2 size = vec2(t.offset_size.yz);
+    vec2 pos = vec2(uv.x * size.x - 0.5, (1.0 - uv.y) * size.y - 0.5);
+    vec2 base = floor(pos);
+    vec2 frac = pos - base;
+    int x = int(base.x), y = int(base.y);
+    vec3 top = mix(texel(t, x, y), texel(t, x + 1, y), frac.x);
+    vec3 bottom = mix(texel(t, x, y + 1), texel(t, x + 1, y + 1), frac.x);
+    return mix(top, bottom, frac.y);
+}
+
+const float PI = 3.14159265358979;
+
+vec2 sphere_uv(in vec3 n)
+{
+    return vec2(0.5 + atan(n.x, n.z) / (2.0 * PI), 0.5 + asin(clamp(n.y, -1.0, 1.0)) / PI);
+}
+#endif
+
+// The design document's next_intersection: the nearest surface along the ray. On a hit,
+// origin becomes the hit point, normal the surface's outward geometric normal, mat
+// its material (with the texture already applied to diffuse).
+bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat)
+{
+    float nearest = 1.0 / 0.0;
+    int hit_sphere = -1;
+    int hit_plane = -1;
+    float dist;
+#ifdef FEATURE_SPHERES
+    for (int i = 0; i < sphere_count; ++i) {
+        if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < nearest) {
+            nearest = dist;
+            hit_sphere = i;
+        }
+    }
+#endif
+#ifdef FEATURE_PLANES
+    for (int i = 0; i < plane_count; ++i) {
+        if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < nearest) {
+            nearest = dist;
+            hit_plane = i;
+            hit_sphere = -1;
+        }
+    }
+#endif
+#ifdef FEATURE_BOXES
+    vec3 inv_direction = 1.0 / direction;
+    for (int b = 0; b < box_count; ++b) {
+        GpuBox box = boxes[b];
+        if (!ray_meets_box(origin, inv_direction, box, nearest))
+            continue;
+        int first = int(box.min_first_face.w);
+        for (int i = first; i < first + 6; ++i) {
+            if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < nearest) {
+                nearest = dist;
+                hit_plane = i;
+                hit_sphere = -1;
+            }
+        }
+    }
+#endif
+    if (hit_sphere < 0 && hit_plane < 0) {
+        normal = vec3(0.0);
+        mat = material_at(0);
+        return false;
+    }
+    vec3 hit = origin + nearest * direction;
+    if (hit_sphere >= 0) {
+        sphere s = sphere_at(hit_sphere);
+        normal = normalize(hit - s.center);
+        // Re-project onto the surface: the hit point's rounding error is then that of the
+        // centre and radius, not of the (possibly long) ray.
+        hit = s.center + s.radius * normal;
+        mat = material_at(s.mat);
+#ifdef FEATURE_TEXTURES
+        if (mat.texture >= 0)
+            mat.diffuse = texture_color(mat.texture, sphere_uv(normal));
+#endif
+    } else {
+        plane p = plane_at(hit_plane);
+        normal = p.normal;
+        mat = material_at(p.mat);
+#ifdef FEATURE_TEXTURES
+        if (mat.texture >= 0)
+            mat.diffuse = texture_color(mat.texture, plane_uv(p, hit));
+#endif
+    }
+    origin = hit;
+    return true;
+}
+
+#ifdef FEATURE_SHADOWS
+// The design document's light_intersection, as an any-hit query: is there a surface
+// between origin and a point at light_distance along direction? Every material blocks.
+bool light_intersection(in vec3 origin, in vec3 direction, in float light_distance)
+{
+    float dist;
+#ifdef FEATURE_SPHERES
+    for (int i = 0; i < sphere_count; ++i) {
+        if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < light_distance)
+            return true;
+    }
+#endif
+#ifdef FEATURE_PLANES
+    for (int i = 0; i < plane_count; ++i) {
+        if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < light_distance)
+            return true;
+    }
+#endif
+#ifdef FEATURE_BOXES
+    vec3 inv_direction = 1.0 / direction;
+    for (int b = 0; b < box_count; ++b) {
+        GpuBox box = boxes[b];
+        if (!ray_meets_box(origin, inv_direction, box, light_distance))
+            continue;
+        int first = int(box.min_first_face.w);
+        for (int i = first; i < first + 6; ++i) {
+            if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < light_distance)
+                return true;
+        }
+    }
+#endif
+    return false;
+}
+
+// V: the fraction of the light that the point sees (conventions doc: Vogel disc of
+// `samples` points facing the point, Duff et al.'s orthonormal basis).
+float light_visibility(in vec3 shadow_origin, in GpuLight light)
+{
+    vec3 center = light.position_radius.xyz;
+    float radius = light.position_radius.w;
+#ifdef FEATURE_SOFT_SHADOWS
+    int samples = int(light.color_samples.w);
+    if (radius > 0.0 && samples > 1) {
+        vec3 w = normalize(center - shadow_origin);
+        float sign_z = w.z >= 0.0 ? 1.0 : -1.0;
+        float a = -1.0 / (sign_z + w.z);
+        float b = w.x * w.y * a;
+        vec3 s = vec3(1.0 + sign_z * w.x * w.x * a, sign_z * b, -sign_z * w.x);
+        vec3 t = vec3(b, sign_z + w.y * w.y * a, -w.y);
+        const float GOLDEN_ANGLE = 2.399963229728653;
+        int unblocked = 0;
+        for (int k = 0; k < samples; ++k) {
+            float r = radius * sqrt((float(k) + 0.5) / float(samples));
+            float phi = float(k) * GOLDEN_ANGLE;
+            vec3 target = center + r * (cos(phi) * s + sin(phi) * t);
+            vec3 to_target = target - shadow_origin;
+            float distance = length(to_target);
+            if (!light_intersection(shadow_origin, to_target / distance, distance))
+                ++unblocked;
+        }
+        return float(unblocked) / float(samples);
+    }
+#endif
+    vec3 to_light = center - shadow_origin;
+    float distance = length(to_light);
+    return light_intersection(shadow_origin, to_light / distance, distance) ? 0.0 : 1.0;
+}
+#endif
+
+#ifdef FEATURE_LOCAL
+// The local term (section 5.6 and the scene format), without the p * phong_factor
+// factor: ambient * scene ambient + sum over lights of V * color * (kd N.L + ks (N.H)^n).
+// n faces the arriving ray.
+vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, in bool test_shadows)
+{
+    vec3 color = mat.ambiant * scene_ambient;
+    vec3 shadow_origin = offset_from_surface(hit, n);
+    for (int i = 0; i < light_count; ++i) {
+        GpuLight light = lights[i];
+        vec3 l = normalize(light.position_radius.xyz - hit);
+        float n_dot_l = dot(n, l);
+        if (n_dot_l <= 0.0)
+            continue; // the light is behind the surface: neither term
+        float visibility = 1.0;
+#ifdef FEATURE_SHADOWS
+        if (test_shadows)
+            visibility = light_visibility(shadow_origin, light);
+#endif
+        if (visibility == 0.0)
+            continue;
+        vec3 h = normalize(l - direction);
+        float n_dot_h = max(dot(n, h), 0.0);
+        // pow(0, 0) is undefined in GLSL; the contract's x^0 is 1.
+        float highlight = mat.shininess == 0.0 ? 1.0 : (n_dot_h > 0.0 ? pow(n_dot_h, mat.shininess) : 0.0);
+        color += visibility * light.color_samples.rgb * (mat.diffuse * n_dot_l + mat.specular * highlight);
+    }
+    return color;
+}
+#endif
+
+vec3 sky_color(in vec3 direction)
+{
+#ifdef FEATURE_SKYBOX
+    return texture(skybox, direction).rgb;
+#else
+    return vec3(0.0);
+#endif
+}
+
+// The primary ray of pixel (i, j) (j = 0 the top row) through sub-pixel offset o.
+vec3 primary_direction(vec2 pixel, vec2 o)
+{
+    vec2 ndc = vec2(2.0 * (pixel.x + o.x) / image_size.x - 1.0, 1.0 - 2.0 * (pixel.y + o.y) / image_size.y);
+    return normalize(ndc.x * camera_right + ndc.y * camera_up + camera_forward);
+}
+
+#if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
+ray queue[QMAX];
+int queue_head;
+int queue_count;
+
+// Drops what the contract drops: too deep, too weak, or no room left.
+void enqueue(in ray r)
+{
+    if (r.depth > max_depth || r.power < min_power || queue_count >= QMAX)
+        return;
+    queue[(queue_head + queue_count) % QMAX] = r;
+    ++queue_count;
+}
+#endif
+
+#ifndef SHADING_PHONG
+// One ray taken from the queue (section 5.7): the sky on a miss; at a hit the local
+// term and, for a mirror or dielectric, the reflected and refracted rays it spawns.
+vec3 shade_ray(in ray r)
+{
+    vec3 hit = r.origin;
+    vec3 normal;
+    material mat;
+    if (!next_intersection(hit, r.direction, normal, mat))
+        return r.power * sky_color(r.direction);
+    // The outward normal says whether the ray enters or leaves; shading uses n, turned
+    // against the ray, for both sides of a surface.
+    bool arrives_from_outside = dot(r.direction, normal) < 0.0;
+    vec3 n = arrives_from_outside ? normal : -normal;
+    vec3 color = vec3(0.0);
+#ifdef FEATURE_LOCAL
+    if (mat.phong_factor > 0.0)
+        color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
+#endif
+#ifdef FEATURE_TRANSPORT
+    if (mat.phong_factor < 1.0) {
+        float q = r.power * (1.0 - mat.phong_factor);
+        ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
+#ifdef FEATURE_REFRACTION
+        if (mat.eta > 0.0) {
+            float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
+            vec3 t;
+            float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
+            reflected.power = q * kr;
+            if (kr < 1.0) {
+                ray refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n), t, r.depth + 1);
+                // Strongest first, the reflected ray first on a tie.
+                if (refracted.power > reflected.power) {
+                    enqueue(refracted);
+                    enqueue(reflected);
+                } else {
+                    enqueue(reflected);
+                    enqueue(refracted);
+                }
+                return color;
+            }
+        }
+#endif
+        enqueue(reflected);
+    }
+#endif
+    return color;
+}
+#endif
+
+// The colour one primary ray brings to its pixel.
+vec3 trace(in vec3 primary)
+{
+#ifdef SHADING_PHONG
+    // The document's comparison mode (section 5.6): the local term of the first hit, no
+    // shadows, the skybox where the primary ray meets nothing.
+    vec3 origin = vec3(0.0);
+    vec3 normal;
+    material mat;
+    if (!next_intersection(origin, primary, normal, mat))
+        return sky_color(primary);
+    vec3 color = vec3(0.0);
+#ifdef FEATURE_LOCAL
+    vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
+    if (mat.phong_factor > 0.0)
+        color = mat.phong_factor * local_shading(origin, n, primary, mat, false);
+#endif
+    return color;
+#elif defined(FEATURE_TRANSPORT)
+    queue_head = 0;
+    queue_count = 0;
+    enqueue(ray(1.0, vec3(0.0), primary, 0));
+    vec3 color = vec3(0.0);
+    while (queue_count > 0) {
+        ray r = queue[queue_head];
+        queue_head = (queue_head + 1) % QMAX;
+        --queue_count;
+        color += shade_ray(r);
+    }
+    return color;
+#else
+    return shade_ray(ray(1.0, vec3(0.0), primary, 0));
+#endif
+}
+
+void main()
+{
+    // Pixel (i, j) with j = 0 the top row; GL's rows count from the bottom.
+    vec2 pixel = vec2(floor(gl_FragCoord.x), image_size.y - 1.0 - floor(gl_FragCoord.y));
+#ifdef FEATURE_SUPERSAMPLING
+    // Rank-1 lattice with the golden ratio (conventions doc): evenly spread for any n.
+    vec3 sum = vec3(0.0);
+    for (int k = 0; k < samples_per_pixel; ++k) {
+        vec2 o = vec2((float(k) + 0.5) / float(samples_per_pixel), fract(0.5 + float(k) * 0.6180339887498949));
+        sum += trace(primary_direction(pixel, o));
+    }
+    frag_color = vec4(sum / float(samples_per_pixel), 1.0);
+#else
+    frag_color = vec4(trace(primary_direction(pixel, vec2(0.5))), 1.0);
+#endif
+}
