@@ -1,0 +1,17 @@
+# CPU reference tracer in double precision: the expected image of the render tests.
+add_library(rt_reference STATIC
+  BilinearFilter.cpp
+  CameraRays.cpp
+  LightSampling.cpp
+  LocalTerm.cpp
+  Optics.cpp
+  PixelTracer.cpp
+  PlaneIntersection.cpp
+  RayOffset.cpp
+  ReferenceTracer.cpp
+  SceneIntersector.cpp
+  SkyboxLookup.cpp
+  SphereIntersection.cpp
+  TextureLookup.cpp
+)
+target_link_libraries(rt_reference PUBLIC rt_scene PRIVATE rt_warnings Threads::Threads)

@@ -1,0 +1,156 @@
+#include "reference/PixelTracer.h"
+
+#include "reference/LightSampling.h"
+#include "reference/LocalTerm.h"
+#include "reference/Optics.h"
+#include "reference/RayOffset.h"
+#include "reference/SkyboxLookup.h"
+#include "reference/TextureLookup.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rt::reference {
+
+PixelTracer::PixelTracer(const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera)
+    : m_scene(scene)
+    , m_intersector(intersector)
+    , m_camera(camera)
+    , m_queue(scene.render.queueSize)
+{
+}
+
+glm::dvec3 PixelTracer::pixel(int i, int j)
+{
+    // Plain mean of the conventions' sub-pixel samples.
+    const int n = m_scene.render.samplesPerPixel;
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < n; ++k)
+        sum += traceSample(m_camera.ray(i, j, pixelSampleOffset(k, n)));
+    return sum / static_cast<double>(n);
+}
+
+glm::dvec3 PixelTracer::traceSample(const Ray &primary)
+{
+    // The primary ray always starts the queue (§5.7: "first the first ray is added"); the
+    // queue's rules below apply to the rays hits spawn.
+    glm::dvec3 color(0.0);
+    m_queue.push({primary, 1.0, 0});
+    while (!m_queue.empty()) {
+        const QueuedRay ray = m_queue.pop();
+        ++m_stats.raysTraced;
+        const std::optional<SurfaceHit> hit = m_intersector.closestHit(ray.ray);
+        if (hit)
+            color += shadeHit(ray, *hit);
+        else
+            color += ray.power * skyboxLookup(m_scene.skybox, ray.ray.direction);
+    }
+    return color;
+}
+
+glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hit)
+{
+    const Material &material = m_scene.materials[static_cast<std::size_t>(hit.material)];
+
+    // The side the ray arrives from: against the outward normal it enters (contract,
+    // dielectric rule); N turned against the ray is what shading and offsets use.
+    const bool entering = glm::dot(arriving.ray.direction, hit.normal) < 0.0;
+    const glm::dvec3 facingNormal = entering ? hit.normal : -hit.normal;
+
+    // Local term, where phong_factor > 0; "phong" shading has no shadow test (V = 1).
+    glm::dvec3 color(0.0);
+    if (material.phongFactor > 0.0) {
+        ShadingPoint point;
+        point.position = hit.point;
+        point.normal = facingNormal;
+        point.rayDirection = arriving.ray.direction;
+        point.diffuse = material.texture >= 0
+            ? textureLookup(m_scene.textures[static_cast<std::size_t>(material.texture)], hit.textureUv)
+            : material.diffuse;
+        const bool shadowTest = m_scene.render.shading == Shading::RayTrace;
+        const LightVisibility visibility
+            = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit.point, facingNormal) : 1.0; };
+        color = arriving.power * material.phongFactor * localTerm(material, point, m_scene, visibility);
+    }
+
+    // Transport, where phong_factor < 1; "phong" shading draws the first hit only.
+    if (material.phongFactor < 1.0 && m_scene.render.shading == Shading::RayTrace)
+        spawnRays(arriving, hit, material, entering, facingNormal);
+    return color;
+}
+
+void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
+    const glm::dvec3 &facingNormal)
+{
+    const glm::dvec3 &direction = arriving.ray.direction;
+    const glm::dvec3 &camera = m_scene.camera.position;
+    const double q = arriving.power * (1.0 - material.phongFactor);
+    const int depth = arriving.depth + 1;
+
+    // Reflected ray: all of q for a mirror (eta 0), the Fresnel share kr for a dielectric,
+    // whose relative index is eta entering and 1 / eta leaving (conventions, "Light transport").
+    const glm::dvec3 reflected = reflect(direction, facingNormal);
+    const bool mirror = material.eta == 0.0;
+    const Refraction fresnel = mirror
+        ? Refraction {1.0, std::nullopt}
+        : refraction(direction, facingNormal, entering ? material.eta : 1.0 / material.eta);
+    const QueuedRay reflectedRay {
+        {offsetRayOrigin(hit.point, facingNormal, reflected, camera), reflected}, q * fresnel.kr, depth};
+
+    // Energy: the spawned powers must add up to q before any is dropped (q = 0 only for a
+    // ray of power 0, which min_power 0 lets through and which has nothing to conserve).
+    const double refractedPower = fresnel.transmitted ? q * (1.0 - fresnel.kr) : 0.0;
+    if (q > 0.0) {
+        const double energyError = std::abs(reflectedRay.power + refractedPower - q) / q;
+        m_stats.maxEnergyError = std::max(m_stats.maxEnergyError, energyError);
+    }
+
+    if (!fresnel.transmitted) {
+        enqueue(reflectedRay);
+        return;
+    }
+
+    // Strongest first, the reflected ray first on a tie (contract, queue rules).
+    const glm::dvec3 &refracted = *fresnel.transmitted;
+    const QueuedRay refractedRay {
+        {offsetRayOrigin(hit.point, facingNormal, refracted, camera), refracted}, refractedPower, depth};
+    if (refractedRay.power > reflectedRay.power) {
+        enqueue(refractedRay);
+        enqueue(reflectedRay);
+    } else {
+        enqueue(reflectedRay);
+        enqueue(refractedRay);
+    }
+}
+
+void PixelTracer::enqueue(const QueuedRay &ray)
+{
+    // Dropped is dropped, not redistributed: too deep, too weak, or no room.
+    const bool tooDeep = ray.depth > m_scene.render.maxDepth;
+    const bool tooWeak = ray.power < m_scene.render.minPower;
+    if (tooDeep || tooWeak || m_queue.full()) {
+        ++m_stats.raysDropped;
+        return;
+    }
+    m_queue.push(ray);
+}
+
+double PixelTracer::lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const
+{
+    // V: the share of the light's shadow rays that reach their target unblocked.
+    const int count = shadowRayCount(light);
+    int unblocked = 0;
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec3 target = lightSamplePoint(light, point, k);
+        const glm::dvec3 origin = offsetRayOrigin(point, facingNormal, target - point, m_scene.camera.position);
+        const glm::dvec3 toTarget = target - origin;
+        const double distance = glm::length(toTarget);
+        if (!m_intersector.blocked({origin, toTarget / distance}, distance))
+            ++unblocked;
+    }
+    return static_cast<double>(unblocked) / count;
+}
+
+} // namespace rt::reference

@@ -1,0 +1,43 @@
+// Light transport of one pixel: the contract's ray queue, local term and skybox.
+//
+// shared/spec/scene-format.md, "Materials and light transport": every ray carries a power
+// (the primary ray 1); a hit adds the local term where phong_factor > 0 and hands
+// q = p (1 - phong_factor) on to a mirror ray (eta 0) or to a reflected and a refracted ray
+// (eta > 0, Fresnel kr); a ray that meets nothing adds p skybox(direction). Rays are traced
+// breadth-first through a queue of queue_size entries (design document §5.7).
+#pragma once
+
+#include "reference/CameraRays.h"
+#include "reference/RayQueue.h"
+#include "reference/ReferenceTracer.h"
+#include "reference/SceneIntersector.h"
+
+namespace rt::reference {
+
+// One per worker thread: the queue's storage is reused from pixel to pixel, and the
+// statistics add up over the pixels the worker traced.
+class PixelTracer {
+public:
+    PixelTracer(const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera);
+
+    // The mean of the pixel's samples_per_pixel samples, linear RGB.
+    glm::dvec3 pixel(int i, int j);
+
+    const ReferenceStats &stats() const { return m_stats; }
+
+private:
+    glm::dvec3 traceSample(const Ray &primary);
+    glm::dvec3 shadeHit(const QueuedRay &arriving, const SurfaceHit &hit);
+    void spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
+        const glm::dvec3 &facingNormal);
+    void enqueue(const QueuedRay &ray);
+    double lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const;
+
+    const Scene &m_scene;
+    const SceneIntersector &m_intersector;
+    const CameraRays &m_camera;
+    RayQueue m_queue;
+    ReferenceStats m_stats;
+};
+
+} // namespace rt::reference

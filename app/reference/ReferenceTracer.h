@@ -1,0 +1,25 @@
+// The CPU reference tracer: the expected image of every render test.
+//
+// Written from shared/spec/scene-format.md and docs/tracing-conventions.md alone, in double
+// precision, so that it checks the GLSL tracer rather than repeating it. Each pixel is
+// traced on its own through the breadth-first ray queue of the design document §5.7.
+#pragma once
+
+#include "image/Image.h"
+#include "scene/Scene.h"
+
+namespace rt {
+
+struct ReferenceStats {
+    long long raysTraced = 0; // queue rays traced (primary, reflected, refracted); not shadow rays
+    long long raysDropped = 0; // spawned rays not enqueued: too deep, too weak, or queue full
+    // Largest |reflected + refracted - q| / q over all mirror and dielectric hits, q the
+    // power p (1 - phong_factor) the hit hands on (before any ray is dropped).
+    double maxEnergyError = 0;
+};
+
+// Renders scene at width x height, top row first, linear RGB, using `threads` worker threads
+// (0: std::thread::hardware_concurrency()). Deterministic: same image whatever the thread count.
+Image renderReference(const Scene &scene, int width, int height, int threads = 0, ReferenceStats *stats = nullptr);
+
+} // namespace rt

@@ -1,0 +1,46 @@
+// The nearest surface along a ray, and whether anything lies between two points.
+//
+// Surfaces are the scene's spheres, its planes and the six faces of each box
+// (rt::boxFaces: planes of the box's material whose width x height points out).
+#pragma once
+
+#include "reference/Ray.h"
+#include "reference/TextureLookup.h"
+#include "scene/Scene.h"
+
+#include <optional>
+#include <vector>
+
+namespace rt::reference {
+
+struct SurfaceHit {
+    double t = 0.0; // distance along the (unit) ray direction
+    glm::dvec3 point {0.0}; // ray.at(t)
+    glm::dvec3 normal {0.0}; // unit outward geometric normal, not yet turned against the ray
+    int material = 0; // index into Scene::materials
+    TextureCoords textureUv; // where the surface's texture is read
+};
+
+class SceneIntersector {
+public:
+    // Keeps a reference to scene.spheres, which must outlive the intersector.
+    explicit SceneIntersector(const Scene &scene);
+
+    // The nearest hit with t > 0, or nothing.
+    std::optional<SurfaceHit> closestHit(const Ray &ray) const;
+
+    // Whether some surface is hit at a distance strictly between 0 and maxDistance
+    // (docs/tracing-conventions.md, "Shadow rays": every material blocks).
+    bool blocked(const Ray &ray, double maxDistance) const;
+
+private:
+    struct PlaneSurface {
+        Plane plane;
+        glm::dvec3 normal; // normalize(width x height)
+    };
+
+    const std::vector<Sphere> &m_spheres;
+    std::vector<PlaneSurface> m_planes; // the scene's planes, then every box's six faces
+};
+
+} // namespace rt::reference
