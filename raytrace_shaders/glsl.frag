@@ -75,6 +75,15 @@ uniform vec3 scene_ambient;
 uniform int max_depth;
 uniform float min_power;
 uniform int samples_per_pixel;
+uniform int pass_index;        // progressive passes (the window): 0 is the plain image
+
+// Pass k > 0 shifts every sample pattern by the k-th point of the R2 sequence
+// (Roberts 2018, golden ratios of dimension 2), so the mean over passes converges;
+// pass 0 shifts nothing and gives exactly the documented patterns.
+vec2 pass_shift()
+{
+    return fract(float(pass_index) * vec2(0.7548776662466927, 0.5698402909980532));
+}
 
 out vec4 frag_color;
 
@@ -266,10 +275,11 @@ float light_visibility(in vec3 shadow_origin, in GpuLight light)
         vec3 s = vec3(1.0 + sign_z * w.x * w.x * a, sign_z * b, -sign_z * w.x);
         vec3 t = vec3(b, sign_z + w.y * w.y * a, -w.y);
         const float GOLDEN_ANGLE = 2.399963229728653;
+        vec2 shift = pass_shift();
         int unblocked = 0;
         for (int k = 0; k < samples; ++k) {
-            float r = radius * sqrt((float(k) + 0.5) / float(samples));
-            float phi = float(k) * GOLDEN_ANGLE;
+            float r = radius * sqrt(fract((float(k) + 0.5) / float(samples) + shift.x));
+            float phi = float(k) * GOLDEN_ANGLE + 6.283185307179586 * shift.y;
             vec3 target = center + r * (cos(phi) * s + sin(phi) * t);
             vec3 to_target = target - shadow_origin;
             float distance = length(to_target);
@@ -441,10 +451,10 @@ void main()
     vec3 sum = vec3(0.0);
     for (int k = 0; k < samples_per_pixel; ++k) {
         vec2 o = vec2((float(k) + 0.5) / float(samples_per_pixel), fract(0.5 + float(k) * 0.6180339887498949));
-        sum += trace(primary_direction(pixel, o));
+        sum += trace(primary_direction(pixel, fract(o + pass_shift())));
     }
     frag_color = vec4(sum / float(samples_per_pixel), 1.0);
 #else
-    frag_color = vec4(trace(primary_direction(pixel, vec2(0.5))), 1.0);
+    frag_color = vec4(trace(primary_direction(pixel, fract(vec2(0.5) + pass_shift()))), 1.0);
 #endif
 }

@@ -37,6 +37,8 @@ using PFNGLTEXIMAGE2DPROC_RT = void(APIENTRYP)(GLenum, GLint, GLint, GLsizei, GL
                                                const void *);
 using PFNGLTEXPARAMETERIPROC_RT = void(APIENTRYP)(GLenum, GLenum, GLint);
 using PFNGLDISABLEPROC_RT = void(APIENTRYP)(GLenum);
+using PFNGLENABLEPROC_RT = void(APIENTRYP)(GLenum);
+using PFNGLBLENDFUNCPROC_RT = void(APIENTRYP)(GLenum, GLenum);
 
 #define RT_GL_FUNCTIONS(X)                                                                                             \
     X(PFNGLGETSTRINGPROC_RT, GetString)                                                                                \
@@ -53,6 +55,10 @@ using PFNGLDISABLEPROC_RT = void(APIENTRYP)(GLenum);
     X(PFNGLTEXIMAGE2DPROC_RT, TexImage2D)                                                                              \
     X(PFNGLTEXPARAMETERIPROC_RT, TexParameteri)                                                                        \
     X(PFNGLDISABLEPROC_RT, Disable)                                                                                    \
+    X(PFNGLENABLEPROC_RT, Enable)                                                                                      \
+    X(PFNGLBLENDFUNCPROC_RT, BlendFunc)                                                                                \
+    X(PFNGLBLENDCOLORPROC, BlendColor)                                                                                 \
+    X(PFNGLUNIFORM1UIPROC, Uniform1ui)                                                                                 \
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                                                           \
     X(PFNGLCREATESHADERPROC, CreateShader)                                                                             \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                                             \

@@ -66,10 +66,12 @@ RayRenderer::~RayRenderer()
     m_gl->DeleteBuffers(BufferCount, m_buffers);
     m_gl->DeleteTextures(1, &m_skybox);
     m_gl->DeleteVertexArrays(1, &m_vertexArray);
-    if (m_targetFramebuffer) {
-        m_gl->DeleteFramebuffers(1, &m_targetFramebuffer);
-        m_gl->DeleteTextures(1, &m_targetTexture);
-    }
+    for (unsigned framebuffer : {m_targetFramebuffer, m_accumulationFramebuffer})
+        if (framebuffer)
+            m_gl->DeleteFramebuffers(1, &framebuffer);
+    for (unsigned texture : {m_targetTexture, m_accumulationTexture})
+        if (texture)
+            m_gl->DeleteTextures(1, &texture);
 }
 
 std::string RayRenderer::glRenderer() const
@@ -125,12 +127,14 @@ void RayRenderer::setScene(const Scene &scene, bool specialize)
     m_program = program;
     uploadImages();
     uploadGeometry();
+    restartAccumulation();
 }
 
 void RayRenderer::setCamera(const Camera &camera)
 {
     m_scene.camera = camera;
     uploadGeometry();
+    restartAccumulation();
 }
 
 void RayRenderer::uploadGeometry()
@@ -177,7 +181,9 @@ void RayRenderer::uploadImages()
     gl.check("uploading the skybox");
 }
 
-void RayRenderer::draw(unsigned framebuffer, int width, int height)
+void RayRenderer::draw(unsigned framebuffer, int width, int height) { drawPass(framebuffer, width, height, 0); }
+
+void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
 {
     const GlFunctions &gl = *m_gl;
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -198,6 +204,7 @@ void RayRenderer::draw(unsigned framebuffer, int width, int height)
     gl.Uniform1i(location("max_depth"), m_scene.render.maxDepth);
     gl.Uniform1f(location("min_power"), static_cast<float>(m_scene.render.minPower));
     gl.Uniform1i(location("samples_per_pixel"), m_scene.render.samplesPerPixel);
+    gl.Uniform1i(location("pass_index"), pass);
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
     gl.Uniform1i(location("skybox"), 0);
@@ -208,32 +215,32 @@ void RayRenderer::draw(unsigned framebuffer, int width, int height)
     gl.check("drawing the ray-traced frame");
 }
 
-void RayRenderer::ensureFloatTarget(int width, int height)
+void RayRenderer::ensureFloatTarget(FloatTarget target, int width, int height)
 {
-    if (m_targetFramebuffer && m_targetWidth == width && m_targetHeight == height)
+    if (target.framebuffer && target.width == width && target.height == height)
         return;
     const GlFunctions &gl = *m_gl;
-    if (!m_targetFramebuffer) {
-        gl.GenFramebuffers(1, &m_targetFramebuffer);
-        gl.GenTextures(1, &m_targetTexture);
+    if (!target.framebuffer) {
+        gl.GenFramebuffers(1, &target.framebuffer);
+        gl.GenTextures(1, &target.texture);
     }
-    gl.BindTexture(GL_TEXTURE_2D, m_targetTexture);
+    gl.BindTexture(GL_TEXTURE_2D, target.texture);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m_targetFramebuffer);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_targetTexture, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.texture, 0);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw GlError("the float framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
                       " is not complete");
     gl.check("creating the float framebuffer");
-    m_targetWidth = width;
-    m_targetHeight = height;
+    target.width = width;
+    target.height = height;
 }
 
 Image RayRenderer::renderImage(int width, int height)
 {
-    ensureFloatTarget(width, height);
+    ensureFloatTarget({m_targetFramebuffer, m_targetTexture, m_targetWidth, m_targetHeight}, width, height);
     draw(m_targetFramebuffer, width, height);
     const GlFunctions &gl = *m_gl;
     std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
@@ -248,6 +255,31 @@ Image RayRenderer::renderImage(int width, int height)
             image.set(x, y, {row[x * 4], row[x * 4 + 1], row[x * 4 + 2]});
     }
     return image;
+}
+
+void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, int renderWidth, int renderHeight)
+{
+    const GlFunctions &gl = *m_gl;
+    if (m_accumulationWidth != renderWidth || m_accumulationHeight != renderHeight)
+        m_passes = 0;
+    ensureFloatTarget({m_accumulationFramebuffer, m_accumulationTexture, m_accumulationWidth, m_accumulationHeight},
+                      renderWidth, renderHeight);
+    // Running mean by blending: mean_k = mean_(k-1) (1 - w) + pass_k w with w = 1/(k+1);
+    // pass 0 (w = 1) overwrites whatever was there.
+    const float weight = 1.0f / static_cast<float>(m_passes + 1);
+    gl.Enable(GL_BLEND);
+    gl.BlendColor(0.0f, 0.0f, 0.0f, weight);
+    gl.BlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    drawPass(m_accumulationFramebuffer, renderWidth, renderHeight, m_passes);
+    gl.Disable(GL_BLEND);
+    ++m_passes;
+    // Show it, scaled (bilinear) when the internal resolution is below the window's.
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_accumulationFramebuffer);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    gl.BlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                       renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.check("showing the accumulated frame");
 }
 
 }  // namespace rt

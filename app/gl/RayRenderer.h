@@ -41,6 +41,16 @@ public:
     // Traces into the renderer's own float framebuffer and reads it back, top row first.
     Image renderImage(int width, int height);
 
+    // Progressive rendering (the window): each call traces one more pass at
+    // renderWidth x renderHeight into a float accumulation buffer, then shows the running
+    // mean of all passes so far, scaled to width x height, in framebuffer. Pass 0 is
+    // exactly the image renderImage gives; later passes jitter the sub-pixel and
+    // soft-shadow samples, so the mean converges to the anti-aliased picture.
+    // Changing the scene, the camera or the render size restarts the accumulation.
+    void drawProgressive(unsigned framebuffer, int width, int height, int renderWidth, int renderHeight);
+    void restartAccumulation() { m_passes = 0; }
+    int accumulatedPasses() const { return m_passes; }
+
     const ShaderFeatures &features() const { return m_features; }
     std::string glRenderer() const;
     std::string glVersion() const;
@@ -50,7 +60,15 @@ private:
     unsigned programFor(const ShaderFeatures &features);
     void uploadGeometry();
     void uploadImages();
-    void ensureFloatTarget(int width, int height);
+    // A float colour target, referring to the renderer's members it keeps up to date.
+    struct FloatTarget {
+        unsigned &framebuffer;
+        unsigned &texture;
+        int &width;
+        int &height;
+    };
+    void ensureFloatTarget(FloatTarget target, int width, int height);
+    void drawPass(unsigned framebuffer, int width, int height, int pass);
 
     std::unique_ptr<GlFunctions> m_gl;
     std::map<std::string, unsigned> m_programs;  // by the feature defines they were built with
@@ -63,6 +81,9 @@ private:
     Scene m_scene;
     ShaderFeatures m_features;
     int m_freePlaneCount = 0;
+    unsigned m_accumulationFramebuffer = 0, m_accumulationTexture = 0;
+    int m_accumulationWidth = 0, m_accumulationHeight = 0;
+    int m_passes = 0;
 };
 
 }  // namespace rt
