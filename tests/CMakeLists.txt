@@ -20,3 +20,6 @@ function(rt_add_test name)
 endfunction()
 
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
+
+# --- scene loader: validation and refusals (app/scene)
+rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)

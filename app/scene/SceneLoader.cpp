@@ -1,0 +1,827 @@
+#include "scene/SceneLoader.h"
+
+#include "image/ImageFile.h"
+#include "skybox/SkyboxLoader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace rt {
+
+namespace {
+
+std::string formatMessage(
+    const std::string &file, const std::string &jsonPath, const std::string &problem, int line, int column)
+{
+    if (line > 0)
+        return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + problem;
+    if (jsonPath.empty())
+        return file + ": " + problem;
+    return file + ": " + jsonPath + ": " + problem;
+}
+
+// The shortest text that reads back as the same double, so a message quotes the file's number.
+std::string formatNumber(double value)
+{
+    // Whole numbers as integers: "1000000", not "1e+06".
+    if (value == std::floor(value) && std::abs(value) < 1e15)
+        return std::to_string(static_cast<long long>(value));
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+// A key or string from the file as it may appear in a one-line message: control
+// characters become '?', and a hostile kilobyte-long key is cut short.
+std::string printable(const QString &text)
+{
+    constexpr int maxLength = 40;
+    std::string out = text.left(maxLength).toStdString();
+    std::replace_if(
+        out.begin(), out.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }, '?');
+    if (text.size() > maxLength)
+        out += "...";
+    return out;
+}
+
+std::string quoted(const QString &text)
+{
+    return "\"" + printable(text) + "\"";
+}
+
+// JSON paths in the contract's form: materials.glass.eta, lights[0].color[1].
+std::string memberPath(const std::string &parent, const QString &key)
+{
+    return parent.empty() ? printable(key) : parent + "." + printable(key);
+}
+
+std::string elementPath(const std::string &parent, int index)
+{
+    return parent + "[" + std::to_string(index) + "]";
+}
+
+std::string describe(const QJsonValue &value)
+{
+    switch (value.type()) {
+    case QJsonValue::Null:
+        return "null";
+    case QJsonValue::Bool:
+        return value.toBool() ? "true" : "false";
+    case QJsonValue::Double:
+        return formatNumber(value.toDouble());
+    case QJsonValue::String:
+        return "the string " + quoted(value.toString());
+    case QJsonValue::Array:
+        return "an array";
+    case QJsonValue::Object:
+        return "an object";
+    case QJsonValue::Undefined:
+        break;
+    }
+    return "nothing";
+}
+
+// v / |v|, scaled first so that large finite components do not overflow; nullopt for zero.
+std::optional<glm::dvec3> direction(const glm::dvec3 &v)
+{
+    const double scale = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (scale == 0.0)
+        return std::nullopt;
+    return glm::normalize(v / scale);
+}
+
+bool isJsonSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+bool isJsonDelimiter(char c)
+{
+    return isJsonSpace(c) || (c != '\0' && std::strchr(",:[]{}", c));
+}
+
+// The word (number or literal) that starts at offset, up to the next delimiter.
+std::string wordAt(const QByteArray &json, int offset)
+{
+    int end = offset;
+    while (end < json.size() && !isJsonDelimiter(json[end]))
+        ++end;
+    return json.mid(offset, end - offset).toStdString();
+}
+
+// Where a syntax error is, from QJsonParseError::offset (a byte offset into the UTF-8
+// text). Qt's offset usually lies just past the character that broke the grammar (in an
+// array also past the spaces after it); for a bad literal or number it lies somewhere in
+// or after the word, and for text after the document it lies on that text. Returns the
+// 0-based byte offset of the character to blame.
+int blamedOffset(const QByteArray &json, const QJsonParseError &error)
+{
+    const int size = json.size();
+    const int offset = std::clamp<int>(error.offset, 0, size);
+    if (offset >= size) {
+        // The file ended too early: blame the place just after its last token.
+        int end = size;
+        while (end > 0 && isJsonSpace(json[end - 1]))
+            --end;
+        return end;
+    }
+    if (error.error == QJsonParseError::GarbageAtEnd)
+        return offset;
+    if (error.error == QJsonParseError::IllegalValue || error.error == QJsonParseError::IllegalNumber) {
+        int start = offset;
+        // Qt may have read the delimiter after a short literal ("nul,"): step back over it.
+        if (start > 0 && !isJsonSpace(json[start - 1]) && isJsonDelimiter(json[start - 1]))
+            --start;
+        while (start > 0 && !isJsonDelimiter(json[start - 1]))
+            --start;
+        return start;
+    }
+    // Past the unexpected character, and in arrays past the spaces after it too.
+    int end = offset;
+    while (end > 0 && isJsonSpace(json[end - 1]))
+        --end;
+    return std::max(end - 1, 0);
+}
+
+// 1-based line and column (in characters, not bytes) of a byte offset.
+std::pair<int, int> lineAndColumn(const QByteArray &json, int offset)
+{
+    int line = 1, column = 1;
+    for (int i = 0; i < offset && i < json.size(); ++i) {
+        const auto c = static_cast<unsigned char>(json[i]);
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else if ((c & 0xC0) != 0x80) { // not a UTF-8 continuation byte
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+// Qt's error names the grammar rule ("unterminated object"); say what a person typed instead.
+std::string syntaxProblem(const QByteArray &json, const QJsonParseError &error, int blamed)
+{
+    const bool atEnd = error.offset >= json.size();
+    const char found = blamed < json.size() ? json[blamed] : '\0';
+    if (!atEnd && found == '/')
+        return "comments are not allowed in JSON";
+    if (!atEnd && found == '\'')
+        return "JSON strings and keys take double quotes, not single quotes";
+    switch (error.error) {
+    case QJsonParseError::UnterminatedObject:
+        return atEnd ? "the file ends inside an object" : "missing ',' or '}' after an object member";
+    case QJsonParseError::MissingNameSeparator:
+        return atEnd ? "the file ends after a key" : "missing ':' after a key";
+    case QJsonParseError::UnterminatedArray:
+        return atEnd ? "the file ends inside an array" : "missing ',' or ']' after an array element";
+    case QJsonParseError::MissingValueSeparator:
+        return "missing ',' between array elements";
+    case QJsonParseError::IllegalValue:
+        return atEnd ? "the file ends where a value was expected"
+                     : "not a JSON value: " + printable(QString::fromStdString(wordAt(json, blamed)))
+                + " (expected an object, array, string, number, true, false or null)";
+    case QJsonParseError::TerminationByNumber:
+        return "the file ends after a number";
+    case QJsonParseError::IllegalNumber: {
+        const std::string word = wordAt(json, blamed);
+        const QString bare = QString::fromStdString(word).remove(QLatin1Char('-')).remove(QLatin1Char('+')).toLower();
+        if (bare == QLatin1String("nan") || bare == QLatin1String("infinity") || bare == QLatin1String("inf"))
+            return "NaN and Infinity are not JSON numbers (every number must be finite)";
+        if (!word.empty() && !std::isfinite(std::strtod(word.c_str(), nullptr)))
+            return "number " + printable(QString::fromStdString(word)) + " is too large (not finite as a double)";
+        return "invalid number " + printable(QString::fromStdString(word));
+    }
+    case QJsonParseError::IllegalEscapeSequence:
+        return "invalid escape sequence in a string";
+    case QJsonParseError::IllegalUTF8String:
+        return "invalid UTF-8 in a string";
+    case QJsonParseError::UnterminatedString:
+        return "unterminated string";
+    case QJsonParseError::MissingObject:
+        return "a ',' must be followed by another member (trailing commas are not JSON)";
+    case QJsonParseError::DeepNesting:
+        return "nested deeper than " + std::to_string(limits::maxJsonNesting) + " levels (the program's limit)";
+    case QJsonParseError::DocumentTooLarge:
+        return "document too large";
+    case QJsonParseError::GarbageAtEnd:
+        return "unexpected text after the end of the document";
+    case QJsonParseError::NoError:
+        break;
+    }
+    return error.errorString().toStdString();
+}
+
+// Qt's parser keeps the last of two equal keys and nests as deep as 1024 levels. This
+// pass over text Qt has accepted finds what the scene format refuses instead: a
+// duplicate key (the first value would be silently dropped) outside "extra" objects,
+// and a value nested deeper than limits::maxJsonNesting, in document order.
+// Returns the JSON path and problem of the first one found.
+std::optional<std::pair<std::string, std::string>> findStructureProblem(const QByteArray &json)
+{
+    struct Container {
+        bool isObject = false;
+        bool insideExtra = false; // an "extra" object or inside one: kept for tools, not checked
+        std::string path;
+        int index = 0; // arrays: the current element
+        bool expectKey = true; // objects: the next string is a key
+        QString key; // objects: the current member's key
+        std::set<QString> keys;
+    };
+    std::vector<Container> stack;
+    const auto valuePath = [&stack]() {
+        if (stack.empty())
+            return std::string();
+        const Container &c = stack.back();
+        return c.isObject ? memberPath(c.path, c.key) : elementPath(c.path, c.index);
+    };
+
+    for (int i = 0; i < json.size(); ++i) {
+        switch (json[i]) {
+        case '{':
+        case '[': {
+            Container c;
+            c.isObject = json[i] == '{';
+            c.path = valuePath();
+            c.insideExtra = !stack.empty()
+                && (stack.back().insideExtra || (stack.back().isObject && stack.back().key == QLatin1String("extra")));
+            if (stack.size() >= static_cast<std::size_t>(limits::maxJsonNesting))
+                return std::make_pair(c.path,
+                    "nested deeper than " + std::to_string(limits::maxJsonNesting) + " levels (the program's limit)");
+            stack.push_back(std::move(c));
+            break;
+        }
+        case '}':
+        case ']':
+            stack.pop_back();
+            break;
+        case ',':
+            if (stack.back().isObject)
+                stack.back().expectKey = true;
+            else
+                ++stack.back().index;
+            break;
+        case '"': {
+            const int start = i;
+            bool escaped = false;
+            for (++i; i < json.size() && (escaped || json[i] != '"'); ++i)
+                escaped = !escaped && json[i] == '\\';
+            Container &c = stack.back();
+            if (c.isObject && c.expectKey) {
+                const QByteArray token = json.mid(start, i - start + 1);
+                // Let Qt decode escapes, so "r\u0061dius" and "radius" are one key.
+                c.key = token.contains('\\') ? QJsonDocument::fromJson("[" + token + "]").array().first().toString()
+                                             : QString::fromUtf8(token.mid(1, token.size() - 2));
+                c.expectKey = false;
+                if (!c.insideExtra && !c.keys.insert(c.key).second)
+                    return std::make_pair(memberPath(c.path, c.key),
+                        std::string("duplicate key (the scene format does not say which one counts)"));
+            }
+            break;
+        }
+        default:
+            break; // whitespace, ':', numbers and literals carry no structure
+        }
+    }
+    return std::nullopt;
+}
+
+// Reads one validated Scene; every check throws a SceneError on the first problem.
+// Cheap checks of the whole document come first, images are read last.
+class SceneReader {
+public:
+    SceneReader(std::string fileName, std::string baseDir)
+        : m_file(std::move(fileName))
+        , m_baseDir(std::move(baseDir))
+    {
+    }
+
+    Scene read(const QByteArray &json);
+
+private:
+    // A material's texture, read once every cheap check has passed.
+    struct PendingTexture {
+        int material;
+        QString file;
+        std::string path;
+    };
+
+    [[noreturn]] void fail(const std::string &path, const std::string &problem) const
+    {
+        throw SceneError(m_file, path, problem);
+    }
+
+    QJsonObject parseDocument(const QByteArray &json) const;
+    void checkKeys(const QJsonObject &object, const std::string &path, std::initializer_list<const char *> known) const;
+    QJsonValue required(const QJsonObject &object, const char *key, const std::string &path) const;
+    QJsonObject object(const QJsonValue &value, const std::string &path) const;
+    QJsonArray list(const QJsonObject &parent, const char *key, int limit, const char *what) const;
+    double number(const QJsonValue &value, const std::string &path) const;
+    int integer(const QJsonValue &value, const std::string &path, int min, int limit) const;
+    glm::dvec3 vector3(const QJsonValue &value, const std::string &path) const;
+    glm::dvec3 color(const QJsonValue &value, const std::string &path) const;
+    QString text(const QJsonValue &value, const std::string &path) const;
+
+    void readVersion(const QJsonObject &root) const;
+    Camera readCamera(const QJsonValue &value, const std::string &path) const;
+    Light readLight(const QJsonValue &value, const std::string &path) const;
+    Material readMaterial(const QString &name, const QJsonValue &value, const std::string &path);
+    int materialIndex(const QJsonObject &object, const std::string &path) const;
+    Sphere readSphere(const QJsonValue &value, const std::string &path) const;
+    Plane readPlane(const QJsonValue &value, const std::string &path) const;
+    Box readBox(const QJsonValue &value, const std::string &path) const;
+    RenderSettings readRender(const QJsonValue &value, const std::string &path) const;
+    void checkExtra(const QJsonValue &value, const std::string &path) const;
+    std::optional<QString> readSkyboxName(const QJsonObject &root) const;
+    std::vector<Image> loadTextures(std::vector<Material> &materials) const;
+    CubeMap loadSkybox(const QString &name) const;
+
+    std::string m_file;
+    std::string m_baseDir;
+    std::map<QString, int> m_materialIndex;
+    std::vector<QString> m_materialNames;
+    std::vector<PendingTexture> m_textures;
+};
+
+QJsonObject SceneReader::parseDocument(const QByteArray &json) const
+{
+    if (json.size() > limits::maxSceneFileBytes)
+        fail("",
+            "is " + std::to_string(json.size()) + " bytes, more than the limit of "
+                + std::to_string(limits::maxSceneFileBytes) + " bytes");
+    if (json.trimmed().isEmpty())
+        throw SceneError(m_file, "", "JSON syntax error: the file is empty (a scene is a JSON object)", 1, 1);
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(json, &error);
+    if (error.error != QJsonParseError::NoError) {
+        const int blamed = blamedOffset(json, error);
+        const auto [line, column] = lineAndColumn(json, blamed);
+        throw SceneError(m_file, "", "JSON syntax error: " + syntaxProblem(json, error, blamed), line, column);
+    }
+    if (!document.isObject())
+        fail("", "the top level must be a JSON object, got an array");
+    if (const auto problem = findStructureProblem(json))
+        fail(problem->first, problem->second);
+    return document.object();
+}
+
+void SceneReader::checkKeys(
+    const QJsonObject &object, const std::string &path, std::initializer_list<const char *> known) const
+{
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        const QString &key = it.key();
+        if (key == QLatin1String("extra")) {
+            checkExtra(it.value(), memberPath(path, key));
+            continue;
+        }
+        if (std::none_of(known.begin(), known.end(), [&key](const char *k) { return key == QLatin1String(k); })) {
+            std::string names;
+            for (const char *k : known)
+                names += (names.empty() ? "" : ", ") + std::string(k);
+            fail(memberPath(path, key), "unknown key (known here: " + names + ", extra)");
+        }
+    }
+}
+
+// "extra" is kept for tools and its contents are never checked, but it must be an object.
+void SceneReader::checkExtra(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isObject())
+        fail(path, "must be an object (kept for tools), got " + describe(value));
+}
+
+QJsonValue SceneReader::required(const QJsonObject &object, const char *key, const std::string &path) const
+{
+    const auto it = object.find(QLatin1String(key));
+    if (it == object.end())
+        fail(memberPath(path, QLatin1String(key)), "required key is missing");
+    return it.value();
+}
+
+QJsonObject SceneReader::object(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isObject())
+        fail(path, "must be an object, got " + describe(value));
+    return value.toObject();
+}
+
+QJsonArray SceneReader::list(const QJsonObject &parent, const char *key, int limit, const char *what) const
+{
+    const QJsonValue value = parent.value(QLatin1String(key));
+    if (value.isUndefined())
+        return {};
+    if (!value.isArray())
+        fail(key, "must be an array, got " + describe(value));
+    const QJsonArray array = value.toArray();
+    if (array.size() > limit)
+        fail(key,
+            "has " + std::to_string(array.size()) + " " + what + ", more than the limit of " + std::to_string(limit));
+    return array;
+}
+
+double SceneReader::number(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isDouble())
+        fail(path, "must be a number, got " + describe(value));
+    const double v = value.toDouble();
+    if (!std::isfinite(v))
+        fail(path, "must be a finite number, got " + formatNumber(v));
+    return v;
+}
+
+int SceneReader::integer(const QJsonValue &value, const std::string &path, int min, int limit) const
+{
+    const double v = number(value, path);
+    if (v != std::floor(v))
+        fail(path, "must be an integer, got " + formatNumber(v));
+    if (v < min)
+        fail(path, "must be >= " + std::to_string(min) + ", got " + formatNumber(v));
+    if (v > limit)
+        fail(path, "must be <= " + std::to_string(limit) + " (the program's limit), got " + formatNumber(v));
+    return static_cast<int>(v);
+}
+
+glm::dvec3 SceneReader::vector3(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isArray() || value.toArray().size() != 3) {
+        const std::string got
+            = value.isArray() ? "an array of " + std::to_string(value.toArray().size()) + " elements" : describe(value);
+        fail(path, "must be an array of 3 numbers, got " + got);
+    }
+    const QJsonArray array = value.toArray();
+    return {number(array[0], elementPath(path, 0)), number(array[1], elementPath(path, 1)),
+        number(array[2], elementPath(path, 2))};
+}
+
+glm::dvec3 SceneReader::color(const QJsonValue &value, const std::string &path) const
+{
+    const glm::dvec3 c = vector3(value, path);
+    for (int i = 0; i < 3; ++i) {
+        if (c[i] < 0.0)
+            fail(elementPath(path, i), "a colour component must be >= 0, got " + formatNumber(c[i]));
+    }
+    return c;
+}
+
+QString SceneReader::text(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isString())
+        fail(path, "must be a string, got " + describe(value));
+    return value.toString();
+}
+
+void SceneReader::readVersion(const QJsonObject &root) const
+{
+    // Checked before anything else: a file of another version may have keys this one lacks.
+    const QJsonValue value = required(root, "version", "");
+    const double v = number(value, "version");
+    if (v != 1.0)
+        fail("version", "must be 1 (the only version this program reads), got " + formatNumber(v));
+}
+
+Camera SceneReader::readCamera(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"position", "target", "up", "fov_y"});
+    Camera camera;
+    camera.position = vector3(required(o, "position", path), memberPath(path, "position"));
+    camera.target = vector3(required(o, "target", path), memberPath(path, "target"));
+    camera.up = vector3(required(o, "up", path), memberPath(path, "up"));
+    camera.fovYDegrees = number(required(o, "fov_y", path), memberPath(path, "fov_y"));
+    if (!(camera.fovYDegrees > 0.0 && camera.fovYDegrees < 180.0))
+        fail(memberPath(path, "fov_y"),
+            "must be > 0 and < 180 (degrees, the full vertical field of view), got "
+                + formatNumber(camera.fovYDegrees));
+    const glm::dvec3 view = camera.target - camera.position;
+    if (!std::isfinite(view.x) || !std::isfinite(view.y) || !std::isfinite(view.z))
+        fail(memberPath(path, "target"), "is too far from camera.position (the distance overflows)");
+    const auto forward = direction(view);
+    if (!forward)
+        fail(memberPath(path, "target"), "must differ from camera.position");
+    const auto up = direction(camera.up);
+    if (!up)
+        fail(memberPath(path, "up"), "must not be the zero vector");
+    // A sine below 1e-6 (0.00006 degrees) leaves the camera's right vector to rounding.
+    if (glm::length(glm::cross(*forward, *up)) < 1e-6)
+        fail(memberPath(path, "up"), "is parallel to the view direction (target - position)");
+    return camera;
+}
+
+Light SceneReader::readLight(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"position", "color", "radius", "samples"});
+    Light light;
+    light.position = vector3(required(o, "position", path), memberPath(path, "position"));
+    if (o.contains("color"))
+        light.color = color(o.value("color"), memberPath(path, "color"));
+    if (o.contains("radius")) {
+        light.radius = number(o.value("radius"), memberPath(path, "radius"));
+        if (light.radius < 0.0)
+            fail(memberPath(path, "radius"), "must be >= 0, got " + formatNumber(light.radius));
+    }
+    if (o.contains("samples"))
+        light.samples = integer(o.value("samples"), memberPath(path, "samples"), 1, limits::maxLightSamples);
+    return light;
+}
+
+Material SceneReader::readMaterial(const QString &name, const QJsonValue &value, const std::string &path)
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"phong_factor", "eta", "ambient", "diffuse", "specular", "shininess", "texture"});
+    Material m;
+    m.name = name.toStdString();
+    m.phongFactor = number(required(o, "phong_factor", path), memberPath(path, "phong_factor"));
+    if (m.phongFactor < 0.0 || m.phongFactor > 1.0)
+        fail(memberPath(path, "phong_factor"), "must be in [0, 1], got " + formatNumber(m.phongFactor));
+    m.eta = number(required(o, "eta", path), memberPath(path, "eta"));
+    if (m.eta < 0.0)
+        fail(memberPath(path, "eta"), "must be >= 0 (0: mirror, > 0: dielectric), got " + formatNumber(m.eta));
+    if (o.contains("ambient"))
+        m.ambient = color(o.value("ambient"), memberPath(path, "ambient"));
+    if (o.contains("diffuse"))
+        m.diffuse = color(o.value("diffuse"), memberPath(path, "diffuse"));
+    if (o.contains("specular"))
+        m.specular = color(o.value("specular"), memberPath(path, "specular"));
+    if (o.contains("shininess")) {
+        m.shininess = number(o.value("shininess"), memberPath(path, "shininess"));
+        if (m.shininess < 0.0)
+            fail(memberPath(path, "shininess"), "must be >= 0, got " + formatNumber(m.shininess));
+    }
+    if (o.contains("texture")) {
+        const std::string texturePath = memberPath(path, "texture");
+        const QString file = text(o.value("texture"), texturePath);
+        if (file.isEmpty())
+            fail(texturePath, "must name an image file, got an empty string");
+        m_textures.push_back({static_cast<int>(m_materialNames.size()), file, texturePath});
+    }
+    return m;
+}
+
+int SceneReader::materialIndex(const QJsonObject &object, const std::string &path) const
+{
+    const std::string materialPath = memberPath(path, "material");
+    const QString name = text(required(object, "material", path), materialPath);
+    const auto it = m_materialIndex.find(name);
+    if (it == m_materialIndex.end()) {
+        std::string known;
+        constexpr std::size_t shown = 8;
+        for (std::size_t i = 0; i < m_materialNames.size() && i < shown; ++i)
+            known += (i ? ", " : "") + printable(m_materialNames[i]);
+        if (m_materialNames.size() > shown)
+            known += ", ...";
+        fail(materialPath, "unknown material " + quoted(name) + " (materials: " + known + ")");
+    }
+    return it->second;
+}
+
+Sphere SceneReader::readSphere(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"center", "radius", "material"});
+    Sphere s;
+    s.center = vector3(required(o, "center", path), memberPath(path, "center"));
+    s.radius = number(required(o, "radius", path), memberPath(path, "radius"));
+    if (s.radius <= 0.0)
+        fail(memberPath(path, "radius"), "must be > 0, got " + formatNumber(s.radius));
+    s.material = materialIndex(o, path);
+    return s;
+}
+
+Plane SceneReader::readPlane(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"point", "width", "height", "material"});
+    Plane p;
+    p.point = vector3(required(o, "point", path), memberPath(path, "point"));
+    p.width = vector3(required(o, "width", path), memberPath(path, "width"));
+    p.height = vector3(required(o, "height", path), memberPath(path, "height"));
+    const double area = glm::length(glm::cross(p.width, p.height));
+    if (!(area > 0.0) || !std::isfinite(area))
+        fail(memberPath(path, "height"),
+            "|width x height| must be > 0 and finite (a plane needs an area), got " + formatNumber(area));
+    p.material = materialIndex(o, path);
+    return p;
+}
+
+Box SceneReader::readBox(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"min", "max", "material"});
+    Box b;
+    b.min = vector3(required(o, "min", path), memberPath(path, "min"));
+    b.max = vector3(required(o, "max", path), memberPath(path, "max"));
+    for (int axis = 0; axis < 3; ++axis) {
+        if (!(b.min[axis] < b.max[axis]))
+            fail(elementPath(memberPath(path, "max"), axis),
+                "must be > min[" + std::to_string(axis) + "] = " + formatNumber(b.min[axis]) + ", got "
+                    + formatNumber(b.max[axis]));
+    }
+    b.material = materialIndex(o, path);
+    return b;
+}
+
+RenderSettings SceneReader::readRender(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"max_depth", "queue_size", "min_power", "samples_per_pixel", "shading"});
+    RenderSettings r;
+    if (o.contains("max_depth"))
+        r.maxDepth = integer(o.value("max_depth"), memberPath(path, "max_depth"), 0, limits::maxDepth);
+    if (o.contains("queue_size"))
+        r.queueSize = integer(o.value("queue_size"), memberPath(path, "queue_size"), 1, limits::maxQueueSize);
+    if (o.contains("min_power")) {
+        r.minPower = number(o.value("min_power"), memberPath(path, "min_power"));
+        if (r.minPower < 0.0)
+            fail(memberPath(path, "min_power"), "must be >= 0, got " + formatNumber(r.minPower));
+    }
+    if (o.contains("samples_per_pixel"))
+        r.samplesPerPixel = integer(
+            o.value("samples_per_pixel"), memberPath(path, "samples_per_pixel"), 1, limits::maxSamplesPerPixel);
+    if (o.contains("shading")) {
+        const QString shading = text(o.value("shading"), memberPath(path, "shading"));
+        if (shading == QLatin1String("raytrace"))
+            r.shading = Shading::RayTrace;
+        else if (shading == QLatin1String("phong"))
+            r.shading = Shading::Phong;
+        else
+            fail(memberPath(path, "shading"), "must be \"raytrace\" or \"phong\", got " + quoted(shading));
+    }
+    return r;
+}
+
+std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials) const
+{
+    std::vector<Image> textures;
+    std::map<QString, int> indexOfFile; // canonical path -> index: each file is read once
+    for (const PendingTexture &t : m_textures) {
+        const QFileInfo info(QDir(QString::fromStdString(m_baseDir)).filePath(t.file));
+        if (!info.exists())
+            fail(t.path,
+                "texture file " + quoted(t.file) + " not found (looked for " + info.filePath().toStdString() + ")");
+        // A FIFO or device would block or never end: only plain files are images.
+        if (!info.isFile())
+            fail(t.path, "texture " + quoted(t.file) + " is not a regular file");
+        const QString key = info.canonicalFilePath();
+        auto it = indexOfFile.find(key);
+        if (it == indexOfFile.end()) {
+            if (textures.size() >= static_cast<std::size_t>(limits::maxTextures))
+                fail(t.path,
+                    "more than " + std::to_string(limits::maxTextures)
+                        + " distinct texture files (the program's limit)");
+            try {
+                textures.push_back(readImage(info.filePath().toStdString(), limits::maxImageSide));
+            } catch (const ImageError &e) {
+                fail(t.path, e.what());
+            }
+            it = indexOfFile.emplace(key, static_cast<int>(textures.size()) - 1).first;
+        }
+        materials[static_cast<std::size_t>(t.material)].texture = it->second;
+    }
+    return textures;
+}
+
+std::optional<QString> SceneReader::readSkyboxName(const QJsonObject &root) const
+{
+    const QJsonValue value = root.value("skybox");
+    if (value.isUndefined() || value.isNull())
+        return std::nullopt;
+    if (!value.isString())
+        fail("skybox", "must be a folder or bundled skybox name, or null, got " + describe(value));
+    return value.toString();
+}
+
+CubeMap SceneReader::loadSkybox(const QString &name) const
+{
+    const auto folder = findSkyboxFolder(name.toStdString(), m_baseDir);
+    if (!folder) {
+        std::string bundled;
+        for (const std::string &b : bundledSkyboxNames())
+            bundled += (bundled.empty() ? "" : ", ") + b;
+        fail("skybox",
+            "unknown skybox " + quoted(name)
+                + ": no such folder next to the scene and no bundled skybox of that name (bundled: "
+                + (bundled.empty() ? std::string("none") : bundled) + ")");
+    }
+    try {
+        return loadCubeMap(*folder, limits::maxImageSide);
+    } catch (const ImageError &e) {
+        fail("skybox", e.what());
+    }
+}
+
+Scene SceneReader::read(const QByteArray &json)
+{
+    const QJsonObject root = parseDocument(json);
+    readVersion(root);
+    checkKeys(root, "",
+        {"version", "camera", "skybox", "ambient", "lights", "materials", "spheres", "planes", "boxes", "render"});
+
+    Scene scene;
+    scene.fileName = m_file;
+    scene.camera = readCamera(required(root, "camera", ""), "camera");
+    const std::optional<QString> skyboxName = readSkyboxName(root);
+    if (root.contains("ambient"))
+        scene.ambient = color(root.value("ambient"), "ambient");
+
+    const QJsonArray lights = list(root, "lights", limits::maxLights, "lights");
+    for (int i = 0; i < lights.size(); ++i)
+        scene.lights.push_back(readLight(lights[i], elementPath("lights", i)));
+
+    // QJsonObject iterates in key order, so material indices do not depend on how the
+    // file orders them. A key "extra" here is the tools' object, like everywhere else.
+    const QJsonObject materials = object(required(root, "materials", ""), "materials");
+    const int materialCount = materials.size() - (materials.contains("extra") ? 1 : 0);
+    if (materialCount > limits::maxMaterials)
+        fail("materials",
+            "has " + std::to_string(materialCount) + " materials, more than the limit of "
+                + std::to_string(limits::maxMaterials));
+    for (auto it = materials.begin(); it != materials.end(); ++it) {
+        if (it.key() == QLatin1String("extra")) {
+            checkExtra(it.value(), "materials.extra");
+            continue;
+        }
+        scene.materials.push_back(readMaterial(it.key(), it.value(), memberPath("materials", it.key())));
+        m_materialIndex.emplace(it.key(), static_cast<int>(m_materialNames.size()));
+        m_materialNames.push_back(it.key());
+    }
+
+    const QJsonArray spheres = list(root, "spheres", limits::maxSpheres, "spheres");
+    for (int i = 0; i < spheres.size(); ++i)
+        scene.spheres.push_back(readSphere(spheres[i], elementPath("spheres", i)));
+    const QJsonArray planes = list(root, "planes", limits::maxPlanes, "planes");
+    for (int i = 0; i < planes.size(); ++i)
+        scene.planes.push_back(readPlane(planes[i], elementPath("planes", i)));
+    const QJsonArray boxes = list(root, "boxes", limits::maxBoxes, "boxes");
+    for (int i = 0; i < boxes.size(); ++i)
+        scene.boxes.push_back(readBox(boxes[i], elementPath("boxes", i)));
+    if (root.contains("render"))
+        scene.render = readRender(root.value("render"), "render");
+
+    scene.textures = loadTextures(scene.materials);
+    if (skyboxName)
+        scene.skybox = loadSkybox(*skyboxName);
+    return scene;
+}
+
+} // namespace
+
+SceneError::SceneError(std::string file, std::string jsonPath, std::string problem, int line, int column)
+    : std::runtime_error(formatMessage(file, jsonPath, problem, line, column))
+    , m_file(std::move(file))
+    , m_jsonPath(std::move(jsonPath))
+    , m_problem(std::move(problem))
+    , m_line(line)
+    , m_column(column)
+{
+}
+
+Scene loadSceneFile(const std::string &path)
+{
+    const QString name = QString::fromStdString(path);
+    const QFileInfo info(name);
+    if (!info.exists())
+        throw SceneError(path, "", "no such file");
+    if (info.isDir())
+        throw SceneError(path, "", "is a folder, not a scene file");
+    // A FIFO or device could block or never end: only plain files are read.
+    if (!info.isFile())
+        throw SceneError(path, "", "is not a regular file");
+    if (info.size() > limits::maxSceneFileBytes)
+        throw SceneError(path, "",
+            "is " + std::to_string(info.size()) + " bytes, more than the limit of "
+                + std::to_string(limits::maxSceneFileBytes) + " bytes");
+    QFile file(name);
+    if (!file.open(QIODevice::ReadOnly))
+        throw SceneError(path, "", "cannot open: " + file.errorString().toStdString());
+    // One byte more than the limit, so a file that grew since the check is still refused.
+    const QByteArray json = file.read(limits::maxSceneFileBytes + 1);
+    if (file.error() != QFileDevice::NoError)
+        throw SceneError(path, "", "cannot read: " + file.errorString().toStdString());
+    return parseScene(json, path, info.path().toStdString());
+}
+
+Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir)
+{
+    return SceneReader(fileName, baseDir).read(json);
+}
+
+} // namespace rt
