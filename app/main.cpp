@@ -34,7 +34,7 @@ int renderWithoutDisplay(const rt::CliOptions &windowOptions)
     return status;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char **argv)
 {

@@ -21,5 +21,13 @@ endfunction()
 
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 
+# --- shader features and source assembly (app/shader)
+rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader)
+
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
+rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)
+
+# --- the GL renderer (app/gl), analytic checks
+rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context)
+rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)

@@ -30,4 +30,4 @@ Scene loadBuiltinScene()
     return parseScene(file.readAll(), "(built-in scene)", sampleSceneDir());
 }
 
-}  // namespace rt
+} // namespace rt

@@ -12,4 +12,4 @@ Scene loadBuiltinScene();
 // The folder of sample scenes: $RAYTRACE_SCENE_DIR if set, else the project's scenes/.
 std::string sampleSceneDir();
 
-}  // namespace rt
+} // namespace rt

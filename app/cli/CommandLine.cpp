@@ -12,31 +12,32 @@ namespace {
 
 struct Parser {
     QCommandLineParser parser;
-    QCommandLineOption render{QStringLiteral("render"), QStringLiteral("Render SCENE headlessly with glsl.frag."),
-                              QStringLiteral("SCENE")};
-    QCommandLineOption reference{QStringLiteral("reference"),
-                                 QStringLiteral("Render SCENE with the CPU reference tracer (double precision)."),
-                                 QStringLiteral("SCENE")};
-    QCommandLineOption output{{QStringLiteral("o"), QStringLiteral("output")},
-                              QStringLiteral("Output image (.png 8-bit clamped, .exr float)."), QStringLiteral("OUT")};
-    QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Image size, e.g. 640x480."), QStringLiteral("WxH")};
-    QCommandLineOption backend{QStringLiteral("backend"), QStringLiteral("Headless GL: egl (default) or osmesa."),
-                               QStringLiteral("egl|osmesa")};
-    QCommandLineOption frames{QStringLiteral("frames"), QStringLiteral("Render N times; the first is warm-up."),
-                              QStringLiteral("N")};
-    QCommandLineOption stats{QStringLiteral("stats"), QStringLiteral("Print one JSON object of timings and features.")};
-    QCommandLineOption noSpecialize{QStringLiteral("no-specialize"),
-                                    QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
-    QCommandLineOption threads{QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."),
-                               QStringLiteral("N")};
-    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
+    QCommandLineOption render {
+        QStringLiteral("render"), QStringLiteral("Render SCENE headlessly with glsl.frag."), QStringLiteral("SCENE")};
+    QCommandLineOption reference {QStringLiteral("reference"),
+        QStringLiteral("Render SCENE with the CPU reference tracer (double precision)."), QStringLiteral("SCENE")};
+    QCommandLineOption output {{QStringLiteral("o"), QStringLiteral("output")},
+        QStringLiteral("Output image (.png 8-bit clamped, .exr float)."), QStringLiteral("OUT")};
+    QCommandLineOption size {
+        QStringLiteral("size"), QStringLiteral("Image size, e.g. 640x480."), QStringLiteral("WxH")};
+    QCommandLineOption backend {QStringLiteral("backend"), QStringLiteral("Headless GL: egl (default) or osmesa."),
+        QStringLiteral("egl|osmesa")};
+    QCommandLineOption frames {
+        QStringLiteral("frames"), QStringLiteral("Render N times; the first is warm-up."), QStringLiteral("N")};
+    QCommandLineOption stats {
+        QStringLiteral("stats"), QStringLiteral("Print one JSON object of timings and features.")};
+    QCommandLineOption noSpecialize {
+        QStringLiteral("no-specialize"), QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
+    QCommandLineOption threads {
+        QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
+    QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
 
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, help});
-        parser.addPositionalArgument(QStringLiteral("SCENE"),
-                                     QStringLiteral("Scene to open in the window (default: the built-in scene)."));
+        parser.addPositionalArgument(
+            QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
     }
 };
 
@@ -45,12 +46,12 @@ int positiveInt(const QString &text, const char *option, int maximum)
     bool ok = false;
     const int value = text.toInt(&ok);
     if (!ok || value < 1 || value > maximum)
-        throw UsageError(std::string("--") + option + " needs a whole number from 1 to " + std::to_string(maximum) +
-                         ", got \"" + text.toStdString() + "\"");
+        throw UsageError(std::string("--") + option + " needs a whole number from 1 to " + std::to_string(maximum)
+            + ", got \"" + text.toStdString() + "\"");
     return value;
 }
 
-}  // namespace
+} // namespace
 
 std::string usageText()
 {
@@ -76,8 +77,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
     if (!render && !reference) {
         for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats})
             if (p.parser.isSet(*headlessOnly))
-                throw UsageError("--" + headlessOnly->names().last().toStdString() +
-                                 " needs --render or --reference");
+                throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
         if (positional.size() > 1)
             throw UsageError("the window opens one scene, got " + std::to_string(positional.size()));
         options.mode = CliOptions::Mode::Window;
@@ -124,4 +124,4 @@ CliOptions parseCommandLine(const QStringList &arguments)
     return options;
 }
 
-}  // namespace rt
+} // namespace rt

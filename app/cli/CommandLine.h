@@ -19,14 +19,14 @@ public:
 struct CliOptions {
     enum class Mode { Window, Render, Reference, Help };
     Mode mode = Mode::Window;
-    std::string scenePath;  // empty: the built-in scene
+    std::string scenePath; // empty: the built-in scene
     std::string outputPath;
     int width = 0, height = 0;
     Backend backend = Backend::Egl;
     int frames = 1;
     bool stats = false;
-    bool specialize = true;  // --no-specialize compiles every effect in (the baseline)
-    int threads = 0;         // CPU reference: 0 = all cores
+    bool specialize = true; // --no-specialize compiles every effect in (the baseline)
+    int threads = 0; // CPU reference: 0 = all cores
 };
 
 // Throws UsageError for anything the contract does not allow.
@@ -34,4 +34,4 @@ CliOptions parseCommandLine(const QStringList &arguments);
 
 std::string usageText();
 
-}  // namespace rt
+} // namespace rt

@@ -59,9 +59,12 @@ int fail(int status, const std::string &message)
     return status;
 }
 
-}  // namespace
+} // namespace
 
-Scene loadSceneOrBuiltin(const std::string &path) { return path.empty() ? loadBuiltinScene() : loadSceneFile(path); }
+Scene loadSceneOrBuiltin(const std::string &path)
+{
+    return path.empty() ? loadBuiltinScene() : loadSceneFile(path);
+}
 
 int runRender(const CliOptions &options)
 {
@@ -85,18 +88,17 @@ int runRender(const CliOptions &options)
         }
         writeImage(options.outputPath, image);
         if (options.stats) {
-            QJsonObject stats{{QStringLiteral("width"), options.width},
-                              {QStringLiteral("height"), options.height},
-                              {QStringLiteral("frames"), options.frames},
-                              {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
-                              {QStringLiteral("ms_first_frame"), times.front()},
-                              {QStringLiteral("backend"), QString::fromStdString(backendName(options.backend))},
-                              {QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer())},
-                              {QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion())},
-                              {QStringLiteral("specialized"), options.specialize},
-                              {QStringLiteral("features"), featureList(renderer.features())},
-                              {QStringLiteral("queue_entries"), renderer.features().queueSize},
-                              {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
+            QJsonObject stats {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
+                {QStringLiteral("frames"), options.frames},
+                {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
+                {QStringLiteral("ms_first_frame"), times.front()},
+                {QStringLiteral("backend"), QString::fromStdString(backendName(options.backend))},
+                {QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer())},
+                {QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion())},
+                {QStringLiteral("specialized"), options.specialize},
+                {QStringLiteral("features"), featureList(renderer.features())},
+                {QStringLiteral("queue_entries"), renderer.features().queueSize},
+                {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
             printStats(stats);
         }
         return 0;
@@ -116,7 +118,8 @@ int runReference(const CliOptions &options)
         return fail(2, e.what());
     }
     try {
-        const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        const int threads = options.threads > 0 ? options.threads
+                                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         std::vector<double> times;
         Image image;
         ReferenceStats referenceStats;
@@ -127,16 +130,15 @@ int runReference(const CliOptions &options)
         }
         writeImage(options.outputPath, image);
         if (options.stats) {
-            QJsonObject stats{{QStringLiteral("width"), options.width},
-                              {QStringLiteral("height"), options.height},
-                              {QStringLiteral("frames"), options.frames},
-                              {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
-                              {QStringLiteral("backend"), QStringLiteral("cpu-reference")},
-                              {QStringLiteral("gl_renderer"), QStringLiteral("none (CPU, double precision)")},
-                              {QStringLiteral("threads"), threads},
-                              {QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced)},
-                              {QStringLiteral("features"), featureList(featuresFor(scene))},
-                              {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
+            QJsonObject stats {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
+                {QStringLiteral("frames"), options.frames},
+                {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
+                {QStringLiteral("backend"), QStringLiteral("cpu-reference")},
+                {QStringLiteral("gl_renderer"), QStringLiteral("none (CPU, double precision)")},
+                {QStringLiteral("threads"), threads},
+                {QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced)},
+                {QStringLiteral("features"), featureList(featuresFor(scene))},
+                {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
             printStats(stats);
         }
         return 0;
@@ -145,4 +147,4 @@ int runReference(const CliOptions &options)
     }
 }
 
-}  // namespace rt
+} // namespace rt

@@ -15,4 +15,4 @@ int runReference(const CliOptions &options);
 // Throws SceneError.
 Scene loadSceneOrBuiltin(const std::string &path);
 
-}  // namespace rt
+} // namespace rt

@@ -13,16 +13,26 @@ namespace {
 std::string eglErrorName(EGLint error)
 {
     switch (error) {
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(error);
+    case EGL_NOT_INITIALIZED:
+        return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+        return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+        return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+        return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+        return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+        return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+        return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+        return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+        return "EGL_BAD_PARAMETER";
+    default:
+        return "EGL error " + std::to_string(error);
     }
 }
 
@@ -43,7 +53,8 @@ bool hasExtension(const char *extensions, const char *name)
 EGLDisplay openHeadlessDisplay()
 {
     const char *clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay
+        = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay)
         return EGL_NO_DISPLAY;
     if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
@@ -61,14 +72,15 @@ EGLDisplay openHeadlessDisplay()
     return EGL_NO_DISPLAY;
 }
 
-}  // namespace
+} // namespace
 
 EglContext::EglContext(GlProfile profile)
 {
     EGLDisplay display = openHeadlessDisplay();
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
-        throw GlContextError("EGL: no headless display (surfaceless or device platform): " + eglErrorName(eglGetError()));
+        throw GlContextError(
+            "EGL: no headless display (surfaceless or device platform): " + eglErrorName(eglGetError()));
     m_display = display;
     if (!eglBindAPI(EGL_OPENGL_API)) {
         eglTerminate(display);
@@ -77,7 +89,7 @@ EglContext::EglContext(GlProfile profile)
     const EGLint profileBit = profile == GlProfile::Core45 ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
                                                            : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
     const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit, EGL_NONE};
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit, EGL_NONE};
     EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
     if (context == EGL_NO_CONTEXT) {
         const EGLint error = eglGetError();
@@ -103,11 +115,14 @@ void EglContext::makeCurrent()
 
 // Releasing matters: one thread may have one current context under GLVND, and a Qt
 // GLX context on the same thread fails with BadAccess while this one is current.
-void EglContext::doneCurrent() { eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+void EglContext::doneCurrent()
+{
+    eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
 
 GlProcResolver EglContext::resolver() const
 {
     return [](const char *name) { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); };
 }
 
-}  // namespace rt
+} // namespace rt

@@ -17,8 +17,8 @@ public:
     Backend backend() const override { return Backend::Egl; }
 
 private:
-    void *m_display = nullptr;  // EGLDisplay, kept opaque so EGL headers stay out of users
-    void *m_context = nullptr;  // EGLContext
+    void *m_display = nullptr; // EGLDisplay, kept opaque so EGL headers stay out of users
+    void *m_context = nullptr; // EGLContext
 };
 
-}  // namespace rt
+} // namespace rt

@@ -9,4 +9,4 @@ namespace rt {
 using GlProc = void (*)();
 using GlProcResolver = std::function<GlProc(const char *name)>;
 
-}  // namespace rt
+} // namespace rt

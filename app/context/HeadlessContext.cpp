@@ -21,6 +21,9 @@ std::optional<Backend> parseBackend(const std::string &name)
     return std::nullopt;
 }
 
-std::string backendName(Backend backend) { return backend == Backend::OsMesa ? "osmesa" : "egl"; }
+std::string backendName(Backend backend)
+{
+    return backend == Backend::OsMesa ? "osmesa" : "egl";
+}
 
-}  // namespace rt
+} // namespace rt

@@ -46,4 +46,4 @@ std::unique_ptr<HeadlessContext> createHeadlessContext(Backend backend, GlProfil
 std::optional<Backend> parseBackend(const std::string &name);
 std::string backendName(Backend backend);
 
-}  // namespace rt
+} // namespace rt

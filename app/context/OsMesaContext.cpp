@@ -4,12 +4,12 @@
 
 namespace rt {
 
-OsMesaContext::OsMesaContext(GlProfile profile) : m_buffer(4 * 4 * 4)
+OsMesaContext::OsMesaContext(GlProfile profile)
+    : m_buffer(4 * 4 * 4)
 {
     const int profileValue = profile == GlProfile::Core45 ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE;
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                              OSMESA_PROFILE, profileValue, OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                              OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE,
+        profileValue, OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
     OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
     if (!context)
         throw GlContextError("OSMesa: cannot create an OpenGL 4.5 context");
@@ -17,7 +17,10 @@ OsMesaContext::OsMesaContext(GlProfile profile) : m_buffer(4 * 4 * 4)
     makeCurrent();
 }
 
-OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(static_cast<OSMesaContext>(m_context)); }
+OsMesaContext::~OsMesaContext()
+{
+    OSMesaDestroyContext(static_cast<OSMesaContext>(m_context));
+}
 
 void OsMesaContext::makeCurrent()
 {
@@ -26,11 +29,14 @@ void OsMesaContext::makeCurrent()
         throw GlContextError("OSMesa: cannot make the context current");
 }
 
-void OsMesaContext::doneCurrent() { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
+void OsMesaContext::doneCurrent()
+{
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+}
 
 GlProcResolver OsMesaContext::resolver() const
 {
     return [](const char *name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); };
 }
 
-}  // namespace rt
+} // namespace rt

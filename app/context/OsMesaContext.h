@@ -18,8 +18,8 @@ public:
     Backend backend() const override { return Backend::OsMesa; }
 
 private:
-    void *m_context = nullptr;             // OSMesaContext
-    std::vector<unsigned char> m_buffer;   // the tiny colour buffer OSMesa insists on; we draw to FBOs
+    void *m_context = nullptr; // OSMesaContext
+    std::vector<unsigned char> m_buffer; // the tiny colour buffer OSMesa insists on; we draw to FBOs
 };
 
-}  // namespace rt
+} // namespace rt

@@ -24,4 +24,4 @@ void GlFunctions::check(const char *what) const
     }
 }
 
-}  // namespace rt
+} // namespace rt

@@ -33,8 +33,8 @@ using PFNGLPIXELSTOREIPROC_RT = void(APIENTRYP)(GLenum, GLint);
 using PFNGLGENTEXTURESPROC_RT = void(APIENTRYP)(GLsizei, GLuint *);
 using PFNGLDELETETEXTURESPROC_RT = void(APIENTRYP)(GLsizei, const GLuint *);
 using PFNGLBINDTEXTUREPROC_RT = void(APIENTRYP)(GLenum, GLuint);
-using PFNGLTEXIMAGE2DPROC_RT = void(APIENTRYP)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
-                                               const void *);
+using PFNGLTEXIMAGE2DPROC_RT
+    = void(APIENTRYP)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *);
 using PFNGLTEXPARAMETERIPROC_RT = void(APIENTRYP)(GLenum, GLenum, GLint);
 using PFNGLDISABLEPROC_RT = void(APIENTRYP)(GLenum);
 using PFNGLENABLEPROC_RT = void(APIENTRYP)(GLenum);
@@ -108,4 +108,4 @@ struct GlFunctions {
     void check(const char *what) const;
 };
 
-}  // namespace rt
+} // namespace rt

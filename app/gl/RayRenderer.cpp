@@ -41,7 +41,7 @@ GLuint compileShader(const GlFunctions &gl, GLenum stage, const std::string &sou
 template<typename T> void upload(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data)
 {
     // An empty SSBO binding is an error in some drivers: keep at least one element.
-    static const T empty{};
+    static const T empty {};
     const void *bytes = data.empty() ? static_cast<const void *>(&empty) : data.data();
     const GLsizeiptr size = static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T));
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
@@ -49,9 +49,10 @@ template<typename T> void upload(const GlFunctions &gl, GLuint buffer, GLuint bi
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
 }
 
-}  // namespace
+} // namespace
 
-RayRenderer::RayRenderer(const GlProcResolver &resolver) : m_gl(std::make_unique<GlFunctions>(resolver))
+RayRenderer::RayRenderer(const GlProcResolver &resolver)
+    : m_gl(std::make_unique<GlFunctions>(resolver))
 {
     m_gl->GenVertexArrays(1, &m_vertexArray);
     m_gl->GenBuffers(BufferCount, m_buffers);
@@ -121,7 +122,7 @@ unsigned RayRenderer::programFor(const ShaderFeatures &features)
 void RayRenderer::setScene(const Scene &scene, bool specialize)
 {
     const ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
-    const unsigned program = programFor(features);  // may throw: keep the old scene then
+    const unsigned program = programFor(features); // may throw: keep the old scene then
     m_scene = scene;
     m_features = features;
     m_program = program;
@@ -166,8 +167,9 @@ void RayRenderer::uploadImages()
     for (int face = 0; face < 6; ++face) {
         const float black[3] = {0.0f, 0.0f, 0.0f};
         const Image *image = m_scene.skybox ? &m_scene.skybox->faces[static_cast<std::size_t>(face)] : nullptr;
-        gl.TexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGB32F, image ? image->width : 1,
-                      image ? image->height : 1, 0, GL_RGB, GL_FLOAT, image ? image->pixels.data() : black);
+        gl.TexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGB32F,
+            image ? image->width : 1, image ? image->height : 1, 0, GL_RGB, GL_FLOAT,
+            image ? image->pixels.data() : black);
     }
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -181,7 +183,10 @@ void RayRenderer::uploadImages()
     gl.check("uploading the skybox");
 }
 
-void RayRenderer::draw(unsigned framebuffer, int width, int height) { drawPass(framebuffer, width, height, 0); }
+void RayRenderer::draw(unsigned framebuffer, int width, int height)
+{
+    drawPass(framebuffer, width, height, 0);
+}
 
 void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
 {
@@ -231,8 +236,8 @@ void RayRenderer::ensureFloatTarget(FloatTarget target, int width, int height)
     gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.texture, 0);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError("the float framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
-                      " is not complete");
+        throw GlError(
+            "the float framebuffer of " + std::to_string(width) + "x" + std::to_string(height) + " is not complete");
     gl.check("creating the float framebuffer");
     target.width = width;
     target.height = height;
@@ -263,7 +268,7 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     if (m_accumulationWidth != renderWidth || m_accumulationHeight != renderHeight)
         m_passes = 0;
     ensureFloatTarget({m_accumulationFramebuffer, m_accumulationTexture, m_accumulationWidth, m_accumulationHeight},
-                      renderWidth, renderHeight);
+        renderWidth, renderHeight);
     // Running mean by blending: mean_k = mean_(k-1) (1 - w) + pass_k w with w = 1/(k+1);
     // pass 0 (w = 1) overwrites whatever was there.
     const float weight = 1.0f / static_cast<float>(m_passes + 1);
@@ -277,9 +282,9 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_accumulationFramebuffer);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     gl.BlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                       renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
+        renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.check("showing the accumulated frame");
 }
 
-}  // namespace rt
+} // namespace rt

@@ -71,10 +71,10 @@ private:
     void drawPass(unsigned framebuffer, int width, int height, int pass);
 
     std::unique_ptr<GlFunctions> m_gl;
-    std::map<std::string, unsigned> m_programs;  // by the feature defines they were built with
+    std::map<std::string, unsigned> m_programs; // by the feature defines they were built with
     unsigned m_program = 0;
     unsigned m_vertexArray = 0;
-    unsigned m_buffers[7] = {};  // materials spheres planes boxes lights textures texels
+    unsigned m_buffers[7] = {}; // materials spheres planes boxes lights textures texels
     unsigned m_skybox = 0;
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
     int m_targetWidth = 0, m_targetHeight = 0;
@@ -86,4 +86,4 @@ private:
     int m_passes = 0;
 };
 
-}  // namespace rt
+} // namespace rt

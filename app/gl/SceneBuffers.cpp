@@ -9,29 +9,29 @@ namespace {
 
 glm::vec4 relative(const glm::dvec3 &p, const glm::dvec3 &origin, float w)
 {
-    return glm::vec4(glm::vec3(p - origin), w);  // subtract in double, then round once
+    return glm::vec4(glm::vec3(p - origin), w); // subtract in double, then round once
 }
 
 GpuPlane packPlane(const Plane &plane, const glm::dvec3 &origin)
 {
     const glm::dvec3 normal = glm::normalize(glm::cross(plane.width, plane.height));
     return {relative(plane.point, origin, static_cast<float>(plane.material)), glm::vec4(glm::vec3(plane.width), 0.0f),
-            glm::vec4(glm::vec3(plane.height), 0.0f), glm::vec4(glm::vec3(normal), 0.0f)};
+        glm::vec4(glm::vec3(plane.height), 0.0f), glm::vec4(glm::vec3(normal), 0.0f)};
 }
 
-}  // namespace
+} // namespace
 
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
 {
     PackedScene packed;
     for (const Material &m : scene.materials) {
         packed.materials.push_back({glm::vec4(glm::vec3(m.ambient), static_cast<float>(m.phongFactor)),
-                                    glm::vec4(glm::vec3(m.diffuse), static_cast<float>(m.eta)),
-                                    glm::vec4(glm::vec3(m.specular), static_cast<float>(m.shininess)),
-                                    glm::ivec4(m.texture, 0, 0, 0)});
+            glm::vec4(glm::vec3(m.diffuse), static_cast<float>(m.eta)),
+            glm::vec4(glm::vec3(m.specular), static_cast<float>(m.shininess)), glm::ivec4(m.texture, 0, 0, 0)});
     }
     for (const Sphere &s : scene.spheres)
-        packed.spheres.push_back({relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)});
+        packed.spheres.push_back(
+            {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)});
     for (const Plane &p : scene.planes)
         packed.planes.push_back(packPlane(p, origin));
     packed.freePlaneCount = static_cast<int>(scene.planes.size());
@@ -43,10 +43,11 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
     }
     for (const Light &l : scene.lights) {
         packed.lights.push_back({relative(l.position, origin, static_cast<float>(l.radius)),
-                                 glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});
+            glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});
     }
     for (const Image &texture : scene.textures) {
-        packed.textures.push_back({glm::ivec4(static_cast<int>(packed.texels.size()), texture.width, texture.height, 0)});
+        packed.textures.push_back(
+            {glm::ivec4(static_cast<int>(packed.texels.size()), texture.width, texture.height, 0)});
         for (std::size_t i = 0; i < texture.pixels.size(); i += 3)
             packed.texels.emplace_back(texture.pixels[i], texture.pixels[i + 1], texture.pixels[i + 2], 1.0f);
     }
@@ -63,4 +64,4 @@ CameraFrame cameraFrame(const Camera &camera, double aspect)
     return {glm::vec3(right * (aspect * tanHalf)), glm::vec3(up * tanHalf), glm::vec3(forward)};
 }
 
-}  // namespace rt
+} // namespace rt

@@ -18,41 +18,41 @@ namespace rt {
 
 // Each struct mirrors the one of the same name in glsl.frag (std430, vec4-aligned).
 struct GpuMaterial {
-    glm::vec4 ambientPhong;       // xyz ambient, w phong_factor
-    glm::vec4 diffuseEta;         // xyz diffuse, w eta
-    glm::vec4 specularShininess;  // xyz specular, w shininess
-    glm::ivec4 textureIndex;      // x texture or -1
+    glm::vec4 ambientPhong; // xyz ambient, w phong_factor
+    glm::vec4 diffuseEta; // xyz diffuse, w eta
+    glm::vec4 specularShininess; // xyz specular, w shininess
+    glm::ivec4 textureIndex; // x texture or -1
 };
 struct GpuSphere {
     glm::vec4 centerRadius;
     glm::ivec4 materialIndex;
 };
 struct GpuPlane {
-    glm::vec4 pointMaterial;  // w: material index as a float (exact below 2^24)
+    glm::vec4 pointMaterial; // w: material index as a float (exact below 2^24)
     glm::vec4 width;
     glm::vec4 height;
     glm::vec4 normal;
 };
 struct GpuBox {
-    glm::vec4 minFirstFace;  // w: index in planes of its first face
+    glm::vec4 minFirstFace; // w: index in planes of its first face
     glm::vec4 max;
 };
 struct GpuLight {
     glm::vec4 positionRadius;
-    glm::vec4 colorSamples;  // w: shadow samples
+    glm::vec4 colorSamples; // w: shadow samples
 };
 struct GpuTexture {
-    glm::ivec4 offsetSize;  // x first texel, y width, z height
+    glm::ivec4 offsetSize; // x first texel, y width, z height
 };
 
 struct PackedScene {
     std::vector<GpuMaterial> materials;
     std::vector<GpuSphere> spheres;
-    std::vector<GpuPlane> planes;  // the free planes, then six faces per box
+    std::vector<GpuPlane> planes; // the free planes, then six faces per box
     std::vector<GpuBox> boxes;
     std::vector<GpuLight> lights;
     std::vector<GpuTexture> textures;
-    std::vector<glm::vec4> texels;  // all textures' RGB texels, top row first
+    std::vector<glm::vec4> texels; // all textures' RGB texels, top row first
     int freePlaneCount = 0;
 };
 
@@ -67,4 +67,4 @@ struct CameraFrame {
 };
 CameraFrame cameraFrame(const Camera &camera, double aspect);
 
-}  // namespace rt
+} // namespace rt

@@ -14,10 +14,15 @@ namespace rt {
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float> pixels;  // width * height * 3 floats, row-major, top row first
+    std::vector<float> pixels; // width * height * 3 floats, row-major, top row first
 
     Image() = default;
-    Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 3, 0.0f) {}
+    Image(int w, int h)
+        : width(w)
+        , height(h)
+        , pixels(static_cast<std::size_t>(w) * h * 3, 0.0f)
+    {
+    }
 
     bool empty() const { return width <= 0 || height <= 0; }
     std::size_t index(int x, int y) const { return (static_cast<std::size_t>(y) * width + x) * 3; }
@@ -35,4 +40,4 @@ struct Image {
     }
 };
 
-}  // namespace rt
+} // namespace rt

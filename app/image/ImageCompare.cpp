@@ -9,22 +9,26 @@ namespace rt {
 
 namespace {
 
-double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
+double clamp01(double v)
+{
+    return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+}
 
 void requireSameSize(const Image &a, const Image &b)
 {
     if (a.width != b.width || a.height != b.height)
-        throw std::invalid_argument("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                                    " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
+        throw std::invalid_argument("images differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height)
+            + " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
 }
 
-}  // namespace
+} // namespace
 
 std::string ImageDifference::summary() const
 {
     char line[256];
-    std::snprintf(line, sizeof line, "PSNR %.2f dB, RMSE %.3g, max |diff| %.3g at (%d,%d), %.3f%% pixels over threshold, %lld non-finite",
-                  psnr, rmse, maxAbs, worstX, worstY, fractionOver * 100.0, nonFinite);
+    std::snprintf(line, sizeof line,
+        "PSNR %.2f dB, RMSE %.3g, max |diff| %.3g at (%d,%d), %.3f%% pixels over threshold, %lld non-finite", psnr,
+        rmse, maxAbs, worstX, worstY, fractionOver * 100.0, nonFinite);
     return line;
 }
 
@@ -52,7 +56,7 @@ ImageDifference compareImages(const Image &actual, const Image &expected, double
                 const double diff = std::abs(a - e);
                 const double clamped = clamp01(a) - clamp01(e);
                 sumSquares += clamped * clamped;
-                if (!(diff <= threshold))  // NaN counts as over
+                if (!(diff <= threshold)) // NaN counts as over
                     over = true;
                 if (diff > d.maxAbs || std::isnan(diff)) {
                     d.maxAbs = std::isnan(diff) ? std::numeric_limits<double>::infinity() : diff;
@@ -80,4 +84,4 @@ Image differenceImage(const Image &actual, const Image &expected, float gain)
     return out;
 }
 
-}  // namespace rt
+} // namespace rt

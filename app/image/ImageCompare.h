@@ -8,14 +8,14 @@
 namespace rt {
 
 struct ImageDifference {
-    double rmse = 0.0;            // over all channels, values clamped to [0, 1]
-    double psnr = 0.0;            // dB, peak 1; +infinity for identical images
-    double maxAbs = 0.0;          // largest channel difference, unclamped
-    double fractionOver = 0.0;    // share of pixels with any channel off by more than the threshold
-    int worstX = 0, worstY = 0;   // where maxAbs is
-    long long nonFinite = 0;      // NaN or Inf channels in either image
+    double rmse = 0.0; // over all channels, values clamped to [0, 1]
+    double psnr = 0.0; // dB, peak 1; +infinity for identical images
+    double maxAbs = 0.0; // largest channel difference, unclamped
+    double fractionOver = 0.0; // share of pixels with any channel off by more than the threshold
+    int worstX = 0, worstY = 0; // where maxAbs is
+    long long nonFinite = 0; // NaN or Inf channels in either image
 
-    std::string summary() const;  // one line for test logs
+    std::string summary() const; // one line for test logs
 };
 
 // Both images must be of one size (throws std::invalid_argument otherwise).
@@ -28,4 +28,4 @@ Image differenceImage(const Image &actual, const Image &expected, float gain);
 // Number of NaN or infinite channels.
 long long countNonFinite(const Image &image);
 
-}  // namespace rt
+} // namespace rt

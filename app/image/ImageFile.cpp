@@ -14,12 +14,13 @@ std::string lowerExtension(const std::string &path)
 {
     std::string ext = std::filesystem::path(path).extension().string();
     if (!ext.empty())
-        ext.erase(0, 1);  // the dot
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        ext.erase(0, 1); // the dot
+    std::transform(
+        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
-}  // namespace
+} // namespace
 
 Image readImage(const std::string &path, int maxSide)
 {
@@ -30,8 +31,8 @@ Image readImage(const std::string &path, int maxSide)
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw ImageError("image " + path + " is empty");
     if (spec.width > maxSide || spec.height > maxSide)
-        throw ImageError("image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                         ", larger than the limit of " + std::to_string(maxSide) + " pixels a side");
+        throw ImageError("image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
+            + ", larger than the limit of " + std::to_string(maxSide) + " pixels a side");
     const int channels = spec.nchannels;
     std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
     if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
@@ -71,7 +72,7 @@ void writeImage(const std::string &path, const Image &image)
         // The contract: clamp to [0, 1], no gamma; round to nearest 8-bit level.
         std::vector<unsigned char> bytes(image.pixels.size());
         std::transform(image.pixels.begin(), image.pixels.end(), bytes.begin(), [](float v) {
-            const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN maps to 0
+            const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN maps to 0
             return static_cast<unsigned char>(clamped * 255.0f + 0.5f);
         });
         ok = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
@@ -80,4 +81,4 @@ void writeImage(const std::string &path, const Image &image)
         throw ImageError("cannot write image " + path + ": " + output->geterror());
 }
 
-}  // namespace rt
+} // namespace rt

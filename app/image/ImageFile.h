@@ -28,4 +28,4 @@ void writeImage(const std::string &path, const Image &image);
 // Whether writeImage knows a format for path's extension (checked before long renders).
 bool canWriteImageFormat(const std::string &path);
 
-}  // namespace rt
+} // namespace rt

@@ -10,20 +10,31 @@ namespace {
 auto asTuple(const ShaderFeatures &f)
 {
     return std::tie(f.spheres, f.planes, f.boxes, f.local, f.shadows, f.softShadows, f.transport, f.refraction,
-                    f.textures, f.skybox, f.supersampling, f.phongShading, f.queueSize);
+        f.textures, f.skybox, f.supersampling, f.phongShading, f.queueSize);
 }
 
-}  // namespace
+} // namespace
 
-bool ShaderFeatures::operator==(const ShaderFeatures &other) const { return asTuple(*this) == asTuple(other); }
+bool ShaderFeatures::operator==(const ShaderFeatures &other) const
+{
+    return asTuple(*this) == asTuple(other);
+}
 
 std::vector<std::string> ShaderFeatures::names() const
 {
     const std::pair<bool, const char *> all[] = {
-        {spheres, "spheres"},         {planes, "planes"},         {boxes, "boxes"},
-        {local, "local_shading"},     {shadows, "shadows"},       {softShadows, "soft_shadows"},
-        {transport, "reflection"},    {refraction, "refraction"}, {textures, "textures"},
-        {skybox, "skybox"},           {supersampling, "supersampling"}, {phongShading, "phong_only"},
+        {spheres, "spheres"},
+        {planes, "planes"},
+        {boxes, "boxes"},
+        {local, "local_shading"},
+        {shadows, "shadows"},
+        {softShadows, "soft_shadows"},
+        {transport, "reflection"},
+        {refraction, "refraction"},
+        {textures, "textures"},
+        {skybox, "skybox"},
+        {supersampling, "supersampling"},
+        {phongShading, "phong_only"},
     };
     std::vector<std::string> result;
     for (const auto &[on, name] : all) {
@@ -36,10 +47,18 @@ std::vector<std::string> ShaderFeatures::names() const
 std::string ShaderFeatures::defines() const
 {
     const std::pair<bool, const char *> all[] = {
-        {spheres, "FEATURE_SPHERES"},     {planes, "FEATURE_PLANES"},         {boxes, "FEATURE_BOXES"},
-        {local, "FEATURE_LOCAL"},         {shadows, "FEATURE_SHADOWS"},       {softShadows, "FEATURE_SOFT_SHADOWS"},
-        {transport, "FEATURE_TRANSPORT"}, {refraction, "FEATURE_REFRACTION"}, {textures, "FEATURE_TEXTURES"},
-        {skybox, "FEATURE_SKYBOX"},       {supersampling, "FEATURE_SUPERSAMPLING"}, {phongShading, "SHADING_PHONG"},
+        {spheres, "FEATURE_SPHERES"},
+        {planes, "FEATURE_PLANES"},
+        {boxes, "FEATURE_BOXES"},
+        {local, "FEATURE_LOCAL"},
+        {shadows, "FEATURE_SHADOWS"},
+        {softShadows, "FEATURE_SOFT_SHADOWS"},
+        {transport, "FEATURE_TRANSPORT"},
+        {refraction, "FEATURE_REFRACTION"},
+        {textures, "FEATURE_TEXTURES"},
+        {skybox, "FEATURE_SKYBOX"},
+        {supersampling, "FEATURE_SUPERSAMPLING"},
+        {phongShading, "SHADING_PHONG"},
     };
     std::string text;
     for (const auto &[on, name] : all) {
@@ -58,18 +77,20 @@ ShaderFeatures featuresFor(const Scene &scene)
     f.spheres = !scene.spheres.empty();
     f.planes = !scene.planes.empty();
     f.boxes = !scene.boxes.empty();
-    f.local = std::any_of(scene.materials.begin(), scene.materials.end(),
-                          [](const Material &m) { return m.phongFactor > 0.0; });
+    f.local = std::any_of(
+        scene.materials.begin(), scene.materials.end(), [](const Material &m) { return m.phongFactor > 0.0; });
     f.shadows = f.local && !phong && !scene.lights.empty();
-    f.softShadows = f.shadows && std::any_of(scene.lights.begin(), scene.lights.end(),
-                                             [](const Light &l) { return l.radius > 0.0 && l.samples > 1; });
-    f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(),
-                                        [](const Material &m) { return m.phongFactor < 1.0; });
+    f.softShadows = f.shadows && std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light &l) {
+        return l.radius > 0.0 && l.samples > 1;
+    });
+    f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
+        return m.phongFactor < 1.0;
+    });
     f.refraction = f.transport && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
         return m.phongFactor < 1.0 && m.eta > 0.0;
     });
-    f.textures = std::any_of(scene.materials.begin(), scene.materials.end(),
-                             [](const Material &m) { return m.texture >= 0; });
+    f.textures
+        = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) { return m.texture >= 0; });
     f.skybox = scene.skybox.has_value();
     f.supersampling = scene.render.samplesPerPixel > 1;
     // Without refraction every hit spawns at most one ray, which is taken before the
@@ -90,4 +111,4 @@ ShaderFeatures allFeatures(const Scene &scene)
     return f;
 }
 
-}  // namespace rt
+} // namespace rt

@@ -14,18 +14,18 @@ namespace rt {
 
 struct ShaderFeatures {
     bool spheres = false;
-    bool planes = false;        // free planes
+    bool planes = false; // free planes
     bool boxes = false;
-    bool local = false;         // some material has phong_factor > 0
-    bool shadows = false;       // local shading with lights and ray-traced shading
-    bool softShadows = false;   // some light with radius > 0 and samples > 1
-    bool transport = false;     // some material has phong_factor < 1: the ray queue
-    bool refraction = false;    // ... with eta > 0
+    bool local = false; // some material has phong_factor > 0
+    bool shadows = false; // local shading with lights and ray-traced shading
+    bool softShadows = false; // some light with radius > 0 and samples > 1
+    bool transport = false; // some material has phong_factor < 1: the ray queue
+    bool refraction = false; // ... with eta > 0
     bool textures = false;
     bool skybox = false;
     bool supersampling = false; // samples_per_pixel > 1
-    bool phongShading = false;  // render.shading "phong"
-    int queueSize = 1;          // QMAX: entries the queue needs
+    bool phongShading = false; // render.shading "phong"
+    int queueSize = 1; // QMAX: entries the queue needs
 
     bool operator==(const ShaderFeatures &other) const;
     bool operator!=(const ShaderFeatures &other) const { return !(*this == other); }
@@ -42,4 +42,4 @@ ShaderFeatures featuresFor(const Scene &scene);
 // Every effect compiled in: the baseline. Its image equals the specialised one.
 ShaderFeatures allFeatures(const Scene &scene);
 
-}  // namespace rt
+} // namespace rt

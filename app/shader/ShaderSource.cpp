@@ -15,7 +15,7 @@ namespace rt {
 
 namespace {
 
-constexpr int maxIncludeDepth = 8;  // the shaders nest one level; more means a cycle
+constexpr int maxIncludeDepth = 8; // the shaders nest one level; more means a cycle
 
 QString readShaderFile(const QString &name)
 {
@@ -40,11 +40,11 @@ QString expandIncludes(const QString &name, int depth)
     return result;
 }
 
-}  // namespace
+} // namespace
 
 std::string assembleShader(const std::string &name, const std::string &preamble)
 {
     return "#version 450 core\n" + preamble + expandIncludes(QString::fromStdString(name), 0).toStdString();
 }
 
-}  // namespace rt
+} // namespace rt

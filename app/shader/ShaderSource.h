@@ -17,4 +17,4 @@ public:
 // for glsl.frag and the shader unit harness. Throws ShaderSourceError.
 std::string assembleShader(const std::string &name, const std::string &preamble);
 
-}  // namespace rt
+} // namespace rt

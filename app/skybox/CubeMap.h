@@ -13,11 +13,11 @@ namespace rt {
 // first and used as is (no sRGB decoding).
 struct CubeMap {
     std::array<Image, 6> faces;
-    std::string folder;  // where it was read from, for messages and --stats
+    std::string folder; // where it was read from, for messages and --stats
 
     int size() const { return faces[0].width; }
 };
 
 constexpr std::array<const char *, 6> cubeMapFaceNames = {"px", "nx", "py", "ny", "pz", "nz"};
 
-}  // namespace rt
+} // namespace rt

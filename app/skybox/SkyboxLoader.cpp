@@ -32,7 +32,7 @@ bool holdsFaces(const fs::path &folder)
     return fs::is_directory(folder, ec) && !findFaceFile(folder, cubeMapFaceNames[0]).empty();
 }
 
-}  // namespace
+} // namespace
 
 std::string bundledSkyboxRoot()
 {
@@ -81,14 +81,14 @@ CubeMap loadCubeMap(const std::string &folder, int maxSide)
             throw ImageError("skybox " + folder + " has no face image " + cubeMapFaceNames[i] + ".*");
         Image face = readImage(file, maxSide);
         if (face.width != face.height)
-            throw ImageError("skybox face " + file + " is " + std::to_string(face.width) + "x" + std::to_string(face.height) +
-                             ", not square");
+            throw ImageError("skybox face " + file + " is " + std::to_string(face.width) + "x"
+                + std::to_string(face.height) + ", not square");
         if (i > 0 && face.width != cube.faces[0].width)
-            throw ImageError("skybox face " + file + " is " + std::to_string(face.width) + " pixels wide, but " +
-                             cubeMapFaceNames[0] + " is " + std::to_string(cube.faces[0].width));
+            throw ImageError("skybox face " + file + " is " + std::to_string(face.width) + " pixels wide, but "
+                + cubeMapFaceNames[0] + " is " + std::to_string(cube.faces[0].width));
         cube.faces[i] = std::move(face);
     }
     return cube;
 }
 
-}  // namespace rt
+} // namespace rt

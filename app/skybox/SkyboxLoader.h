@@ -24,4 +24,4 @@ std::optional<std::string> findSkyboxFolder(const std::string &value, const std:
 // the others' size, or larger than maxSide.
 CubeMap loadCubeMap(const std::string &folder, int maxSide);
 
-}  // namespace rt
+} // namespace rt

@@ -1,0 +1,136 @@
+// Tests for app/shader: a scene's features are exactly what it contains, and the
+// assembled shader source carries them.
+#include "shader/ShaderFeatures.h"
+#include "shader/ShaderSource.h"
+
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace rt;
+
+namespace {
+
+Material phong(double factor = 1.0)
+{
+    Material m;
+    m.phongFactor = factor;
+    m.diffuse = glm::dvec3(0.5);
+    return m;
+}
+
+Material dielectric(double eta)
+{
+    Material m;
+    m.phongFactor = 0.0;
+    m.eta = eta;
+    return m;
+}
+
+bool has(const ShaderFeatures &f, const std::string &name)
+{
+    const auto names = f.names();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+} // namespace
+
+class ShaderFeaturesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void phongOnlySceneCompilesNoTransport()
+    {
+        Scene scene;
+        scene.materials = {phong()};
+        scene.spheres = {{{0, 0, 0}, 1, 0}};
+        scene.lights = {{}};
+        const ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.local && f.shadows && f.spheres);
+        QVERIFY(!f.transport && !f.refraction && !f.planes && !f.boxes && !f.textures && !f.skybox);
+        QVERIFY(!f.softShadows && !f.supersampling);
+        QCOMPARE(f.queueSize, 1);
+    }
+
+    void mirrorsNeedOneQueueEntryAndNoRefraction()
+    {
+        Scene scene;
+        scene.materials = {dielectric(0.0), phong(0.5)};
+        scene.render.queueSize = 16;
+        const ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.transport);
+        QVERIFY(!has(f, "refraction"));
+        // Each hit spawns at most one ray after its parent left the queue.
+        QCOMPARE(f.queueSize, 1);
+    }
+
+    void glassNeedsTheSceneQueue()
+    {
+        Scene scene;
+        scene.materials = {dielectric(1.5)};
+        scene.render.queueSize = 12;
+        const ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.transport && f.refraction);
+        QCOMPARE(f.queueSize, 12);
+        QVERIFY(!f.local && !f.shadows);
+    }
+
+    void softShadowsOnlyForAnAreaLightWithSeveralSamples()
+    {
+        Scene scene;
+        scene.materials = {phong()};
+        scene.lights = {{{0, 5, 0}, {1, 1, 1}, 0.5, 1}};
+        QVERIFY(!featuresFor(scene).softShadows);
+        scene.lights[0].samples = 8;
+        QVERIFY(featuresFor(scene).softShadows);
+        scene.lights[0].radius = 0.0;
+        QVERIFY(!featuresFor(scene).softShadows);
+    }
+
+    void phongShadingModeTracesNoSecondaryRays()
+    {
+        Scene scene;
+        scene.materials = {dielectric(1.5), phong()};
+        scene.lights = {{}};
+        scene.render.shading = Shading::Phong;
+        const ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.phongShading && f.local);
+        QVERIFY(!f.transport && !f.refraction && !f.shadows);
+    }
+
+    void baselineHasEveryEffect()
+    {
+        Scene scene;
+        scene.render.queueSize = 5;
+        const ShaderFeatures all = allFeatures(scene);
+        for (const char *name : {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection",
+                 "refraction", "textures", "skybox", "supersampling"})
+            QVERIFY2(has(all, name), name);
+        QCOMPARE(all.queueSize, 5);
+    }
+
+    void assembledSourceCarriesDefinesAndIncludes()
+    {
+        Scene scene;
+        scene.materials = {dielectric(1.5)};
+        scene.render.queueSize = 7;
+        const std::string source = assembleShader("glsl.frag", featuresFor(scene).defines());
+        QVERIFY(source.rfind("#version 450 core\n", 0) == 0);
+        QVERIFY(source.find("#define FEATURE_REFRACTION\n") != std::string::npos);
+        QVERIFY(source.find("#define QMAX 7\n") != std::string::npos);
+        QVERIFY(source.find("#define FEATURE_LOCAL\n") == std::string::npos);
+        // The include lines are replaced by the functions of the design document.
+        QVERIFY(!QString::fromStdString(source).contains(
+            QRegularExpression(QStringLiteral("^\\s*#include"), QRegularExpression::MultilineOption)));
+        for (const char *function : {"line_sphere_intersection", "line_plane_intersection", "next_intersection",
+                 "light_intersection", "float refraction("})
+            QVERIFY2(source.find(function) != std::string::npos, function);
+    }
+
+    void unknownShaderFileIsAnError()
+    {
+        QVERIFY_EXCEPTION_THROWN(assembleShader("missing.glsl", ""), ShaderSourceError);
+    }
+};
+
+QTEST_GUILESS_MAIN(ShaderFeaturesTest)
+#include "test_shader_features.moc"
