@@ -27,10 +27,11 @@ Refraction refraction(const glm::dvec3 &incident, const glm::dvec3 &normal, doub
     if (totalInternalReflection)
         return {1.0, std::nullopt};
 
-    // Refracted direction T = I / eta + (cos(theta_i) / eta - cos(theta_t)) N, of unit
-    // length by Snell's law (§5.5, "output t").
+    // Refracted direction T = I / eta + (cos(theta_i) / eta - cos(theta_t)) N (§5.5,
+    // "output t"), of unit length by Snell's law; normalised all the same, because for a
+    // small eta it is the difference of terms of size 1 / eta and carries their rounding.
     const double cosT = std::sqrt(1.0 - sin2T);
-    const glm::dvec3 transmitted = incident / eta + (cosI / eta - cosT) * normal;
+    const glm::dvec3 transmitted = glm::normalize(incident / eta + (cosI / eta - cosT) * normal);
 
     // Fresnel amplitude ratios for s and p polarisation and their mean power (§5.5).
     const double rs = (cosI - eta * cosT) / (cosI + eta * cosT);
