@@ -31,3 +31,20 @@ rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_int
 # --- the GL renderer (app/gl), analytic checks
 rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context)
 rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)
+
+# --- the command line (app/cli), run as a separate process
+rt_add_test(test_cli SOURCES test_cli.cpp)
+add_dependencies(test_cli raytrace)
+target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+
+# --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
+rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
+rt_add_test(test_reference_optics SOURCES test_reference_optics.cpp LIBS rt_reference)
+rt_add_test(test_reference_skybox_lookup SOURCES test_reference_skybox_lookup.cpp LIBS rt_reference)
+rt_add_test(test_reference_texture_lookup SOURCES test_reference_texture_lookup.cpp LIBS rt_reference)
+rt_add_test(test_reference_light_sampling SOURCES test_reference_light_sampling.cpp LIBS rt_reference)
+
+# --- skyboxes: the loader (app/skybox) and the generator of the bundled images (skyboxes/generator)
+rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
+rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
+rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)

@@ -1,0 +1,191 @@
+// Tests for app/cli: the command-line contract (docs/cli.md) run as a user runs it,
+// as a separate process: exit statuses, messages, output files, --stats.
+#include "image/ImageCompare.h"
+#include "image/ImageFile.h"
+#include "support/TestSupport.h"
+
+#include <QtTest>
+
+using namespace rt;
+
+namespace {
+
+struct Run {
+    int status = -1;
+    QString out, err;
+};
+
+Run raytrace(const QStringList &arguments)
+{
+    QProcess process;
+    process.start(QStringLiteral(RT_RAYTRACE_BINARY), arguments);
+    Run run;
+    if (!process.waitForFinished(240000))
+        return run;
+    run.status = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    run.out = QString::fromUtf8(process.readAllStandardOutput());
+    run.err = QString::fromUtf8(process.readAllStandardError());
+    return run;
+}
+
+QString output(const QString &name) { return test::outputDir() + QLatin1Char('/') + name; }
+
+QJsonArray badSceneCases()
+{
+    QFile file(test::testDataDir() + QStringLiteral("/bad_scenes/cases.json"));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(file.readAll()).array();
+}
+
+}  // namespace
+
+class CliTest : public QObject {
+    Q_OBJECT
+private slots:
+    void badSceneIsRefusedWithExit2AndItsPath_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("jsonPath");
+        const QJsonArray cases = badSceneCases();
+        QVERIFY2(cases.size() >= 25, "tests/data/bad_scenes/cases.json holds the table of bad scenes");
+        for (const QJsonValue &entry : cases) {
+            const QJsonObject c = entry.toObject();
+            QTest::newRow(qPrintable(c.value(QStringLiteral("file")).toString()))
+                << c.value(QStringLiteral("file")).toString() << c.value(QStringLiteral("json_path")).toString();
+        }
+    }
+
+    void badSceneIsRefusedWithExit2AndItsPath()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, jsonPath);
+        const QString scene = test::testDataDir() + QStringLiteral("/bad_scenes/") + file;
+        const QString out = output(file + QStringLiteral(".png"));
+        QFile::remove(out);
+        const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), out, QStringLiteral("--size"),
+                                  QStringLiteral("16x12")});
+        QCOMPARE(run.status, 2);
+        const QStringList lines = run.err.trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(lines.size(), 1);  // one clear message
+        QVERIFY2(run.err.contains(file), qPrintable(run.err));
+        if (!jsonPath.isEmpty())
+            QVERIFY2(run.err.contains(jsonPath), qPrintable(run.err));
+        QVERIFY2(!QFile::exists(out), "nothing is drawn from a refused scene");
+    }
+
+    void referenceRefusesTheSameScenes()
+    {
+        const QString scene = test::testDataDir() + QStringLiteral("/bad_scenes/radius_string.json");
+        const Run run = raytrace({QStringLiteral("--reference"), scene, QStringLiteral("-o"), output(QStringLiteral("r.png")),
+                                  QStringLiteral("--size"), QStringLiteral("16x12")});
+        QCOMPARE(run.status, 2);
+    }
+
+    void badArgumentsExitWith2_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        const QString scene = test::scenesDir() + QStringLiteral("/glass_ball.json");
+        const QString png = output(QStringLiteral("args.png"));
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("--frobnicate")};
+        QTest::newRow("no output") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("no size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png};
+        QTest::newRow("bad size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+                                                 QStringLiteral("--size"), QStringLiteral("8by8")};
+        QTest::newRow("zero size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+                                                  QStringLiteral("--size"), QStringLiteral("0x8")};
+        QTest::newRow("bad backend") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+                                                    QStringLiteral("--size"), QStringLiteral("8x8"),
+                                                    QStringLiteral("--backend"), QStringLiteral("vulkan")};
+        QTest::newRow("bad frames") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+                                                   QStringLiteral("--size"), QStringLiteral("8x8"),
+                                                   QStringLiteral("--frames"), QStringLiteral("0")};
+        QTest::newRow("unknown format") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"),
+                                                       output(QStringLiteral("x.unknownformat")),
+                                                       QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("both modes") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("--reference"), scene,
+                                                   QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("missing scene file") << QStringList{QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"),
+                                                           QStringLiteral("-o"), png, QStringLiteral("--size"),
+                                                           QStringLiteral("8x8")};
+    }
+
+    void badArgumentsExitWith2()
+    {
+        QFETCH(QStringList, arguments);
+        const Run run = raytrace(arguments);
+        QCOMPARE(run.status, 2);
+        QVERIFY2(!run.err.trimmed().isEmpty(), "a message on stderr");
+    }
+
+    void renderWritesPngAndStatsJson()
+    {
+        const QString out = output(QStringLiteral("stats.png"));
+        QFile::remove(out);
+        const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("40x30"),
+                                  QStringLiteral("--frames"), QStringLiteral("3"), QStringLiteral("--stats")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
+        for (const char *key : {"width", "height", "frames", "ms_per_frame_median", "backend", "gl_renderer", "features"})
+            QVERIFY2(stats.contains(QLatin1String(key)), key);
+        QCOMPARE(stats.value(QStringLiteral("width")).toInt(), 40);
+        QCOMPARE(stats.value(QStringLiteral("frames")).toInt(), 3);
+        QCOMPARE(stats.value(QStringLiteral("backend")).toString(), QStringLiteral("egl"));
+        QVERIFY(stats.value(QStringLiteral("ms_per_frame_median")).toDouble() > 0.0);
+        QVERIFY(stats.value(QStringLiteral("features")).toArray().contains(QStringLiteral("refraction")));
+        const Image image = readImage(out.toStdString(), 64);
+        QCOMPARE(image.width, 40);
+        QCOMPARE(image.height, 30);
+    }
+
+    void exrKeepsUnclampedFloatsAndPngClamps()
+    {
+        // A white light of intensity 3 on a white plane: linear values far above 1.
+        const QString scene = test::testDataDir() + QStringLiteral("/cli/overexposed.json");
+        const QString exr = output(QStringLiteral("bright.exr")), png = output(QStringLiteral("bright.png"));
+        for (const QString &out : {exr, png}) {
+            const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), out, QStringLiteral("--size"),
+                                      QStringLiteral("21x21")});
+            QVERIFY2(run.status == 0, qPrintable(run.err));
+        }
+        const Image floats = readImage(exr.toStdString(), 64), bytes = readImage(png.toStdString(), 64);
+        QVERIFY2(floats.at(10, 10).r > 1.5f, "EXR keeps the linear value");
+        QCOMPARE(bytes.at(10, 10).r, 1.0f);
+    }
+
+    void referenceWritesTheImageAndStats()
+    {
+        const QString out = output(QStringLiteral("reference.exr"));
+        const Run run = raytrace({QStringLiteral("--reference"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("32x24"),
+                                  QStringLiteral("--stats")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
+        QCOMPARE(stats.value(QStringLiteral("backend")).toString(), QStringLiteral("cpu-reference"));
+        QCOMPARE(readImage(out.toStdString(), 64).width, 32);
+    }
+
+    void osmesaBackendRenders()
+    {
+        const QString out = output(QStringLiteral("osmesa.png"));
+        const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("24x16"),
+                                  QStringLiteral("--backend"), QStringLiteral("osmesa"), QStringLiteral("--stats")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        QCOMPARE(QJsonDocument::fromJson(run.out.toUtf8()).object().value(QStringLiteral("backend")).toString(),
+                 QStringLiteral("osmesa"));
+    }
+
+    void unwritableOutputExitsWith1()
+    {
+        const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+                                  QStringLiteral("-o"), QStringLiteral("/no/such/folder/out.png"), QStringLiteral("--size"),
+                                  QStringLiteral("8x8")});
+        QCOMPARE(run.status, 1);
+        QVERIFY(run.err.contains(QStringLiteral("/no/such/folder/out.png")));
+    }
+};
+
+QTEST_GUILESS_MAIN(CliTest)
+#include "test_cli.moc"
