@@ -1,0 +1,525 @@
+// Tests for app/reference/ReferenceTracer: whole images of small scenes built in C++, each
+// against what the contract (shared/spec/scene-format.md) and the conventions
+// (docs/tracing-conventions.md) say it must show, worked out here by hand.
+#include "image/ImageCompare.h"
+#include "reference/ReferenceTracer.h"
+#include "reference/SkyboxLookup.h"
+#include "reference/TextureLookup.h"
+#include "support/TestSupport.h"
+
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+#include <functional>
+
+using namespace rt;
+
+namespace {
+
+// Float images hold the double results to ~6e-8 relative; 1e-6 leaves room for that and
+// for the last-bit differences between the test's formulas and the tracer's.
+constexpr double pixelTolerance = 1e-6;
+
+// ---- scene building -------------------------------------------------------------------
+
+// A direction-coloured sky: every texel holds 0.5 + 0.5 d for the direction d of its
+// centre by table 8.19 (as the contract tells a generator to paint one), so the sky
+// varies smoothly and no two directions far apart look alike.
+CubeMap directionalSky(int size)
+{
+    CubeMap cube;
+    for (int f = 0; f < 6; ++f) {
+        Image face(size, size);
+        for (int r = 0; r < size; ++r)
+            for (int c = 0; c < size; ++c) {
+                const double sc = 2.0 * (c + 0.5) / size - 1.0, tc = 2.0 * (r + 0.5) / size - 1.0;
+                // Table 8.19 solved for the direction: +X -X +Y -Y +Z -Z.
+                const glm::dvec3 d[6]
+                    = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+                face.set(c, r, glm::vec3(0.5 + 0.5 * glm::normalize(d[f])));
+            }
+        cube.faces[static_cast<std::size_t>(f)] = face;
+    }
+    return cube;
+}
+
+// Camera on +Z looking at the origin, 45 degrees, a direction-coloured sky, no objects.
+Scene skyScene()
+{
+    Scene scene;
+    scene.fileName = "test";
+    scene.camera.position = {0, 0, 5};
+    scene.camera.target = {0, 0, 0};
+    scene.skybox = directionalSky(8);
+    return scene;
+}
+
+int addMaterial(Scene &scene, const Material &material)
+{
+    scene.materials.push_back(material);
+    return static_cast<int>(scene.materials.size()) - 1;
+}
+
+Material transport(double eta)
+{
+    Material m;
+    m.phongFactor = 0.0;
+    m.eta = eta;
+    return m;
+}
+
+Material chalk(double phongFactor)
+{
+    Material m;
+    m.phongFactor = phongFactor;
+    m.ambient = {0.2, 0.1, 0.05};
+    m.diffuse = {0.6, 0.5, 0.4};
+    m.specular = {0.3, 0.35, 0.4};
+    m.shininess = 16;
+    return m;
+}
+
+Light pointLight(const glm::dvec3 &position, const glm::dvec3 &color)
+{
+    Light light;
+    light.position = position;
+    light.color = color;
+    return light;
+}
+
+// The unit sphere at the origin.
+void addUnitSphere(Scene &scene, int material)
+{
+    scene.spheres.push_back({glm::dvec3(0.0), 1.0, material});
+}
+
+// ---- the contract's formulas, restated ------------------------------------------------
+
+// Camera, pixel (i, j) at sub-pixel (ox, oy): normalize(x R + y U + F).
+glm::dvec3 cameraDirection(const Camera &camera, int width, int height, int i, int j, double ox = 0.5, double oy = 0.5)
+{
+    const glm::dvec3 f = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
+    const glm::dvec3 u = glm::cross(r, f);
+    const double tanHalf = std::tan(glm::radians(camera.fovYDegrees) / 2.0);
+    const double x = (2.0 * (i + ox) / width - 1.0) * (double(width) / height) * tanHalf;
+    const double y = (1.0 - 2.0 * (j + oy) / height) * tanHalf;
+    return glm::normalize(x * r + y * u + f);
+}
+
+// The local term at P with normal N (toward the viewer) seen along D, V per light given.
+glm::dvec3 phongTerm(const Scene &scene, const Material &m, const glm::dvec3 &diffuse, const glm::dvec3 &p,
+    const glm::dvec3 &n, const glm::dvec3 &d, const std::function<double(const Light &)> &visibility)
+{
+    glm::dvec3 sum = m.ambient * scene.ambient;
+    for (const Light &light : scene.lights) {
+        const glm::dvec3 l = glm::normalize(light.position - p);
+        if (glm::dot(n, l) <= 0.0)
+            continue;
+        const glm::dvec3 h = glm::normalize(l - d);
+        sum += visibility(light) * light.color
+            * (diffuse * glm::dot(n, l) + m.specular * std::pow(std::max(0.0, glm::dot(n, h)), m.shininess));
+    }
+    return m.phongFactor * sum;
+}
+
+double fullyVisible(const Light &)
+{
+    return 1.0;
+}
+
+// Where the ray from O along unit D meets the unit sphere at the origin from outside.
+std::optional<double> unitSphereHit(const glm::dvec3 &o, const glm::dvec3 &d)
+{
+    const double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0;
+    if (b * b - c < 0.0)
+        return std::nullopt;
+    return -b - std::sqrt(b * b - c);
+}
+
+// ---- image checks ---------------------------------------------------------------------
+
+// An image of one expected colour per pixel.
+Image expectedImage(int width, int height, const std::function<glm::dvec3(int, int)> &colour)
+{
+    Image image(width, height);
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i)
+            image.set(i, j, glm::vec3(colour(i, j)));
+    return image;
+}
+
+// Compares, prints what was compared, and on failure saves the three images.
+bool matches(const QString &name, const Image &rendered, const Image &expected, double tolerance)
+{
+    const ImageDifference d = compareImages(rendered, expected, tolerance);
+    qInfo("%s: %s", qPrintable(name), d.summary().c_str());
+    const bool ok = d.nonFinite == 0 && d.fractionOver == 0.0;
+    if (!ok)
+        qWarning("images saved in %s", qPrintable(test::saveFailedComparison(name, rendered, expected)));
+    return ok;
+}
+
+glm::dvec3 pixel(const Image &image, int i, int j)
+{
+    return glm::dvec3(image.at(i, j));
+}
+
+bool near(const glm::dvec3 &a, const glm::dvec3 &b, double tolerance = pixelTolerance)
+{
+    return glm::length(a - b) < tolerance;
+}
+
+QString describe(const glm::dvec3 &v)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(v.x, 0, 'g', 9).arg(v.y, 0, 'g', 9).arg(v.z, 0, 'g', 9);
+}
+
+} // namespace
+
+class ReferenceTracerTest : public QObject {
+    Q_OBJECT
+private slots:
+    void phongLitPlaneMatchesTheFormula()
+    {
+        // A plane z = 0 filling the view, two point lights, phong_factor 0.7 of a mirror
+        // whose reflected rays go to a black sky: every pixel is 0.7 times the local term.
+        Scene scene = skyScene();
+        scene.skybox.reset();
+        scene.ambient = {0.5, 0.4, 0.3};
+        Material m = chalk(0.7);
+        m.eta = 0.0;
+        const int material = addMaterial(scene, m);
+        scene.planes.push_back({{-10, -10, 0}, {20, 0, 0}, {0, 20, 0}, material});
+        scene.lights = {pointLight({1, 2, 4}, {1, 0.9, 0.8}), pointLight({-3, 1, 2}, {0.2, 0.3, 0.4})};
+        const int w = 48, h = 32;
+        const Image rendered = renderReference(scene, w, h);
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j);
+            const glm::dvec3 p = scene.camera.position + (-scene.camera.position.z / d.z) * d;
+            return phongTerm(scene, m, m.diffuse, p, {0, 0, 1}, d, fullyVisible);
+        });
+        QVERIFY(matches("phong-plane", rendered, expected, pixelTolerance));
+    }
+
+    void texturedPlaneReadsDiffuseFromTheTexture()
+    {
+        // A 2 x 2 texture over the plane: the diffuse colour at P = point + u w + v h is the
+        // texture's bilinear colour at (u, v); ambient and specular stay the material's.
+        Scene scene = skyScene();
+        scene.ambient = {0.3, 0.3, 0.3};
+        Image texture(2, 2);
+        texture.set(0, 0, {1, 0, 0});
+        texture.set(1, 0, {0, 1, 0});
+        texture.set(0, 1, {0, 0, 1});
+        texture.set(1, 1, {1, 1, 1});
+        scene.textures.push_back(texture);
+        Material m = chalk(1.0);
+        m.texture = 0;
+        const int material = addMaterial(scene, m);
+        const glm::dvec3 corner(-3, -2, 0), width(6, 0, 0), height(0, 4, 0);
+        scene.planes.push_back({corner, width, height, material});
+        scene.lights = {pointLight({0.5, 1, 3}, {1, 1, 1})};
+        const int w = 32, h = 24;
+        const Image rendered = renderReference(scene, w, h);
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j);
+            const glm::dvec3 p = scene.camera.position + (-scene.camera.position.z / d.z) * d;
+            const double u = (p.x - corner.x) / width.x, v = (p.y - corner.y) / height.y;
+            if (u < 0.0 || u > 1.0 || v < 0.0 || v > 1.0)
+                return reference::skyboxLookup(scene.skybox, d);
+            const glm::dvec3 diffuse = reference::textureLookup(texture, {u, v});
+            return phongTerm(scene, m, diffuse, p, {0, 0, 1}, d, fullyVisible);
+        });
+        QVERIFY(matches("textured-plane", rendered, expected, pixelTolerance));
+    }
+
+    void boxFrontFaceIsLitHeadOn()
+    {
+        // A cube around the origin, light at the camera: the centre pixel sees the +Z face
+        // at N.L = N.H = 1, ambient + diffuse + specular in full.
+        Scene scene = skyScene();
+        scene.ambient = {0.5, 0.5, 0.5};
+        const Material m = chalk(1.0);
+        scene.boxes.push_back({{-1, -1, -1}, {1, 1, 1}, addMaterial(scene, m)});
+        scene.lights = {pointLight(scene.camera.position, {1, 1, 1})};
+        const Image rendered = renderReference(scene, 33, 33);
+        const glm::dvec3 expected = m.ambient * scene.ambient + m.diffuse + m.specular;
+        QVERIFY2(near(pixel(rendered, 16, 16), expected), qPrintable(describe(pixel(rendered, 16, 16))));
+        QCOMPARE(countNonFinite(rendered), 0LL);
+    }
+
+    void skyOnlySceneIsTheSkyboxLookup()
+    {
+        const Scene scene = skyScene();
+        const int w = 40, h = 30;
+        const Image rendered = renderReference(scene, w, h);
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            return reference::skyboxLookup(*scene.skybox, cameraDirection(scene.camera, w, h, i, j));
+        });
+        QVERIFY(matches("sky-only", rendered, expected, pixelTolerance));
+    }
+
+    void pixelIsTheMeanOfItsLatticeSamples()
+    {
+        // samples_per_pixel 4: offsets ((k + 0.5)/4, fract(0.5 + k 0.618...)), plain mean.
+        Scene scene = skyScene();
+        scene.render.samplesPerPixel = 4;
+        const int w = 16, h = 12;
+        const Image rendered = renderReference(scene, w, h);
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            glm::dvec3 sum(0.0);
+            for (int k = 0; k < 4; ++k) {
+                const double oy = 0.5 + k * 0.6180339887498949;
+                const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j, (k + 0.5) / 4.0, oy - std::floor(oy));
+                sum += reference::skyboxLookup(*scene.skybox, d);
+            }
+            return sum / 4.0;
+        });
+        QVERIFY(matches("four-samples", rendered, expected, pixelTolerance));
+    }
+
+    void indexOneSphereIsInvisible()
+    {
+        // eta = 1, phong_factor 0: no reflection, no bending; the picture is the sky's.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(1.0)));
+        const int w = 48, h = 36;
+        ReferenceStats stats;
+        const Image rendered = renderReference(scene, w, h, 0, &stats);
+        const Image sky = renderReference(skyScene(), w, h);
+        QVERIFY(matches("invisible-sphere", rendered, sky, pixelTolerance));
+        QVERIFY(stats.raysTraced > w * h); // the sphere was there to be crossed
+    }
+
+    void mirrorSphereReflectsTheSky()
+    {
+        // A mirror ball: the centre pixel's ray comes straight back along +Z and reads the
+        // sky there exactly; every other pixel on the ball shows the sky along the mirror
+        // direction of its ray about the ball's normal, and the rest is plain sky.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(0.0)));
+        const int w = 33, h = 33;
+        const Image rendered = renderReference(scene, w, h);
+        QCOMPARE(rendered.at(16, 16), glm::vec3(reference::skyboxLookup(*scene.skybox, {0, 0, 1})));
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j);
+            const std::optional<double> t = unitSphereHit(scene.camera.position, d);
+            if (!t)
+                return reference::skyboxLookup(*scene.skybox, d);
+            const glm::dvec3 n = scene.camera.position + *t * d;
+            return reference::skyboxLookup(*scene.skybox, d - 2.0 * glm::dot(d, n) * n);
+        });
+        QVERIFY(matches("mirror-sphere", rendered, expected, 1e-5));
+    }
+
+    void maxDepthZeroKeepsOnlyThePrimaryRays()
+    {
+        // max_depth 0: the ball's reflected rays (depth 1) are dropped and it turns black,
+        // one dropped ray per pixel on it; with max_depth 1 they are all traced.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(0.0)));
+        const int w = 33, h = 33;
+        int ballPixels = 0;
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i)
+                ballPixels += unitSphereHit(scene.camera.position, cameraDirection(scene.camera, w, h, i, j)) ? 1 : 0;
+
+        scene.render.maxDepth = 0;
+        ReferenceStats shallow;
+        const Image black = renderReference(scene, w, h, 0, &shallow);
+        scene.render.maxDepth = 1;
+        ReferenceStats deep;
+        const Image reflected = renderReference(scene, w, h, 0, &deep);
+
+        qInfo("%d ball pixels; depth 0: %lld traced, %lld dropped; depth 1: %lld traced, %lld dropped", ballPixels,
+            shallow.raysTraced, shallow.raysDropped, deep.raysTraced, deep.raysDropped);
+        QCOMPARE(black.at(16, 16), glm::vec3(0.0f));
+        QCOMPARE(reflected.at(16, 16), glm::vec3(reference::skyboxLookup(*scene.skybox, {0, 0, 1})));
+        QCOMPARE(black.at(0, 0), reflected.at(0, 0));
+        QCOMPARE(shallow.raysTraced, static_cast<long long>(w * h));
+        QCOMPARE(shallow.raysDropped, static_cast<long long>(ballPixels));
+        QCOMPARE(deep.raysTraced, static_cast<long long>(w * h + ballPixels));
+        QCOMPARE(deep.raysDropped, 0LL);
+    }
+
+    void queueOfOneKeepsOnlyTheStrongestRay()
+    {
+        // Head-on at the centre pixel kr = ((1 - eta)/(1 + eta))^2. eta = 10: kr = 81/121 >
+        // 1/2, the reflected ray wins the one place and the refracted ray is dropped: the
+        // pixel is kr sky(+Z). eta = 1.5: kr = 0.04, the refracted ray wins at the front and
+        // again at the back (leaving, 1/eta, the same kr): the pixel is (1 - kr)^2 sky(-Z).
+        for (const double eta : {10.0, 1.5}) {
+            Scene scene = skyScene();
+            addUnitSphere(scene, addMaterial(scene, transport(eta)));
+            scene.render.queueSize = 1;
+            ReferenceStats stats;
+            const Image rendered = renderReference(scene, 33, 33, 0, &stats);
+            const double kr = std::pow((1.0 - eta) / (1.0 + eta), 2.0);
+            const glm::dvec3 expected = eta > 1.5
+                ? kr * reference::skyboxLookup(*scene.skybox, {0, 0, 1})
+                : (1.0 - kr) * (1.0 - kr) * reference::skyboxLookup(*scene.skybox, {0, 0, -1});
+            qInfo("eta %g: centre %s, expected %s, %lld dropped", eta, qPrintable(describe(pixel(rendered, 16, 16))),
+                qPrintable(describe(expected)), stats.raysDropped);
+            QVERIFY(near(pixel(rendered, 16, 16), expected));
+            QVERIFY(stats.raysDropped > 0);
+            QCOMPARE(countNonFinite(rendered), 0LL);
+
+            // With room for both, the dropped ray's light is back.
+            scene.render.queueSize = 16;
+            QVERIFY(!near(pixel(renderReference(scene, 33, 33), 16, 16), expected));
+        }
+    }
+
+    void pointUnderAnOccluderSeesOnlyAmbient()
+    {
+        // Ground y = 0, a ball between the origin and a light straight above it. The centre
+        // pixel looks exactly at the origin: in shadow it keeps the ambient term alone.
+        // "phong" shading has no shadow test and shows the full local term there.
+        Scene scene = skyScene();
+        scene.camera.position = {0, 1, 6};
+        scene.ambient = {0.4, 0.4, 0.4};
+        const Material m = chalk(1.0);
+        const int ground = addMaterial(scene, m);
+        scene.planes.push_back({{-10, 0, 10}, {20, 0, 0}, {0, 0, -20}, ground});
+        scene.spheres.push_back({{0, 1, 0}, 0.5, addMaterial(scene, chalk(1.0))});
+        scene.lights = {pointLight({0, 3, 0}, {1, 1, 1})};
+        const int w = 33, h = 25;
+
+        const Image shadowed = renderReference(scene, w, h);
+        QVERIFY2(
+            near(pixel(shadowed, 16, 12), m.ambient * scene.ambient), qPrintable(describe(pixel(shadowed, 16, 12))));
+
+        scene.render.shading = Shading::Phong;
+        const Image phong = renderReference(scene, w, h);
+        const glm::dvec3 d = cameraDirection(scene.camera, w, h, 16, 12);
+        const glm::dvec3 lit = phongTerm(scene, m, m.diffuse, glm::dvec3(0.0), {0, 1, 0}, d, fullyVisible);
+        QVERIFY2(near(pixel(phong, 16, 12), lit), qPrintable(describe(pixel(phong, 16, 12))));
+        QCOMPARE(countNonFinite(shadowed) + countNonFinite(phong), 0LL);
+    }
+
+    void phongShadingDrawsOnlyTheFirstHit()
+    {
+        // "phong" shading: a mirror ball (phong_factor 0) has no local term and no transport:
+        // black on the sky, which is unchanged around it.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(0.0)));
+        scene.render.shading = Shading::Phong;
+        const Image rendered = renderReference(scene, 33, 33);
+        QCOMPARE(rendered.at(16, 16), glm::vec3(0.0f));
+        QCOMPARE(rendered.at(0, 0), renderReference(skyScene(), 33, 33).at(0, 0));
+    }
+
+    void penumbraIsTheShareOfUnblockedLightSamples()
+    {
+        // A light of radius 0.5 straight above the origin, seen as a disc with basis
+        // s = +X, t = -Z (Duff's basis for w = +Y); a half-plane at y = 2 over x > 0 blocks
+        // the samples with cos(phi_k) > 0. V is the share of the others, and with no
+        // blocker at all the soft light equals a point light exactly (V = 1).
+        Scene scene = skyScene();
+        scene.camera.position = {0, 1, 6};
+        scene.ambient = {0.4, 0.4, 0.4};
+        const Material m = chalk(1.0);
+        scene.planes.push_back({{-10, 0, 10}, {20, 0, 0}, {0, 0, -20}, addMaterial(scene, m)});
+        Light light = pointLight({0, 3, 0}, {1, 1, 1});
+        const int w = 33, h = 25;
+        scene.lights = {light};
+        const Image pointLit = renderReference(scene, w, h);
+        light.radius = 0.5;
+        light.samples = 16;
+        scene.lights = {light};
+        const Image softLit = renderReference(scene, w, h);
+        QVERIFY(softLit.pixels == pointLit.pixels);
+
+        scene.planes.push_back({{0, 2, -10}, {10, 0, 0}, {0, 0, 20}, addMaterial(scene, chalk(1.0))});
+        int unblocked = 0;
+        for (int k = 0; k < light.samples; ++k)
+            unblocked += std::cos(k * 2.399963229728653) > 0.0 ? 0 : 1;
+        const double v = double(unblocked) / light.samples;
+        const Image penumbra = renderReference(scene, w, h);
+        const glm::dvec3 d = cameraDirection(scene.camera, w, h, 16, 12);
+        const glm::dvec3 expected
+            = phongTerm(scene, m, m.diffuse, glm::dvec3(0.0), {0, 1, 0}, d, [v](const Light &) { return v; });
+        qInfo("V = %d/%d: centre %s, expected %s", unblocked, light.samples,
+            qPrintable(describe(pixel(penumbra, 16, 12))), qPrintable(describe(expected)));
+        QVERIFY(near(pixel(penumbra, 16, 12), expected));
+    }
+
+    void threadCountDoesNotChangeTheImage()
+    {
+        // Glass, mirror and chalk, a soft light and four samples per pixel: 1 and 2 workers
+        // give the same bits and the same statistics.
+        Scene scene = skyScene();
+        scene.ambient = {0.2, 0.2, 0.2};
+        scene.render.samplesPerPixel = 4;
+        addUnitSphere(scene, addMaterial(scene, transport(1.5)));
+        scene.spheres.push_back({{1.6, 0.3, -0.5}, 0.5, addMaterial(scene, transport(0.0))});
+        scene.boxes.push_back({{-2.5, -0.5, -1}, {-1.5, 0.5, 0}, addMaterial(scene, chalk(0.6))});
+        scene.planes.push_back({{-10, -1, 10}, {20, 0, 0}, {0, 0, -20}, addMaterial(scene, chalk(1.0))});
+        Light light = pointLight({2, 4, 3}, {1, 1, 1});
+        light.radius = 0.3;
+        light.samples = 8;
+        scene.lights = {light};
+        ReferenceStats one, two;
+        const Image a = renderReference(scene, 32, 24, 1, &one);
+        const Image b = renderReference(scene, 32, 24, 2, &two);
+        QVERIFY(a.pixels == b.pixels);
+        QCOMPARE(one.raysTraced, two.raysTraced);
+        QCOMPARE(one.raysDropped, two.raysDropped);
+        QCOMPARE(one.maxEnergyError, two.maxEnergyError);
+        QCOMPARE(countNonFinite(a), 0LL);
+    }
+
+    void glassSceneConservesEnergy()
+    {
+        // At every mirror and dielectric hit the spawned powers add up to p (1 - phong_factor).
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(1.5)));
+        scene.spheres.push_back({{0.8, 0.6, 1.2}, 0.3, addMaterial(scene, transport(1.0 / 1.33))});
+        scene.boxes.push_back({{-2, -1, -1}, {-1, 0, 0}, addMaterial(scene, transport(2.4))});
+        Material tinted = chalk(0.25);
+        tinted.eta = 1.2;
+        scene.planes.push_back({{-10, -1.5, 10}, {20, 0, 0}, {0, 0, -20}, addMaterial(scene, tinted)});
+        scene.lights = {pointLight({2, 4, 3}, {1, 1, 1})};
+        scene.render.maxDepth = 12;
+        scene.render.queueSize = 64;
+        ReferenceStats stats;
+        const Image rendered = renderReference(scene, 48, 36, 0, &stats);
+        qInfo("%lld rays traced, %lld dropped, worst relative energy error %.3g", stats.raysTraced, stats.raysDropped,
+            stats.maxEnergyError);
+        QVERIFY(stats.maxEnergyError < 1e-12);
+        QVERIFY(stats.raysTraced > 4 * 48 * 36);
+        QCOMPARE(countNonFinite(rendered), 0LL);
+    }
+
+    void awkwardScenesStayFinite()
+    {
+        // The camera inside a glass ball inside a glass box, a light on a surface, extreme
+        // indices, a zero-power ray let through by min_power 0: no NaN or Inf anywhere.
+        Scene scene = skyScene();
+        scene.camera.position = {0, 0, 0.2};
+        scene.ambient = {0.1, 0.1, 0.1};
+        scene.render.minPower = 0.0;
+        scene.render.samplesPerPixel = 2;
+        addUnitSphere(scene, addMaterial(scene, transport(10.0)));
+        scene.boxes.push_back({{-3, -3, -3}, {3, 3, 3}, addMaterial(scene, transport(0.1))});
+        Material half = chalk(0.5);
+        half.eta = 1.0;
+        scene.spheres.push_back({{0, -0.5, 0}, 0.25, addMaterial(scene, half)});
+        Light onSurface = pointLight({0, 1, 0}, {1, 1, 1});
+        onSurface.radius = 0.2;
+        onSurface.samples = 4;
+        scene.lights = {onSurface, pointLight({0, -0.25, 0}, {1, 1, 1})};
+        ReferenceStats stats;
+        const Image rendered = renderReference(scene, 24, 18, 0, &stats);
+        qInfo("%lld rays traced, %lld dropped", stats.raysTraced, stats.raysDropped);
+        QCOMPARE(countNonFinite(rendered), 0LL);
+        QVERIFY(stats.maxEnergyError < 1e-12);
+    }
+};
+
+QTEST_GUILESS_MAIN(ReferenceTracerTest)
+#include "test_reference_tracer.moc"
