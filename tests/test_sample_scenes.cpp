@@ -1,6 +1,6 @@
 // Every sample scene in scenes/, traced by glsl.frag and checked against what does not
 // share its code: the CPU reference tracer (double precision), and across backends.
-//   GLSL (EGL) vs CPU reference: PSNR >= 35 dB and at most 0.5% of pixels with a
+//   GLSL (EGL) vs CPU reference: PSNR >= 38 dB and at most 0.3% of pixels with a
 //     channel off by more than 0.1 (edges where float and double disagree on a hit);
 //   EGL vs OSMesa: every channel within 1/255;
 //   specialised vs full shader (--no-specialize): every channel within 1e-5;
@@ -22,24 +22,24 @@ using namespace rt;
 namespace {
 
 constexpr int width = 160, height = 120;
-constexpr double minPsnr = 35.0;
-constexpr double edgeThreshold = 0.1, maxEdgeFraction = 0.005;
+constexpr double minPsnr = 38.0;
+constexpr double edgeThreshold = 0.1, maxEdgeFraction = 0.003;
 constexpr double backendTolerance = 1.0 / 255.0;
 constexpr double specialisationTolerance = 1e-5;
 
 // A headless context with its renderer; only one is current at a time (GLVND allows one
 // current context per thread).
-struct Backend {
+struct TracerBackend {
     std::unique_ptr<HeadlessContext> context;
     std::unique_ptr<RayRenderer> renderer;
 
-    explicit Backend(rt::Backend which)
+    explicit TracerBackend(rt::Backend which)
         : context(createHeadlessContext(which, GlProfile::Core45))
         , renderer(std::make_unique<RayRenderer>(context->resolver()))
     {
         context->doneCurrent();
     }
-    ~Backend()
+    ~TracerBackend()
     {
         context->makeCurrent();
         renderer.reset();
@@ -59,7 +59,7 @@ struct Backend {
 
 class SampleScenesTest : public QObject {
     Q_OBJECT
-    std::unique_ptr<Backend> m_egl, m_osmesa;
+    std::unique_ptr<TracerBackend> m_egl, m_osmesa;
 
     void checkDifference(const QString &name, const Image &actual, const Image &expected, double psnrAtLeast,
                          double threshold, double fractionAtMost)
@@ -77,8 +77,8 @@ class SampleScenesTest : public QObject {
 private slots:
     void initTestCase()
     {
-        m_egl = std::make_unique<Backend>(rt::Backend::Egl);
-        m_osmesa = std::make_unique<Backend>(rt::Backend::OsMesa);
+        m_egl = std::make_unique<TracerBackend>(rt::Backend::Egl);
+        m_osmesa = std::make_unique<TracerBackend>(rt::Backend::OsMesa);
     }
 
     void cleanupTestCase()
