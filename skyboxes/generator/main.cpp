@@ -54,7 +54,7 @@ int main(int argc, char **argv)
         if (arg == "--size" && i + 1 < argc) {
             char *end = nullptr;
             const long value = std::strtol(argv[++i], &end, 10);
-            // Even, so the planet's 2:1 texture keeps whole rows; 4096 keeps a set under ~300 MB in memory.
+            // Even, so the planet's 2:1 texture keeps whole rows; at most 4096, a 200 MB float image.
             if (!end || *end != '\0' || value < 2 || value > 4096 || value % 2 != 0)
                 return usage(std::string("--size wants an even number from 2 to 4096, not ") + argv[i]);
             size = static_cast<int>(value);
