@@ -99,11 +99,13 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
     const QueuedRay reflectedRay {
         {offsetRayOrigin(hit.point, facingNormal, reflected, camera), reflected}, q * fresnel.kr, depth};
 
-    // Energy: the spawned powers must add up to q before any is dropped (q = 0 only for a
-    // ray of power 0, which min_power 0 lets through and which has nothing to conserve).
+    // Energy: the spawned powers must add up to q before any is dropped. They are added by
+    // magnitude so that a share below 0 (a kr outside [0, 1]) shows as an error too. q = 0
+    // only for a ray of power 0, which min_power 0 lets through and which has nothing to keep.
     const double refractedPower = fresnel.transmitted ? q * (1.0 - fresnel.kr) : 0.0;
     if (q > 0.0) {
-        const double energyError = std::abs(reflectedRay.power + refractedPower - q) / q;
+        const double spawned = std::abs(reflectedRay.power) + std::abs(refractedPower);
+        const double energyError = std::abs(spawned - q) / q;
         m_stats.maxEnergyError = std::max(m_stats.maxEnergyError, energyError);
     }
 

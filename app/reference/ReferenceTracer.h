@@ -13,7 +13,7 @@ namespace rt {
 struct ReferenceStats {
     long long raysTraced = 0; // queue rays traced (primary, reflected, refracted); not shadow rays
     long long raysDropped = 0; // spawned rays not enqueued: too deep, too weak, or queue full
-    // Largest |reflected + refracted - q| / q over all mirror and dielectric hits, q the
+    // Largest |(|reflected| + |refracted|) - q| / q over all mirror and dielectric hits, q the
     // power p (1 - phong_factor) the hit hands on (before any ray is dropped).
     double maxEnergyError = 0;
 };
