@@ -34,8 +34,8 @@ glm::dvec3 PixelTracer::pixel(int i, int j)
 
 glm::dvec3 PixelTracer::traceSample(const Ray &primary)
 {
-    // The primary ray always starts the queue (§5.7: "first the first ray is added"); the
-    // queue's rules below apply to the rays hits spawn.
+    // The primary ray always starts the queue (§5.7; conventions: "the primary ray always
+    // fits"); the queue's rules below apply to the rays hits spawn.
     glm::dvec3 color(0.0);
     m_queue.push({primary, 1.0, 0});
     while (!m_queue.empty()) {
