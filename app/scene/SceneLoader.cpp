@@ -571,6 +571,7 @@ Material SceneReader::readMaterial(const QString &name, const QJsonValue &value,
         const QString file = text(o.value("texture"), texturePath);
         if (file.isEmpty())
             fail(texturePath, "must name an image file, got an empty string");
+        // This material's index: the materials read so far.
         m_textures.push_back({static_cast<int>(m_materialNames.size()), file, texturePath});
     }
     return m;
