@@ -8,12 +8,13 @@
 #   reference/ CPU reference tracer in double precision
 #   cli/       the command-line contract (render, reference, stats)
 #   window/    RayWindow, the interactive QOpenGLWindow
+#   bench/     raytrace --bench: accuracy knobs against time per frame
 # While the project is being assembled a folder joins the build once it has its CMakeLists.txt.
-foreach(module image skybox scene context shader gl reference cli window)
+foreach(module image skybox scene context shader gl reference cli window bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()
 
 add_executable(raytrace main.cpp)
-target_link_libraries(raytrace PRIVATE rt_cli Qt5::Core rt_warnings)
+target_link_libraries(raytrace PRIVATE rt_cli rt_bench Qt5::Core rt_warnings)

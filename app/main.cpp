@@ -2,6 +2,8 @@
 //   raytrace [SCENE]                 the RayWindow; with no display, a headless render
 //   raytrace --render SCENE ...      GLSL tracer, headless (EGL or OSMesa)
 //   raytrace --reference SCENE ...   CPU reference tracer
+//   raytrace --bench SCENE...        accuracy knobs against time (app/bench)
+#include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
 #include "cli/RenderCommands.h"
 
@@ -56,6 +58,8 @@ int main(int argc, char **argv)
         return rt::runRender(options);
     case rt::CliOptions::Mode::Reference:
         return rt::runReference(options);
+    case rt::CliOptions::Mode::Bench:
+        return rt::runBench(options);
     case rt::CliOptions::Mode::Window:
         break;
     }

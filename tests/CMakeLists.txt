@@ -48,3 +48,6 @@ rt_add_test(test_reference_light_sampling SOURCES test_reference_light_sampling.
 rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
 rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)
+
+# --- raytrace --bench (app/bench): a tiny sweep, its CSV, Pareto flags and plot
+rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)

@@ -31,11 +31,22 @@ struct Parser {
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
+    // --bench SCENE... (app/bench)
+    QCommandLineOption bench {QStringLiteral("bench"),
+        QStringLiteral("Sweep the accuracy knobs of each SCENE against time per frame (docs/accuracy-costs.md).")};
+    QCommandLineOption out {QStringLiteral("out"),
+        QStringLiteral("--bench: folder for bench.csv, bench.md, bench.png (default bench-out)."),
+        QStringLiteral("DIR")};
+    QCommandLineOption rounds {QStringLiteral("rounds"),
+        QStringLiteral("--bench: timed frames per variant (default 5)."), QStringLiteral("N")};
+    QCommandLineOption knobs {QStringLiteral("knobs"),
+        QStringLiteral("--bench: only these knobs, e.g. max_depth,samples_per_pixel."), QStringLiteral("LIST")};
 
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, help});
+        parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
     }
@@ -49,6 +60,62 @@ int positiveInt(const QString &text, const char *option, int maximum)
         throw UsageError(std::string("--") + option + " needs a whole number from 1 to " + std::to_string(maximum)
             + ", got \"" + text.toStdString() + "\"");
     return value;
+}
+
+void parseSize(const QString &text, CliOptions &options)
+{
+    static const QRegularExpression sizePattern(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+    const QRegularExpressionMatch size = sizePattern.match(text);
+    if (!size.hasMatch())
+        throw UsageError("--size wants WxH, e.g. 640x480, got \"" + text.toStdString() + "\"");
+    options.width = positiveInt(size.captured(1), "size width", limits::maxImageSide * 4);
+    options.height = positiveInt(size.captured(2), "size height", limits::maxImageSide * 4);
+}
+
+Backend parseBackendOption(const QString &text)
+{
+    const auto backend = parseBackend(text.toStdString());
+    if (!backend)
+        throw UsageError("--backend is egl or osmesa, got \"" + text.toStdString() + "\"");
+    return *backend;
+}
+
+// --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa].
+// The knob names are checked by the bench itself, which knows them.
+CliOptions parseBench(const Parser &p)
+{
+    for (const auto *excluded : {&p.render, &p.reference})
+        if (p.parser.isSet(*excluded))
+            throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
+    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads})
+        if (p.parser.isSet(*notBench))
+            throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
+    CliOptions options;
+    options.mode = CliOptions::Mode::Bench;
+    for (const QString &scene : p.parser.positionalArguments())
+        options.benchScenes.push_back(scene.toStdString());
+    if (options.benchScenes.empty())
+        throw UsageError("--bench needs at least one SCENE");
+    options.width = 320;
+    options.height = 240;
+    if (p.parser.isSet(p.size))
+        parseSize(p.parser.value(p.size), options);
+    if (p.parser.isSet(p.out)) {
+        options.benchOutDir = p.parser.value(p.out).toStdString();
+        if (options.benchOutDir.empty())
+            throw UsageError("--out needs a folder");
+    }
+    if (p.parser.isSet(p.rounds))
+        options.benchRounds = positiveInt(p.parser.value(p.rounds), "rounds", 1000);
+    if (p.parser.isSet(p.knobs)) {
+        for (const QString &knob : p.parser.value(p.knobs).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            options.benchKnobs.push_back(knob.trimmed().toStdString());
+        if (options.benchKnobs.empty())
+            throw UsageError("--knobs needs at least one knob name");
+    }
+    if (p.parser.isSet(p.backend))
+        options.backend = parseBackendOption(p.parser.value(p.backend));
+    return options;
 }
 
 } // namespace
@@ -69,6 +136,11 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.mode = CliOptions::Mode::Help;
         return options;
     }
+    if (p.parser.isSet(p.bench))
+        return parseBench(p);
+    for (const auto *benchOnly : {&p.out, &p.rounds, &p.knobs})
+        if (p.parser.isSet(*benchOnly))
+            throw UsageError("--" + benchOnly->names().last().toStdString() + " needs --bench");
     const bool render = p.parser.isSet(p.render), reference = p.parser.isSet(p.reference);
     if (render && reference)
         throw UsageError("--render and --reference exclude each other");
@@ -97,12 +169,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
         throw UsageError("cannot write an image format for \"" + options.outputPath + "\" (use .png or .exr)");
     if (!p.parser.isSet(p.size))
         throw UsageError("--size WxH is required with --render and --reference");
-    static const QRegularExpression sizePattern(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
-    const QRegularExpressionMatch size = sizePattern.match(p.parser.value(p.size));
-    if (!size.hasMatch())
-        throw UsageError("--size wants WxH, e.g. 640x480, got \"" + p.parser.value(p.size).toStdString() + "\"");
-    options.width = positiveInt(size.captured(1), "size width", limits::maxImageSide * 4);
-    options.height = positiveInt(size.captured(2), "size height", limits::maxImageSide * 4);
+    parseSize(p.parser.value(p.size), options);
     if (p.parser.isSet(p.frames))
         options.frames = positiveInt(p.parser.value(p.frames), "frames", 100000);
     options.stats = p.parser.isSet(p.stats);
@@ -110,10 +177,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
     if (p.parser.isSet(p.backend)) {
         if (reference)
             throw UsageError("--backend applies to --render; the reference tracer runs on the CPU");
-        const auto backend = parseBackend(p.parser.value(p.backend).toStdString());
-        if (!backend)
-            throw UsageError("--backend is egl or osmesa, got \"" + p.parser.value(p.backend).toStdString() + "\"");
-        options.backend = *backend;
+        options.backend = parseBackendOption(p.parser.value(p.backend));
     }
     if (p.parser.isSet(p.threads)) {
         bool ok = false;

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -17,7 +18,7 @@ public:
 };
 
 struct CliOptions {
-    enum class Mode { Window, Render, Reference, Help };
+    enum class Mode { Window, Render, Reference, Bench, Help };
     Mode mode = Mode::Window;
     std::string scenePath; // empty: the built-in scene
     std::string outputPath;
@@ -27,6 +28,12 @@ struct CliOptions {
     bool stats = false;
     bool specialize = true; // --no-specialize compiles every effect in (the baseline)
     int threads = 0; // CPU reference: 0 = all cores
+
+    // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
+    std::vector<std::string> benchScenes;
+    std::string benchOutDir = "bench-out"; // --out DIR
+    int benchRounds = 5; // --rounds N: timed frames per variant, interleaved
+    std::vector<std::string> benchKnobs; // --knobs a,b: empty = every knob
 };
 
 // Throws UsageError for anything the contract does not allow.

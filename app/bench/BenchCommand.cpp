@@ -1,0 +1,147 @@
+#include "bench/BenchCommand.h"
+
+#include "bench/BenchPlan.h"
+#include "bench/BenchPlot.h"
+#include "bench/BenchReport.h"
+#include "bench/BenchRunner.h"
+#include "image/ImageFile.h"
+#include "scene/SceneLoader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QGuiApplication>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace rt {
+
+namespace {
+
+int fail(int status, const std::string &message)
+{
+    std::cerr << "raytrace: " << message << std::endl;
+    return status;
+}
+
+std::string knobList()
+{
+    std::string list;
+    for (const Knob knob : allKnobs())
+        list += (list.empty() ? "" : ", ") + knobName(knob);
+    return list;
+}
+
+// The first "model name" of /proc/cpuinfo, e.g. "AMD EPYC".
+std::string cpuModel()
+{
+    QFile file(QStringLiteral("/proc/cpuinfo"));
+    if (file.open(QIODevice::ReadOnly)) {
+        for (const QByteArray &line : file.readAll().split('\n')) {
+            if (line.startsWith("model name")) {
+                const int colon = line.indexOf(':');
+                return line.mid(colon + 1).trimmed().toStdString();
+            }
+        }
+    }
+    return "unknown CPU";
+}
+
+// The 1-minute load average: the numbers mean little when other work shares the cores.
+std::string loadAverage()
+{
+    QFile file(QStringLiteral("/proc/loadavg"));
+    if (!file.open(QIODevice::ReadOnly))
+        return "unknown";
+    return file.readAll().split(' ').value(0).toStdString();
+}
+
+// QPainter's text needs a QGuiApplication. The bench shows no window, so it takes the
+// offscreen platform unless the user chose one.
+std::unique_ptr<QGuiApplication> ensureGuiApplication()
+{
+    if (QCoreApplication::instance()) {
+        if (!qobject_cast<QGuiApplication *>(QCoreApplication::instance()))
+            throw std::runtime_error("the bench plot needs a QGuiApplication, and a non-GUI application exists");
+        return nullptr;
+    }
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "raytrace";
+    static char *argv[] = {name, nullptr};
+    return std::make_unique<QGuiApplication>(argc, argv);
+}
+
+} // namespace
+
+int runBench(const CliOptions &options)
+{
+    std::vector<Knob> knobs;
+    for (const std::string &name : options.benchKnobs) {
+        const auto knob = parseKnob(name);
+        if (!knob)
+            return fail(2, "--knobs: unknown knob \"" + name + "\" (known: " + knobList() + ")");
+        knobs.push_back(*knob);
+    }
+    if (knobs.empty())
+        knobs = allKnobs();
+
+    std::vector<Scene> scenes;
+    try {
+        for (const std::string &path : options.benchScenes)
+            scenes.push_back(loadSceneFile(path));
+    } catch (const SceneError &e) {
+        return fail(2, e.what());
+    }
+
+    try {
+        const std::unique_ptr<QGuiApplication> application = ensureGuiApplication();
+        const QString outDir = QString::fromStdString(options.benchOutDir);
+        if (!QDir().mkpath(outDir))
+            return fail(1, "cannot create the folder " + options.benchOutDir);
+
+        std::vector<BenchPlan> plans;
+        std::size_t totalPoints = 0;
+        for (const Scene &scene : scenes) {
+            plans.push_back(planBench(scene, knobs, options.width, options.height));
+            totalPoints += plans.back().pointCount();
+        }
+        const std::string loadAtStart = loadAverage();
+        BenchRunner runner(options.backend, options.benchRounds, totalPoints,
+            [](const std::string &line) { std::cerr << line << std::endl; });
+        std::vector<SceneResult> results;
+        for (std::size_t i = 0; i < scenes.size(); ++i) {
+            const std::string &path = options.benchScenes[i];
+            const std::string name = QFileInfo(QString::fromStdString(path)).completeBaseName().toStdString();
+            results.push_back(runner.run(name, path, scenes[i], plans[i]));
+            markParetoFront(results.back().points);
+        }
+
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        const std::string machine = cpuModel() + ", " + std::to_string(cores) + " cores, "
+            + (results.empty() ? std::string("no GL") : results.front().glRenderer) + "; load average " + loadAtStart
+            + " at the start, " + loadAverage() + " at the end";
+        const std::string base = QDir(outDir).filePath(QStringLiteral("bench")).toStdString();
+        writeTextFile(base + ".csv", benchCsv(results));
+        writeTextFile(base + ".md", benchMarkdown(results, machine));
+        writeImage(base + ".png", imageFromQImage(plotBench(results, machine)));
+        for (const SceneResult &result : results) {
+            if (const auto speedup = specializationSpeedup(result)) {
+                std::fprintf(stdout, "%s: specialised shader %.1f ms, full %.1f ms per frame: %.2fx\n",
+                    result.name.c_str(), speedup->specializedMs, speedup->fullMs, speedup->ratio());
+            }
+        }
+        std::cout << "raytrace: wrote " << base << ".csv, .md and .png" << std::endl;
+        return 0;
+    } catch (const GlContextError &e) {
+        return fail(1, std::string("no GL context: ") + e.what());
+    } catch (const std::exception &e) {
+        return fail(1, e.what());
+    }
+}
+
+} // namespace rt
