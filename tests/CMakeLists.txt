@@ -49,5 +49,24 @@ rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
 rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)
 
+# --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
+rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)
+rt_add_test(test_bounce_materials SOURCES test_bounce_materials.cpp LIBS rt_bounce)
+rt_add_test(test_bounce_sphere_mesh SOURCES test_bounce_sphere_mesh.cpp LIBS rt_bounce)
+rt_add_test(test_bounce_scene SOURCES test_bounce_scene.cpp LIBS rt_bounce)
+rt_add_test(test_bounce_skybox SOURCES test_bounce_skybox.cpp LIBS rt_bounce)
+rt_add_test(test_bounce_render SOURCES test_bounce_render.cpp test_bounce_support.h LIBS rt_bounce)
+rt_add_test(test_bounce_cli SOURCES test_bounce_cli.cpp)
+add_dependencies(test_bounce_cli bounce_demo)
+target_compile_definitions(test_bounce_cli PRIVATE RT_BOUNCE_DEMO_BINARY="$<TARGET_FILE:bounce_demo>")
+# The window needs an X server: the test runs under xvfb-run with Qt's xcb platform,
+# searching a free display from 170 up (its own start, so parallel tests do not race).
+add_executable(test_bounce_window test_bounce_window.cpp test_bounce_support.h)
+target_link_libraries(test_bounce_window PRIVATE rt_test_support rt_warnings rt_bounce)
+add_test(NAME test_bounce_window
+  COMMAND xvfb-run -a -n 170 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_bounce_window>)
+set_tests_properties(test_bounce_window PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_bounce_window")
+
 # --- raytrace --bench (app/bench): a tiny sweep, its CSV, Pareto flags and plot
 rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
