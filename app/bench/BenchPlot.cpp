@@ -83,9 +83,11 @@ struct LogAxis {
     }
 };
 
+// Plain decimals ("2000", "0.005"), never exponents: the axes span a few decades at most.
 QString tickLabel(double value)
 {
-    return QString::number(value, 'g', 3);
+    return QString::number(
+        value, 'f', value >= 1.0 ? 0 : std::max(0, static_cast<int>(-std::floor(std::log10(value)))));
 }
 
 double plottedRmse(const PointResult &point)
@@ -277,9 +279,11 @@ void drawPanel(QPainter &painter, const QRect &area, const SceneResult &result, 
     painter.drawRect(QRectF(legendLeft + 6, row - 7, 14, 14));
     painter.drawText(legendLeft + 34, row + 5, QStringLiteral("the scene's setting"));
     row += 24;
-    painter.setFont(font(11));
-    painter.drawText(QRect(legendLeft, row, marginRight - 80, 60), Qt::TextWordWrap,
-        QStringLiteral("RMSE 0 (an exact match) is drawn at %1").arg(smallestPlottedRmse));
+    if (rmseLow <= smallestPlottedRmse) {
+        painter.setFont(font(11));
+        painter.drawText(QRect(legendLeft, row, marginRight - 80, 60), Qt::TextWordWrap,
+            QStringLiteral("RMSE 0 (an exact match) is drawn at %1").arg(tickLabel(smallestPlottedRmse)));
+    }
 }
 
 } // namespace

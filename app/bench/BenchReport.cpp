@@ -110,7 +110,8 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
                << psnrText(result.floatVsDouble->psnr, "%.1f") << " dB, "
                << format("%.2f", 100.0 * result.floatVsDouble->fractionOver)
                << "% of pixels off by more than 1/255; GLSL " << format("%.1f", glslMs) << " ms vs CPU "
-               << format("%.0f", cpuMs) << " ms per frame (" << format("%.0f", cpuMs / glslMs) << "x).\n";
+               << format("%.0f", cpuMs) << " ms per frame (the CPU takes " << format("%.2f", cpuMs / glslMs)
+               << "x the GLSL time).\n";
         }
         for (const SkippedKnob &skipped : result.skipped)
             md << "- Not swept: " << knobName(skipped.knob) << " (" << skipped.reason << ").\n";
