@@ -192,25 +192,30 @@ void BounceScene::placeLight()
     m_gl->glLightfv(GL_LIGHT0, GL_POSITION, glm::value_ptr(position));
 }
 
+// The model transforms of §2.1 for the ball: moved to where the physics has it (§2.3),
+// the mesh's poles turned from the document's z axis onto the world's vertical y axis,
+// the unit mesh scaled to the ball's radius (GL_NORMALIZE keeps the normals unit).
+void BounceScene::placeBall()
+{
+    const glm::vec3 centre = ballCentre();
+    const float radius = static_cast<float>(layout::ballRadius);
+    m_gl->glTranslatef(centre.x, centre.y, centre.z);
+    m_gl->glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);
+    m_gl->glScalef(radius, radius, radius);
+}
+
 void BounceScene::drawScene()
 {
     const FixedFunctionGl &gl = *m_gl;
     gl.glEnable(GL_LIGHTING);
 
-    // The ball: moved to where the physics has it (§2.3); the mesh's poles turned from
-    // the document's z axis onto the world's vertical y axis; the unit mesh scaled to
-    // the ball's radius (GL_NORMALIZE keeps the normals unit).
     gl.glMaterialfv(GL_FRONT, GL_AMBIENT, m_amb[m_mat]);
     gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, m_diff[m_mat]);
     gl.glMaterialfv(GL_FRONT, GL_SPECULAR, m_spec[m_mat]);
     gl.glMaterialfv(GL_FRONT, GL_SHININESS, m_shinn[m_mat]);
     gl.glMaterialfv(GL_FRONT, GL_EMISSION, noEmission);
-    const glm::vec3 centre = ballCentre();
-    const float radius = static_cast<float>(layout::ballRadius);
     gl.glPushMatrix();
-    gl.glTranslatef(centre.x, centre.y, centre.z);
-    gl.glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);
-    gl.glScalef(radius, radius, radius);
+    placeBall();
     drawMesh(m_ballMesh);
     gl.glPopMatrix();
 
@@ -255,12 +260,9 @@ void BounceScene::drawGround()
 void BounceScene::drawShadow(const glm::mat4 &view)
 {
     const FixedFunctionGl &gl = *m_gl;
-    const glm::vec3 centre = ballCentre();
-    const float radius = static_cast<float>(layout::ballRadius);
-    const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), centre), glm::vec3(radius));
-    gl.glMatrixMode(GL_MODELVIEW);
     gl.glPushMatrix();
-    gl.glLoadMatrixf(glm::value_ptr(view * floorShadowMatrix(lightPosition()) * model));
+    gl.glLoadMatrixf(glm::value_ptr(view * floorShadowMatrix(lightPosition())));
+    placeBall();
     gl.glColor4f(0.0f, 0.0f, 0.0f, layout::shadowAlpha);
     drawMesh(m_ballMesh);
     gl.glPopMatrix();

@@ -79,6 +79,7 @@ private:
     void drawGround(); // the floor quad grid, lit, alpha 0.5 (§3.2 (3))
     void drawShadow(const glm::mat4 &view);
     void drawMesh(const SphereMesh &mesh);
+    void placeBall();
     void placeLight();
     void loadChosenSkybox();
 

@@ -60,7 +60,7 @@ void BounceWindow::releaseGl()
 void BounceWindow::fail(const QString &message)
 {
     m_timer.stop();
-    m_gl.reset();
+    releaseGl();
     emit failed(message);
 }
 

@@ -1,6 +1,6 @@
 // Tests for bounce_demo/SkyBox: the six face quads show, in every direction, the texel
 // that OpenGL's cube-map rule (OpenGL 4.6 table 8.19, the project's skybox convention)
-// selects. The expected pictures are computed here on the CPU from the face images.
+// selects. The expected pictures come from the CPU reference tracer's skybox lookup.
 #include "FixedFunctionGl.h"
 #include "HeadlessRender.h"
 #include "SkyBox.h"
@@ -8,6 +8,7 @@
 
 #include "context/HeadlessContext.h"
 #include "image/ImageFile.h"
+#include "reference/SkyboxLookup.h"
 #include "skybox/SkyboxLoader.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -18,8 +19,8 @@
 #include <QDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <array>
-#include <cmath>
 #include <memory>
 
 using namespace rt;
@@ -46,50 +47,8 @@ glm::dmat4 viewProjection(const View &view)
     return glm::perspective(glm::radians(90.0), 1.0, 0.1, 10.0) * glm::lookAt(glm::dvec3(0.0), view.forward, view.up);
 }
 
-// Table 8.19: the major axis picks the face (ties to X, then Y, then Z), then
-// s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2, t = 0 the image's top row.
-struct FaceCoordinate {
-    int face;
-    double s, t;
-};
-FaceCoordinate cubeMapLookup(const glm::dvec3 &d)
-{
-    const glm::dvec3 a = glm::abs(d);
-    int face;
-    double sc, tc, ma;
-    if (a.x >= a.y && a.x >= a.z) {
-        face = d.x >= 0 ? 0 : 1;
-        sc = d.x >= 0 ? -d.z : d.z;
-        tc = -d.y;
-        ma = a.x;
-    } else if (a.y >= a.z) {
-        face = d.y >= 0 ? 2 : 3;
-        sc = d.x;
-        tc = d.y >= 0 ? d.z : -d.z;
-        ma = a.y;
-    } else {
-        face = d.z >= 0 ? 4 : 5;
-        sc = d.z >= 0 ? d.x : -d.x;
-        tc = -d.y;
-        ma = a.z;
-    }
-    return {face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)};
-}
-
-// GL_LINEAR with GL_CLAMP_TO_EDGE within one face: texel centres at (x + 0.5) / W.
-glm::dvec3 bilinear(const Image &face, double s, double t)
-{
-    const double x = s * face.width - 0.5, y = t * face.height - 0.5;
-    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-    const double fx = x - x0, fy = y - y0;
-    auto texel = [&](int i, int j) {
-        return glm::dvec3(face.at(std::clamp(i, 0, face.width - 1), std::clamp(j, 0, face.height - 1)));
-    };
-    return glm::mix(
-        glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx), glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
-}
-
-// What the view should show: the cube-map lookup of each pixel's direction.
+// What the view should show: the CPU reference tracer's skybox lookup (table 8.19,
+// bilinear within a face) of each pixel's direction, so the demo's sky is the tracer's.
 Image expectedView(const CubeMap &cube, const View &view)
 {
     const glm::dmat4 inverse = glm::inverse(viewProjection(view));
@@ -98,8 +57,7 @@ Image expectedView(const CubeMap &cube, const View &view)
         for (int x = 0; x < viewSize; ++x) {
             const glm::dvec4 p
                 = inverse * glm::dvec4(2.0 * (x + 0.5) / viewSize - 1.0, 1.0 - 2.0 * (y + 0.5) / viewSize, 1.0, 1.0);
-            const FaceCoordinate c = cubeMapLookup(glm::dvec3(p) / p.w);
-            image.set(x, y, glm::vec3(bilinear(cube.faces[std::size_t(c.face)], c.s, c.t)));
+            image.set(x, y, glm::vec3(reference::skyboxLookup(cube, glm::dvec3(p) / p.w)));
         }
     }
     return image;
