@@ -67,10 +67,17 @@ bool line_sphere_intersection(in vec3 origin, in vec3 direction, in sphere s, ou
         return false; // the line touches the sphere exactly at its own origin
     float t_near = min(q, c / q);
     float t_far = max(q, c / q);
-    // The document's rule: origin inside (c < 0) -> the root beyond it; else the nearer.
-    dist = c < 0.0 ? t_far : t_near;
+    // The document's rule, as the nearest root beyond the origin: from inside (c < 0) that
+    // is the far one. Not chosen by the sign of c: an origin on the surface as float sees
+    // it (c = 0, e.g. a ray offset by less than a float step near a sphere of radius 1e4)
+    // has roots 0 and the far side, and t = 0 is no hit (tests/test_shader_numerics.cpp).
+    dist = t_near > 0.0 ? t_near : t_far;
     return dist > 0.0;
 }
+
+// Rounding error bound of a triple product relative to its terms' size: 16 unit roundoffs (2^-24),
+// covering the dozen operations of u and v with room to spare.
+const float EDGE_SLACK = 16.0 * 5.96e-8;
 
 // Section 5.4: solve O + tD = P + u w + v h by Cramer's rule with the triple products
 // the document rearranges; the hit is inside for 0 <= u, v <= 1 (edges included).
@@ -83,12 +90,19 @@ bool line_plane_intersection(in vec3 origin, in vec3 direction, in plane p, out 
         return false;
     float inv_det = 1.0 / det;
     vec3 e = origin - p.point;
+    // The edge rule, widened by u's and v's own rounding error (EDGE_SLACK times the size of
+    // the terms of their triple products over det): two faces that share an edge, a box's,
+    // could otherwise both reject a ray through it, a crack (tests/test_shader_numerics.cpp).
+    // An edge moves outward by ~1e-6 of its distance from the ray's origin: far below a pixel.
+    float e_length = length(e);
+    float u_slack = EDGE_SLACK * e_length * length(d_cross_h) * abs(inv_det);
     float u = dot(e, d_cross_h) * inv_det;
-    if (u < 0.0 || u > 1.0)
+    if (u < -u_slack || u > 1.0 + u_slack)
         return false;
     vec3 e_cross_w = cross(e, p.width);
+    float v_slack = EDGE_SLACK * e_length * length(p.width) * abs(inv_det);
     float v = dot(direction, e_cross_w) * inv_det;
-    if (v < 0.0 || v > 1.0)
+    if (v < -v_slack || v > 1.0 + v_slack)
         return false;
     dist = dot(p.height, e_cross_w) * inv_det;
     return dist > 0.0;

@@ -1,0 +1,968 @@
+// Shader unit harness: the GLSL tracer's own intersection and optics functions
+// (raytrace_shaders/geometry.glsl and optics.glsl, the very files glsl.frag includes,
+// assembled by app/shader/ShaderSource) compiled into a small compute shader, fed tables
+// of hard inputs through a buffer, and compared with expectations worked out here in
+// long double from the same float inputs the GPU saw. So the error measured is the
+// shader's arithmetic alone, in single precision, on the driver that runs it.
+//
+// The CPU reference (app/reference) is run on the same tables against the same
+// expectations, with bounds for double precision.
+//
+// Every table is printed: case, quantity, exact value, shader error, reference error,
+// bound. docs/numerical-stability.md lists the hard cases and summarises the errors.
+#include "context/HeadlessContext.h"
+#include "gl/GlFunctions.h"
+#include "reference/Optics.h"
+#include "reference/PlaneIntersection.h"
+#include "reference/RayOffset.h"
+#include "reference/SphereIntersection.h"
+#include "scene/Scene.h"
+#include "shader/ShaderSource.h"
+
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+using namespace rt;
+
+namespace {
+
+// ---- exact arithmetic --------------------------------------------------------------------
+
+// The expectations: long double (64-bit significand on x86-64) from float inputs, whose
+// products are exact in it; every formula below is also the cancellation-free one, so the
+// expectation is good to ~1e-18 relative, far beyond the float results it judges.
+using Real = long double;
+using RVec = glm::vec<3, Real>;
+
+RVec exact(const glm::vec3 &v)
+{
+    return RVec(v);
+}
+
+// Unit roundoff of the two precisions.
+constexpr double floatEps = FLT_EPSILON / 2; // 2^-24
+constexpr double doubleEps = DBL_EPSILON / 2; // 2^-53
+
+// The spacing of floats at x (the unit in the last place), for errors in ulps.
+double floatUlp(double x)
+{
+    const float f = std::abs(static_cast<float>(x));
+    return f == 0.0f ? static_cast<double>(FLT_TRUE_MIN) : static_cast<double>(std::nextafter(f, FLT_MAX) - f);
+}
+
+glm::vec3 toFloat(const glm::dvec3 &v)
+{
+    return glm::vec3(v);
+}
+
+// ---- the harness's compute shader ----------------------------------------------------------
+
+// One case and its result, as the shader's std430 buffers hold them.
+enum Kernel { SphereKernel, PlaneKernel, RefractionKernel, ReflectionKernel, OffsetKernel };
+
+struct GpuCase {
+    glm::vec4 v[6] {};
+    glm::ivec4 kernel {0};
+};
+struct GpuResult {
+    glm::vec4 a {0.0f};
+    glm::vec4 b {0.0f};
+};
+static_assert(sizeof(GpuCase) == 112 && sizeof(GpuResult) == 32, "std430 layout of the harness buffers");
+
+// The harness's own main, appended to geometry.glsl and optics.glsl. Each kernel calls
+// one function exactly as glsl.frag does (cosi = -n.v for refraction, as shade_ray).
+const char *const harnessMain = R"(
+layout(local_size_x = 64) in;
+
+struct NumericsCase { vec4 v[6]; ivec4 kernel; };
+struct NumericsResult { vec4 a; vec4 b; };
+layout(std430, binding = 0) readonly restrict buffer Cases { NumericsCase cases[]; };
+layout(std430, binding = 1) writeonly restrict buffer Results { NumericsResult results[]; };
+uniform int case_count;
+
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= case_count)
+        return;
+    NumericsCase k = cases[i];
+    vec4 a = vec4(0.0), b = vec4(0.0);
+    float dist;
+    if (k.kernel.x == 0) {        // sphere: origin, direction, centre + radius
+        bool hit = line_sphere_intersection(k.v[0].xyz, k.v[1].xyz, sphere(k.v[2].xyz, k.v[2].w, 0), dist);
+        a = vec4(hit ? 1.0 : 0.0, dist, 0.0, 0.0);
+    } else if (k.kernel.x == 1) { // plane: origin, direction, point, width, height, normal
+        plane p = plane(k.v[2].xyz, k.v[5].xyz, k.v[3].xyz, k.v[4].xyz, 0);
+        bool hit = line_plane_intersection(k.v[0].xyz, k.v[1].xyz, p, dist);
+        a = vec4(hit ? 1.0 : 0.0, dist, 0.0, 0.0);
+    } else if (k.kernel.x == 2) { // refraction: incident, normal facing it, eta
+        vec3 t;
+        float cosi = -dot(k.v[1].xyz, k.v[0].xyz);
+        float kr = refraction(k.v[0].xyz, k.v[1].xyz, cosi, t, k.v[2].x);
+        a = vec4(t, kr);
+        b = vec4(1.0 - kr, cosi, 0.0, 0.0);
+    } else if (k.kernel.x == 3) { // reflection: incident, normal
+        a = vec4(reflection(k.v[0].xyz, k.v[1].xyz), 0.0);
+    } else if (k.kernel.x == 4) { // offset: surface point, side normal
+        a = vec4(offset_from_surface(k.v[0].xyz, k.v[1].xyz), 0.0);
+    }
+    results[i] = NumericsResult(a, b);
+}
+)";
+
+class ShaderHarness {
+public:
+    ShaderHarness()
+        : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
+        , m_gl(m_context->resolver())
+    {
+        // The tracer's files as glsl.frag gets them; assembleShader puts `#version` first,
+        // so the second file's copy of that line goes.
+        const std::string version = "#version 450 core\n";
+        std::string optics = assembleShader("optics.glsl", "");
+        if (optics.rfind(version, 0) != 0)
+            throw ShaderSourceError("assembleShader no longer starts with " + version);
+        optics.erase(0, version.size());
+        const std::string source = assembleShader("geometry.glsl", "") + optics + harnessMain;
+        const GLuint shader = m_gl.CreateShader(GL_COMPUTE_SHADER);
+        const char *text = source.c_str();
+        m_gl.ShaderSource(shader, 1, &text, nullptr);
+        m_gl.CompileShader(shader);
+        GLint ok = GL_FALSE;
+        m_gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+        if (!ok)
+            throw GlError("cannot compile the harness: " + shaderLog(shader));
+        m_program = m_gl.CreateProgram();
+        m_gl.AttachShader(m_program, shader);
+        m_gl.LinkProgram(m_program);
+        m_gl.DeleteShader(shader);
+        m_gl.GetProgramiv(m_program, GL_LINK_STATUS, &ok);
+        if (!ok)
+            throw GlError("cannot link the harness");
+        m_gl.GenBuffers(2, m_buffers);
+        m_gl.check("creating the harness");
+    }
+
+    ~ShaderHarness()
+    {
+        m_gl.DeleteBuffers(2, m_buffers);
+        m_gl.DeleteProgram(m_program);
+    }
+
+    std::string renderer() const { return reinterpret_cast<const char *>(m_gl.GetString(GL_RENDERER)); }
+
+    std::vector<GpuResult> run(const std::vector<GpuCase> &cases)
+    {
+        const GLsizeiptr caseBytes = static_cast<GLsizeiptr>(cases.size() * sizeof(GpuCase));
+        const GLsizeiptr resultBytes = static_cast<GLsizeiptr>(cases.size() * sizeof(GpuResult));
+        m_gl.UseProgram(m_program);
+        m_gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, m_buffers[0]);
+        m_gl.BufferData(GL_SHADER_STORAGE_BUFFER, caseBytes, cases.data(), GL_STATIC_DRAW);
+        m_gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m_buffers[0]);
+        m_gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, m_buffers[1]);
+        m_gl.BufferData(GL_SHADER_STORAGE_BUFFER, resultBytes, nullptr, GL_DYNAMIC_READ);
+        m_gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m_buffers[1]);
+        m_gl.Uniform1i(m_gl.GetUniformLocation(m_program, "case_count"), static_cast<GLint>(cases.size()));
+        m_gl.DispatchCompute(static_cast<GLuint>((cases.size() + 63) / 64), 1, 1);
+        m_gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        std::vector<GpuResult> results(cases.size());
+        m_gl.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, resultBytes, results.data());
+        m_gl.check("running the harness");
+        return results;
+    }
+
+private:
+    std::string shaderLog(GLuint shader) const
+    {
+        GLint length = 0;
+        m_gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        m_gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+        return log.c_str();
+    }
+
+    std::unique_ptr<HeadlessContext> m_context;
+    GlFunctions m_gl;
+    GLuint m_program = 0;
+    GLuint m_buffers[2] = {};
+};
+
+// ---- the printed table ---------------------------------------------------------------------
+
+// One measured quantity of one case: the exact value, the shader's and the reference's
+// errors, each against its bound.
+struct Row {
+    QString name;
+    QString quantity;
+    double exact = 0.0;
+    double shaderError = 0.0;
+    double shaderBound = 0.0;
+    double referenceError = 0.0;
+    double referenceBound = 0.0;
+    QString unit; // how the errors are measured: "abs" (absolute), "rad" (an angle)
+    double ulpOf = NAN; // the value whose float ulp the printed ulps count: exact, unless set
+
+    bool passes() const { return shaderError <= shaderBound && referenceError <= referenceBound; }
+};
+
+// Prints the table and fails on the first row out of bounds, naming it.
+void checkTable(const char *title, const std::vector<Row> &rows)
+{
+    qInfo("%s", title);
+    qInfo("  %-44s %-10s %14s %11s %9s %11s %11s %11s %s", "case", "quantity", "exact", "shader err", "(ulps)", "bound",
+        "ref err", "ref bound", "");
+    for (const Row &row : rows) {
+        // Absolute errors of a value also in float ulps of that value, for a feel of scale.
+        const double ulpOf = std::isnan(row.ulpOf) ? row.exact : row.ulpOf;
+        const QString ulps = row.unit == QLatin1String("abs") && ulpOf != 0.0
+            ? QString::number(row.shaderError / floatUlp(ulpOf), 'f', 1)
+            : QString();
+        qInfo("  %-44s %-10s %14.7g %11.3g %9s %11.3g %11.3g %11.3g %s%s", qPrintable(row.name),
+            qPrintable(row.quantity), row.exact, row.shaderError, qPrintable(ulps), row.shaderBound, row.referenceError,
+            row.referenceBound, qPrintable(row.unit), row.passes() ? "" : "  <-- OUT OF BOUNDS");
+    }
+    for (const Row &row : rows)
+        QVERIFY2(row.passes(),
+            qPrintable(QStringLiteral("%1 %2: shader error %3 (bound %4), reference error %5 (bound %6) %7")
+                           .arg(row.name, row.quantity)
+                           .arg(row.shaderError)
+                           .arg(row.shaderBound)
+                           .arg(row.referenceError)
+                           .arg(row.referenceBound)
+                           .arg(row.unit)));
+}
+
+// A hit-or-miss outcome as an error: 0 when it agrees with the exact one, else infinite.
+constexpr double wrongOutcome = HUGE_VAL;
+
+// ---- sphere cases --------------------------------------------------------------------------
+
+struct SphereCase {
+    QString name;
+    glm::vec3 origin;
+    glm::vec3 direction;
+    glm::vec3 center;
+    float radius;
+    // Where the exact hit/miss decision is closer than float rounding can resolve (the
+    // line passes within a few ulps of tangency), only the distance of a hit is judged.
+    bool outcomeResolvable = true;
+};
+
+struct ExactSphereHit {
+    bool hit = false;
+    Real t = 0;
+    Real cosine = 1; // cos of the angle between the ray and the normal at the hit
+};
+
+// The nearest t > 0 of |O + tD - C| = R for the float ray and sphere, D as given (not
+// renormalised): the discriminant as a(R - |v|)(R + |v|) with v the centre's perpendicular
+// to the line, and the roots q/a, c/q (the stable quadratic, in long double).
+ExactSphereHit exactSphereHit(const SphereCase &s)
+{
+    const RVec f = exact(s.origin) - exact(s.center);
+    const RVec d = exact(s.direction);
+    const Real r = s.radius;
+    const Real a = glm::dot(d, d);
+    const Real halfB = glm::dot(d, f);
+    const Real lineDistance = glm::length(f - (halfB / a) * d);
+    const Real discriminant = a * (r - lineDistance) * (r + lineDistance);
+    if (discriminant < 0)
+        return {};
+    const Real c = glm::dot(f, f) - r * r;
+    const Real q = -(halfB + std::copysign(std::sqrt(discriminant), halfB));
+    Real t0 = q / a, t1 = q != 0 ? c / q : q / a;
+    if (t0 > t1)
+        std::swap(t0, t1);
+    const Real t = t0 > 0 ? t0 : t1;
+    if (!(t > 0))
+        return {};
+    return {true, t, std::sqrt(discriminant) / (std::sqrt(a) * r)};
+}
+
+// The bound on a hit distance, the smaller of two:
+// - what rounding of the inputs can do: eps times their magnitude (|O - C|, R, t), moved
+//   along the ray by 1 / cosine of incidence; 16 eps covers the handful of operations;
+// - what the offset rule needs (docs/tracing-conventions.md): the hit within an eighth of
+//   eps(P) = 1e-4 (1 + max|P|) of the surface along its normal, P camera-relative (the
+//   harness's coordinates are), so a spawned ray starts on the side it was sent to.
+// The first binds where the inputs are small, the second where a far centre (the ground's,
+// 1e4 away) makes the first loose.
+double distanceBound(double inputScale, const glm::dvec3 &hit, double cosine, double eps)
+{
+    const double rounding = 16.0 * eps * inputScale / std::max(cosine, 1e-7);
+    const glm::dvec3 p = glm::abs(hit);
+    const double offsetRule = 1e-4 * (1.0 + std::max({p.x, p.y, p.z})) / 8.0 / std::max(cosine, 1e-7);
+    return eps == floatEps ? std::min(rounding, offsetRule) : rounding;
+}
+
+double sphereBound(const SphereCase &s, const ExactSphereHit &e, double eps)
+{
+    const double f = glm::length(glm::dvec3(s.origin) - glm::dvec3(s.center));
+    const double scale = std::max({f, static_cast<double>(s.radius), static_cast<double>(e.t)});
+    const glm::dvec3 hit = glm::dvec3(s.origin) + static_cast<double>(e.t) * glm::dvec3(s.direction);
+    return distanceBound(scale, hit, static_cast<double>(e.cosine), eps);
+}
+
+glm::vec3 unit(const glm::dvec3 &v)
+{
+    return toFloat(glm::normalize(v));
+}
+
+std::vector<SphereCase> sphereCases()
+{
+    std::vector<SphereCase> cases;
+    const glm::vec3 origin0(0.0f);
+    // Easy cases first: what every other row is a variation of.
+    cases.push_back({"unit sphere head-on", {0, 0, 5}, {0, 0, -1}, origin0, 1.0f});
+    cases.push_back({"unit sphere off-axis 0.6", {0.6f, 0, 5}, {0, 0, -1}, origin0, 1.0f});
+    cases.push_back({"oblique, offset sphere", {-4, -3, 11}, unit({1, 1, -2.5}), {1, 2, -1.5}, 2.0f});
+    // Grazing: the line at distance R (1 -+ delta) from the centre; the discriminant is
+    // 2 R^2 delta, tiny, of either sign. Below ~1e-6 float cannot tell the two apart.
+    for (double delta : {1e-2, 1e-4, 1e-5}) {
+        for (int sign : {-1, 1}) {
+            const float x = static_cast<float>(1.0 + sign * delta);
+            cases.push_back({QStringLiteral("grazing, line at R(1%1%2)").arg(sign < 0 ? "-" : "+").arg(delta),
+                {x, 0, 5}, {0, 0, -1}, origin0, 1.0f});
+        }
+    }
+    for (int sign : {-1, 1}) {
+        const float x = std::nextafter(1.0f, sign < 0 ? 0.0f : 2.0f);
+        SphereCase c {QStringLiteral("grazing, line 1 ulp %1 R").arg(sign < 0 ? "inside" : "outside"), {x, 0, 5},
+            {0, 0, -1}, origin0, 1.0f};
+        c.outcomeResolvable = false;
+        cases.push_back(c);
+    }
+    // Oblique grazing ray, not axis aligned: the perpendicular is computed, not given.
+    {
+        const glm::dvec3 d = glm::normalize(glm::dvec3(0.3, -0.2, -1.0));
+        const glm::dvec3 side = glm::normalize(glm::cross(d, glm::dvec3(0, 1, 0)));
+        for (double delta : {1e-3, -1e-3}) {
+            const glm::dvec3 o = glm::dvec3(0.5, 0.25, -0.5) + (1.0 + delta) * 0.75 * side - 6.0 * d;
+            cases.push_back(
+                {QStringLiteral("oblique grazing, R(1%1%2)").arg(delta < 0 ? "-" : "+").arg(std::abs(delta)),
+                    toFloat(o), toFloat(d), {0.5f, 0.25f, -0.5f}, 0.75f});
+        }
+    }
+    // Tiny sphere far away: radius 1e-3 at distance 1e3, the ray 6e-4 and 9e-4 off centre:
+    // b^2 and 4ac are ~4e6 and differ by ~1e-6, beyond float's reach in the textbook form.
+    for (float off : {0.0f, 6e-4f, 9e-4f, 1.1e-3f})
+        cases.push_back({QStringLiteral("r 1e-3 at distance 1e3, %1 off axis").arg(off), {off, 0, 0}, {0, 0, 1},
+            {0, 0, 1000}, 1e-3f});
+    cases.push_back({"r 1e-3 at distance 1e3, oblique", {0, 0, 0}, unit({1, 1, 1}),
+        toFloat(glm::normalize(glm::dvec3(1, 1, 1)) * 1000.0 + glm::dvec3(4e-4, -3e-4, 0)), 1e-3f});
+    // Huge ground: radius 1e4 centred 1e4 below the surface, viewer 1.5 above it. The near
+    // root is tiny beside |f| ~ 1e4: q/a would cancel, c/q keeps it.
+    const glm::vec3 groundCenter(0, -10001.5f, 0);
+    for (double depression : {90.0, 30.0, 5.0, 2.0}) {
+        const double a = depression * M_PI / 180.0;
+        cases.push_back({QStringLiteral("ground r 1e4, looking %1 deg down").arg(depression), origin0,
+            unit({std::cos(a), -std::sin(a), 0.3 * std::cos(a)}), groundCenter, 10000.0f});
+    }
+    cases.push_back({"ground r 1e4, looking up (miss)", origin0, unit({0.2, 1, 0}), groundCenter, 10000.0f});
+    cases.push_back({"ground r 1e4, horizon ray (miss)", origin0, unit({1, 0, 0}), groundCenter, 10000.0f});
+    // Origins on, just inside and just outside a surface (1e-3 of the radius, and a float
+    // step). Exactly on: c = 0, the roots are 0 and the far side; t = 0 is no hit.
+    cases.push_back({"origin on surface, heading in", {0, 0, 2}, {0, 0, -1}, origin0, 2.0f});
+    cases.push_back({"origin on surface, heading out", {0, 0, 2}, {0, 0, 1}, origin0, 2.0f});
+    cases.push_back({"origin on surface, tangent", {0, 0, 2}, {1, 0, 0}, origin0, 2.0f});
+    cases.push_back({"origin 1e-3 R inside, heading out", {0, 0, 1.998f}, {0, 0, 1}, origin0, 2.0f});
+    cases.push_back({"origin 1e-3 R inside, heading in", {0, 0, 1.998f}, {0, 0, -1}, origin0, 2.0f});
+    cases.push_back({"origin 1e-3 R outside, heading in", {0, 0, 2.002f}, {0, 0, -1}, origin0, 2.0f});
+    cases.push_back({"origin 1e-3 R outside, heading out", {0, 0, 2.002f}, {0, 0, 1}, origin0, 2.0f});
+    cases.push_back({"origin 1 ulp inside, heading out", {0, 0, std::nextafter(2.0f, 0.0f)}, {0, 0, 1}, origin0, 2.0f});
+    cases.push_back(
+        {"origin 1 ulp outside, heading in", {0, 0, std::nextafter(2.0f, 3.0f)}, {0, 0, -1}, origin0, 2.0f});
+    cases.push_back({"origin at the centre", {1, 2, 3}, unit({-1, 2, 0.5}), {1, 2, 3}, 0.5f});
+    cases.push_back({"origin inside, oblique", {0.2f, -0.1f, 0.3f}, unit({0.4, 0.8, -0.1}), origin0, 1.0f});
+    // Far from the origin in world terms the host shifts everything camera-relative; what
+    // remains is a sphere far from the viewer.
+    cases.push_back({"r 100 at distance 1e4", origin0, {0, 0, -1}, {30, -40, -10000}, 100.0f});
+    cases.push_back({"sphere behind the ray (miss)", {0, 0, 5}, {0, 0, 1}, origin0, 1.0f});
+    return cases;
+}
+
+// ---- plane cases ---------------------------------------------------------------------------
+
+struct PlaneCase {
+    QString name;
+    glm::vec3 origin;
+    glm::vec3 direction;
+    glm::vec3 point;
+    glm::vec3 width;
+    glm::vec3 height;
+};
+
+struct ExactPlaneHit {
+    bool hit = false;
+    Real t = 0;
+    Real u = 0, v = 0;
+    Real cosine = 1; // |N.D| / |N||D|
+};
+
+// Cramer's rule on O + tD = P + u w + v h in long double (products of floats are exact).
+ExactPlaneHit exactPlaneHit(const PlaneCase &p)
+{
+    const RVec w = exact(p.width), h = exact(p.height), d = exact(p.direction);
+    const RVec n = glm::cross(w, h);
+    const Real denominator = glm::dot(n, d);
+    if (denominator == 0)
+        return {};
+    const RVec toPoint = exact(p.point) - exact(p.origin);
+    const RVec m = glm::cross(toPoint, d);
+    ExactPlaneHit e;
+    e.t = glm::dot(n, toPoint) / denominator;
+    e.u = glm::dot(m, h) / denominator;
+    e.v = -glm::dot(m, w) / denominator;
+    e.cosine = std::abs(denominator) / (glm::length(n) * glm::length(d));
+    e.hit = e.t > 0 && e.u >= 0 && e.u <= 1 && e.v >= 0 && e.v <= 1;
+    return e;
+}
+
+// As sphereBound, for a plane.
+double planeBound(const PlaneCase &p, const ExactPlaneHit &e, double eps)
+{
+    const double scale
+        = std::max({glm::length(glm::dvec3(p.origin) - glm::dvec3(p.point)), static_cast<double>(glm::length(p.width)),
+            static_cast<double>(glm::length(p.height)), static_cast<double>(e.t)});
+    const glm::dvec3 hit = glm::dvec3(p.origin) + static_cast<double>(e.t) * glm::dvec3(p.direction);
+    return distanceBound(scale, hit, static_cast<double>(e.cosine), eps);
+}
+
+std::vector<PlaneCase> planeCases()
+{
+    std::vector<PlaneCase> cases;
+    // A 4 x 4 square in z = 0 from (-2, -2), normal +Z.
+    const glm::vec3 p(-2, -2, 0), w(4, 0, 0), h(0, 4, 0);
+    cases.push_back({"head-on, centre", {0, 0, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"from behind", {0.5f, -1, -3}, {0, 0, 1}, p, w, h});
+    cases.push_back({"oblique", {-3, 1, 4}, unit({0.7, -0.2, -1}), p, w, h});
+    cases.push_back(
+        {"skew parallelogram", {1, 1, 2}, unit({-0.1, 0.3, -1}), {-1, -1, 0.5f}, {3, 0.5f, 0}, {0.8f, 2.5f, -0.25f}});
+    // Nearly parallel: from height 1e-3 .. 1e-6 above the plane at slope s, the hit is at
+    // height / s along the ray (kept inside the square by a far-away start).
+    for (double slope : {1e-2, 1e-4, 1e-6}) {
+        const double height = 1.5 * slope;
+        cases.push_back({QStringLiteral("nearly parallel, slope %1").arg(slope), {-1.75f, 0.25f, float(height)},
+            unit({1, 0, -slope}), p, w, h});
+    }
+    // Exactly parallel: in the plane and above it. No hit, no division by zero.
+    cases.push_back({"parallel, above (miss)", {0, 0, 1}, {1, 0, 0}, p, w, h});
+    cases.push_back({"parallel, in the plane (miss)", {-3, 0, 0}, {1, 0, 0}, p, w, h});
+    // Edges and corners belong to the plane: aimed at them exactly (inputs whose products
+    // are exact, so the exact u, v are 0 or 1 and the float ones must be too).
+    cases.push_back({"edge u = 0", {-2, 0.5f, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"edge u = 1", {2, -1, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"edge v = 0", {0.25f, -2, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"edge v = 1", {1.5f, 2, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"corner (0, 0)", {-2, -2, 1}, {0, 0, -1}, p, w, h});
+    cases.push_back({"corner (1, 1)", {2, 2, 1}, {0, 0, -1}, p, w, h});
+    cases.push_back({"corner (1, 0), oblique", {4, -4, 2}, {0, 0.6f, -0.8f} /* exact 3-4-5 */, {-2, -5.5f, 0}, w, h});
+    cases.push_back({"just outside edge u = 1 (miss)", {2.0001f, 0, 3}, {0, 0, -1}, p, w, h});
+    cases.push_back({"plane behind the ray (miss)", {0, 0, 3}, {0, 0, 1}, p, w, h});
+    // A floor seen at grazing angles far away: t ~ 1e3, cosine ~ 1e-3.
+    cases.push_back({"floor at grazing angle, t ~ 1500", {0, 0, 1.5f}, unit({1, 0.3, -1e-3}), {-5000, -5000, 0},
+        {10000, 0, 0}, {0, 10000, 0}});
+    return cases;
+}
+
+// ---- refraction cases ----------------------------------------------------------------------
+
+struct RefractionCase {
+    QString name;
+    glm::vec3 incident;
+    glm::vec3 normal; // facing the incident side
+    float eta;
+    // Near the critical angle cos(theta_t) = sqrt(1 - sin^2) turns rounding of sin^2 of
+    // eps into sqrt(eps): the rows say so and are bounded accordingly.
+    bool nearCritical = false;
+};
+
+struct ExactRefraction {
+    bool total = false; // total internal reflection
+    Real kr = 1;
+    Real kt = 0; // from the transmission amplitudes: kr + kt = 1 checks the formulas
+    Real cosT = 0;
+    RVec t {0};
+};
+
+ExactRefraction exactRefraction(const RefractionCase &c)
+{
+    const RVec v = exact(c.incident), n = exact(c.normal);
+    const Real eta = c.eta;
+    const Real cosI = -glm::dot(n, v);
+    // sin^2(theta_t) = (1 - cos^2)/eta^2, the difference as a product (no cancellation).
+    const Real sin2T = (1 - cosI) * (1 + cosI) / (eta * eta);
+    ExactRefraction e;
+    if (sin2T >= 1) {
+        e.total = true;
+        return e;
+    }
+    const Real cosT = std::sqrt((1 - std::sqrt(sin2T)) * (1 + std::sqrt(sin2T)));
+    const Real rs = (cosI - eta * cosT) / (cosI + eta * cosT);
+    const Real rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+    e.kr = (rs * rs + rp * rp) / 2;
+    // Transmitted power: (eta cos_t / cos_i) (ts^2 + tp^2) / 2.
+    const Real ts = 2 * cosI / (cosI + eta * cosT);
+    const Real tp = 2 * cosI / (eta * cosI + cosT);
+    e.kt = eta * cosT / cosI * (ts * ts + tp * tp) / 2;
+    e.cosT = cosT;
+    // The tangential part of v scaled by 1/eta, the normal part cos_t: Snell exactly.
+    e.t = glm::normalize((v + cosI * n) / eta - cosT * n);
+    return e;
+}
+
+Real angleBetween(const RVec &a, const RVec &b)
+{
+    // atan2(|a x b|, a.b): accurate for tiny angles, unlike acos.
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+RefractionCase incidence(const QString &name, double thetaDegrees, float eta)
+{
+    const double a = thetaDegrees * M_PI / 180.0;
+    return {name, toFloat({std::sin(a), 0.0, -std::cos(a)}), {0, 0, 1}, eta};
+}
+
+std::vector<RefractionCase> refractionCases()
+{
+    std::vector<RefractionCase> cases;
+    // Normal incidence: kr = ((1 - eta)/(1 + eta))^2, the ray goes straight on.
+    for (float eta : {1.5f, 1.0f / 1.5f, 2.4f, 1.33f})
+        cases.push_back(incidence(QStringLiteral("normal incidence, eta %1").arg(eta), 0.0, eta));
+    // Generic angles, both ways through glass.
+    for (double theta : {15.0, 45.0, 56.31, 75.0, 89.0, 89.99})
+        cases.push_back(incidence(QStringLiteral("eta 1.5, %1 deg").arg(theta), theta, 1.5f));
+    for (double theta : {20.0, 40.0})
+        cases.push_back(incidence(QStringLiteral("eta 1/1.5, %1 deg").arg(theta), theta, 1.0f / 1.5f));
+    // The critical angle of eta = 1/1.5 (leaving glass), and one float step either side:
+    // cos_i = sqrt(1 - eta^2) as the float nearest it, one below (TIR), one above.
+    {
+        const float eta = 1.0f / 1.5f;
+        const float critical = static_cast<float>(std::sqrt(1.0L - Real(eta) * Real(eta)));
+        const struct {
+            const char *what;
+            float cosI;
+        } steps[] = {{"critical angle", critical}, {"critical - 1 ulp (TIR)", std::nextafter(critical, 0.0f)},
+            {"critical + 1 ulp", std::nextafter(critical, 1.0f)}};
+        for (const auto &step : steps) {
+            const float sinI = static_cast<float>(std::sqrt(1.0L - Real(step.cosI) * Real(step.cosI)));
+            RefractionCase c {
+                QStringLiteral("eta 1/1.5, %1").arg(step.what), {sinI, 0, -step.cosI}, {0, 0, 1}, eta, true};
+            cases.push_back(c);
+        }
+    }
+    // Beyond it: total internal reflection, kr = 1, no NaN.
+    for (double theta : {45.0, 70.0, 90.0})
+        cases.push_back(incidence(QStringLiteral("eta 1/1.5, %1 deg (TIR)").arg(theta), theta, 1.0f / 1.5f));
+    // eta = 1: nothing changes, kr = 0.
+    for (double theta : {0.0, 30.0, 80.0, 89.9})
+        cases.push_back(incidence(QStringLiteral("eta 1, %1 deg").arg(theta), theta, 1.0f));
+    // Very small and very large eta. Small: only near-normal rays escape TIR and their
+    // direction is the tangential part scaled by 1/eta; large: t hugs -N, kr -> 1.
+    for (float eta : {1e-3f, 1e-6f, 1e-12f, 1e-20f}) {
+        cases.push_back(incidence(QStringLiteral("eta %1, normal incidence").arg(eta), 0.0, eta));
+        cases.push_back(incidence(QStringLiteral("eta %1, 0.5 eta rad").arg(eta), 0.5 * eta * 180.0 / M_PI, eta));
+        cases.push_back(incidence(QStringLiteral("eta %1, 30 deg (TIR)").arg(eta), 30.0, eta));
+    }
+    for (float eta : {1e3f, 1e6f, 1e12f, 1e20f}) {
+        cases.push_back(incidence(QStringLiteral("eta %1, normal incidence").arg(eta), 0.0, eta));
+        cases.push_back(incidence(QStringLiteral("eta %1, 60 deg").arg(eta), 60.0, eta));
+        cases.push_back(incidence(QStringLiteral("eta %1, 89.9 deg").arg(eta), 89.9, eta));
+    }
+    // An arbitrary orientation, so no component is exactly 0.
+    {
+        const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+        const glm::dvec3 v = glm::normalize(glm::dvec3(-0.6, 0.9, -0.4));
+        cases.push_back({"eta 1.5, arbitrary orientation", toFloat(v), toFloat(n), 1.5f});
+        cases.push_back({"eta 1/1.5, arbitrary orientation", toFloat(v), toFloat(n), 1.0f / 1.5f});
+    }
+    return cases;
+}
+
+GpuCase gpuCase(Kernel kernel, std::initializer_list<glm::vec4> values)
+{
+    GpuCase c;
+    c.kernel.x = kernel;
+    int i = 0;
+    for (const glm::vec4 &v : values)
+        c.v[i++] = v;
+    return c;
+}
+
+glm::vec4 v4(const glm::vec3 &v, float w = 0.0f)
+{
+    return glm::vec4(v, w);
+}
+
+bool isFinite(const glm::vec4 &v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+} // namespace
+
+class ShaderNumericsTest : public QObject {
+    Q_OBJECT
+    std::unique_ptr<ShaderHarness> m_harness;
+
+private slots:
+    void initTestCase()
+    {
+        // No GL is a broken machine, not a reason to skip: createHeadlessContext throws.
+        m_harness = std::make_unique<ShaderHarness>();
+        qInfo("GL: %s", m_harness->renderer().c_str());
+    }
+
+    void cleanupTestCase() { m_harness.reset(); }
+
+    void sphereIntersectionMatchesExactArithmetic()
+    {
+        const std::vector<SphereCase> cases = sphereCases();
+        std::vector<GpuCase> gpu;
+        for (const SphereCase &c : cases)
+            gpu.push_back(gpuCase(SphereKernel, {v4(c.origin), v4(c.direction), v4(c.center, c.radius)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const SphereCase &c = cases[i];
+            const ExactSphereHit e = exactSphereHit(c);
+            const bool shaderHit = results[i].a.x != 0.0f;
+            const std::optional<double> reference = reference::intersectSphere(
+                {glm::dvec3(c.origin), glm::dvec3(c.direction)}, glm::dvec3(c.center), c.radius);
+            QVERIFY2(isFinite(results[i].a), qPrintable(c.name));
+            Row outcome {c.name, QStringLiteral("hit?"), e.hit ? 1.0 : 0.0, 0.0, 0.0, 0.0, 0.0, QString()};
+            if (c.outcomeResolvable) {
+                outcome.shaderError = shaderHit == e.hit ? 0.0 : wrongOutcome;
+                outcome.referenceError = reference.has_value() == e.hit ? 0.0 : wrongOutcome;
+            }
+            rows.push_back(outcome);
+            if (!e.hit)
+                continue;
+            Row distance {c.name, QStringLiteral("t"), double(e.t), 0.0, sphereBound(c, e, floatEps), 0.0,
+                sphereBound(c, e, doubleEps), QStringLiteral("abs")};
+            // A lost hit (unresolvable tangency) has no distance to judge.
+            distance.shaderError = shaderHit ? std::abs(double(results[i].a.y - e.t)) : 0.0;
+            distance.referenceError = reference ? std::abs(double(*reference - e.t)) : 0.0;
+            rows.push_back(distance);
+        }
+        checkTable("line_sphere_intersection (shader, float) and intersectSphere (reference, double)", rows);
+    }
+
+    void planeIntersectionMatchesExactArithmetic()
+    {
+        const std::vector<PlaneCase> cases = planeCases();
+        std::vector<GpuCase> gpu;
+        for (const PlaneCase &c : cases) {
+            const glm::vec3 normal = toFloat(glm::normalize(glm::cross(glm::dvec3(c.width), glm::dvec3(c.height))));
+            gpu.push_back(gpuCase(
+                PlaneKernel, {v4(c.origin), v4(c.direction), v4(c.point), v4(c.width), v4(c.height), v4(normal)}));
+        }
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const PlaneCase &c = cases[i];
+            const ExactPlaneHit e = exactPlaneHit(c);
+            const bool shaderHit = results[i].a.x != 0.0f;
+            const std::optional<reference::PlaneHit> reference
+                = reference::intersectPlane({glm::dvec3(c.origin), glm::dvec3(c.direction)}, glm::dvec3(c.point),
+                    glm::dvec3(c.width), glm::dvec3(c.height));
+            QVERIFY2(isFinite(results[i].a), qPrintable(c.name));
+            rows.push_back({c.name, QStringLiteral("hit?"), e.hit ? 1.0 : 0.0, shaderHit == e.hit ? 0.0 : wrongOutcome,
+                0.0, reference.has_value() == e.hit ? 0.0 : wrongOutcome, 0.0, QString()});
+            if (!e.hit || !shaderHit || !reference)
+                continue;
+            rows.push_back({c.name, QStringLiteral("t"), double(e.t), std::abs(double(results[i].a.y - e.t)),
+                planeBound(c, e, floatEps), std::abs(double(reference->t - e.t)), planeBound(c, e, doubleEps),
+                QStringLiteral("abs")});
+        }
+        checkTable("line_plane_intersection (shader, float) and intersectPlane (reference, double)", rows);
+    }
+
+    void refractionMatchesFresnelAndSnell()
+    {
+        const std::vector<RefractionCase> cases = refractionCases();
+        std::vector<GpuCase> gpu;
+        for (const RefractionCase &c : cases)
+            gpu.push_back(gpuCase(RefractionKernel, {v4(c.incident), v4(c.normal), glm::vec4(c.eta, 0, 0, 0)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const RefractionCase &c = cases[i];
+            const ExactRefraction e = exactRefraction(c);
+            const GpuResult &r = results[i];
+            const reference::Refraction ref
+                = reference::refraction(glm::dvec3(c.incident), glm::dvec3(c.normal), static_cast<double>(c.eta));
+            QVERIFY2(isFinite(r.a) && isFinite(r.b), qPrintable(c.name + QStringLiteral(": NaN or Inf")));
+            QVERIFY2(std::isfinite(ref.kr) && (!ref.transmitted || std::isfinite(glm::length(*ref.transmitted))),
+                qPrintable(c.name + QStringLiteral(": NaN or Inf in the reference")));
+            // Whether a refracted ray is spawned: glsl.frag does where kr < 1. Exactly, there
+            // is one unless TIR; where its share kt is below the rounding of kr (4 eps) a
+            // tracer may round it away. Near the critical angle kr -> 1 continuously, so a
+            // decision one rounding away costs only what the kr bound allows.
+            const bool shaderRefracts = r.a.w < 1.0f;
+            const auto outcome = [&](bool refracts, double eps) {
+                const bool resolvable = !c.nearCritical && (e.total || e.kt > 4.0 * eps);
+                return resolvable && refracts == e.total ? wrongOutcome : 0.0;
+            };
+            rows.push_back({c.name, QStringLiteral("refracts?"), e.total ? 0.0 : 1.0, outcome(shaderRefracts, floatEps),
+                0.0, outcome(ref.transmitted.has_value(), doubleEps), 0.0, QString()});
+            // kr: 16 ulps of 1 where the formula is well conditioned; near the critical
+            // angle the sqrt(eps) of cos(theta_t) times kr's slope there.
+            const double krBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) * (c.eta + 1.0 / c.eta) : 16.0 * floatEps;
+            const double refKrBound
+                = c.nearCritical ? 8.0 * std::sqrt(doubleEps) * (c.eta + 1.0 / c.eta) : 16.0 * doubleEps;
+            rows.push_back({c.name, QStringLiteral("kr"), double(e.kr), std::abs(double(r.a.w - e.kr)), krBound,
+                std::abs(double(ref.kr - e.kr)), refKrBound, QStringLiteral("abs"), 1.0});
+            // kr + kt = 1: the shader's 1 - kr against the transmitted power from the
+            // transmission amplitudes, an independent formula.
+            // kr and 1 - kr are rounded at the scale of 1: their ulps are those of 1.
+            rows.push_back({c.name, QStringLiteral("kt"), double(e.kt), std::abs(double(r.b.x - e.kt)), krBound,
+                std::abs(double((1.0 - ref.kr) - e.kt)), refKrBound, QStringLiteral("abs"), 1.0});
+            if (e.total || !shaderRefracts || !ref.transmitted)
+                continue;
+            // Direction: angle to the exact refracted ray. The tangential part is scaled by
+            // 1/eta, so its rounding is too (well conditioned for eta >= 1); near the
+            // critical angle the sqrt(eps) of cos(theta_t) again.
+            const double scale = std::max(1.0, 1.0 / c.eta);
+            const double angleBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) / c.eta : 16.0 * floatEps * scale;
+            const double refAngleBound = c.nearCritical ? 8.0 * std::sqrt(doubleEps) / c.eta : 16.0 * doubleEps * scale;
+            const RVec t(r.a.x, r.a.y, r.a.z);
+            rows.push_back({c.name, QStringLiteral("t angle"), 0.0, double(angleBetween(t, e.t)), angleBound,
+                double(angleBetween(RVec(*ref.transmitted), e.t)), refAngleBound, QStringLiteral("rad")});
+            rows.push_back({c.name, QStringLiteral("|t| - 1"), 1.0, std::abs(double(glm::length(t)) - 1.0),
+                4.0 * floatEps, std::abs(glm::length(*ref.transmitted) - 1.0), 4.0 * doubleEps, QStringLiteral("abs")});
+        }
+        checkTable("refraction (shader, float) and refraction (reference, double)", rows);
+    }
+
+    void boxEdgesLeaveNoCrack()
+    {
+        // Rays at the edges and corners of a box, where two or three faces meet at u or v = 0
+        // or 1: wherever exact arithmetic on the float ray hits one of the faces, the tracer
+        // hits one of them too (not necessarily the same: a hit on either side of an edge is
+        // as good). A crack would let a ray through a closed box.
+        const Box box {{-1.25, -0.5, -3.0}, {0.75, 1.5, -1.0}, 0};
+        const std::array<Plane, 6> faces = boxFaces(box);
+        const glm::dvec3 lo = box.min, hi = box.max;
+        std::vector<glm::dvec3> targets;
+        for (int axis = 0; axis < 3; ++axis) {
+            // The four edges along this axis, twenty points on each, the corners included.
+            const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+            for (int corner = 0; corner < 4; ++corner)
+                for (int k = 0; k <= 20; ++k) {
+                    glm::dvec3 p;
+                    p[axis] = lo[axis] + (hi[axis] - lo[axis]) * k / 20.0;
+                    p[a1] = corner & 1 ? hi[a1] : lo[a1];
+                    p[a2] = corner & 2 ? hi[a2] : lo[a2];
+                    targets.push_back(p);
+                }
+        }
+        std::mt19937 random(7); // fixed seed
+        std::normal_distribution<double> gauss;
+        const glm::dvec3 middle = 0.5 * (lo + hi);
+        std::vector<PlaneCase> rays;
+        for (double distance : {4.0, 400.0})
+            for (const glm::dvec3 &target : targets)
+                for (int k = 0; k < 16; ++k) {
+                    // From near and far away (the box 2 units wide), on the outer side of the edge.
+                    glm::dvec3 away = glm::normalize(target - middle)
+                        + 0.5 * glm::dvec3(gauss(random), gauss(random), gauss(random));
+                    const glm::dvec3 origin = target + distance * glm::normalize(away);
+                    for (const Plane &face : faces)
+                        rays.push_back({QString(), toFloat(origin), unit(target - origin), toFloat(face.point),
+                            toFloat(face.width), toFloat(face.height)});
+                }
+        std::vector<GpuCase> gpu;
+        for (const PlaneCase &c : rays) {
+            const glm::vec3 normal = toFloat(glm::normalize(glm::cross(glm::dvec3(c.width), glm::dvec3(c.height))));
+            gpu.push_back(gpuCase(
+                PlaneKernel, {v4(c.origin), v4(c.direction), v4(c.point), v4(c.width), v4(c.height), v4(normal)}));
+        }
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        int exactHits = 0, shaderCracks = 0, referenceCracks = 0;
+        for (std::size_t r = 0; r < rays.size(); r += 6) {
+            bool exactHit = false, shaderHit = false, referenceHit = false;
+            for (std::size_t f = r; f < r + 6; ++f) {
+                const PlaneCase &c = rays[f];
+                exactHit = exactHit || exactPlaneHit(c).hit;
+                shaderHit = shaderHit || results[f].a.x != 0.0f;
+                referenceHit = referenceHit
+                    || reference::intersectPlane({glm::dvec3(c.origin), glm::dvec3(c.direction)}, glm::dvec3(c.point),
+                        glm::dvec3(c.width), glm::dvec3(c.height));
+            }
+            exactHits += exactHit ? 1 : 0;
+            shaderCracks += exactHit && !shaderHit ? 1 : 0;
+            referenceCracks += exactHit && !referenceHit ? 1 : 0;
+        }
+        qInfo("%zu rays at box edges and corners, %d hitting the box in exact arithmetic", rays.size() / 6, exactHits);
+        checkTable("line_plane_intersection over a box's six faces (shader) and intersectPlane (reference)",
+            {{QStringLiteral("rays through a crack between faces"), QStringLiteral("count"), 0.0, double(shaderCracks),
+                0.0, double(referenceCracks), 0.0, QString()}});
+    }
+
+    void reflectionIsUnitAndMirrored()
+    {
+        // Unit in, unit out, angle of incidence kept: at normal incidence, grazing, and in
+        // an arbitrary orientation.
+        std::mt19937 random(20240611); // fixed seed: the same directions every run
+        std::normal_distribution<double> gauss;
+        std::vector<std::pair<glm::vec3, glm::vec3>> pairs
+            = {{{0, 0, -1}, {0, 0, 1}}, {unit({1, 0, -1e-4}), {0, 0, 1}}};
+        for (int k = 0; k < 64; ++k) {
+            const glm::dvec3 n = glm::normalize(glm::dvec3(gauss(random), gauss(random), gauss(random)));
+            glm::dvec3 v = glm::normalize(glm::dvec3(gauss(random), gauss(random), gauss(random)));
+            if (glm::dot(v, n) > 0.0)
+                v = -v;
+            pairs.push_back({toFloat(v), toFloat(n)});
+        }
+        std::vector<GpuCase> gpu;
+        for (const auto &[v, n] : pairs)
+            gpu.push_back(gpuCase(ReflectionKernel, {v4(v), v4(n)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        double worstAngle = 0.0, worstLength = 0.0, worstRefAngle = 0.0, worstRefLength = 0.0;
+        for (std::size_t i = 0; i < pairs.size(); ++i) {
+            const RVec v = exact(pairs[i].first), n = exact(pairs[i].second);
+            const RVec expected = v - 2 * glm::dot(n, v) * n;
+            const RVec got(results[i].a.x, results[i].a.y, results[i].a.z);
+            const RVec ref(reference::reflect(glm::dvec3(pairs[i].first), glm::dvec3(pairs[i].second)));
+            worstAngle = std::max(worstAngle, double(angleBetween(got, expected)));
+            worstLength = std::max(worstLength, std::abs(double(glm::length(got) - glm::length(expected))));
+            worstRefAngle = std::max(worstRefAngle, double(angleBetween(ref, expected)));
+            worstRefLength = std::max(worstRefLength, std::abs(double(glm::length(ref) - glm::length(expected))));
+        }
+        checkTable("reflection (shader, float) and reflect (reference, double), worst of 66 directions",
+            {{QStringLiteral("66 directions"), QStringLiteral("angle"), 0.0, worstAngle, 16.0 * floatEps, worstRefAngle,
+                 16.0 * doubleEps, QStringLiteral("rad")},
+                {QStringLiteral("66 directions"), QStringLiteral("|r| - |v|"), 1.0, worstLength, 8.0 * floatEps,
+                    worstRefLength, 8.0 * doubleEps, QStringLiteral("abs")}});
+    }
+
+    void offsetRaysDoNotReintersectTheirSurface()
+    {
+        // pbrt's Reintersect test, on the shader's own functions: points on spheres of many
+        // sizes (radius 1e-2 .. 1e4, the ground case with its centre 1e4 away) and on planes,
+        // moved off by offset_from_surface to the side a new ray travels into; rays leaving
+        // at every angle down to grazing (1e-6 rad) never see their own surface again, and
+        // from inside a sphere reach its far side, not the near one.
+        struct Spawn {
+            glm::vec3 point, normal, direction;
+            glm::vec4 sphere; // centre, radius; radius 0 for a plane
+            glm::vec3 planePoint, width, height;
+            bool inward; // into the sphere: the far side must be hit
+            double chord; // length of the chord along the direction, for inward rays
+        };
+        std::vector<Spawn> spawns;
+        for (double radius : {1e-2, 1.0, 1e2, 1e4}) {
+            // Camera-relative: the ground's top at 1.5 below the viewer, the others nearby.
+            const glm::dvec3 center
+                = radius > 1e3 ? glm::dvec3(0.0, -radius - 1.5, 0.0) : glm::dvec3(3.0, -radius, 2.0);
+            for (int k = 0; k < 200; ++k) {
+                // A golden-angle spiral of normals, restricted for the ground to what a
+                // viewer can see of it (within ~40 units of the top).
+                const double z = radius > 1e3 ? 1.0 - 8e-6 * (k + 0.5) / 200.0 : 1.0 - (k + 0.5) / 100.0;
+                const double phi = k * 2.399963229728653;
+                const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
+                const glm::dvec3 normal(s * std::cos(phi), z, s * std::sin(phi));
+                const glm::vec3 point = toFloat(center + radius * normal);
+                const glm::dvec3 tangent = glm::normalize(glm::cross(normal, glm::dvec3(0.3, 0.5, 0.7)));
+                const double tilt = k % 10 == 0 ? 1e-6 : (k % 10) * 0.17;
+                const glm::dvec3 outward = glm::normalize(tangent + tilt * normal);
+                const glm::dvec3 inward = glm::normalize(tangent - tilt * normal);
+                const glm::vec4 sphere(toFloat(center), float(radius));
+                spawns.push_back({point, toFloat(normal), toFloat(outward), sphere, {}, {}, {}, false, 0.0});
+                spawns.push_back({point, toFloat(-normal), toFloat(inward), sphere, {}, {}, {}, true,
+                    2.0 * radius * glm::dot(inward, -normal)});
+            }
+        }
+        // Planes: a floor 1.5 below the viewer and a tilted wall, points up to 60 away.
+        const struct {
+            glm::dvec3 point, width, height;
+        } planes[] = {{{-50, -1.5, 50}, {100, 0, 0}, {0, 0, -100}}, {{-3, -2, -7}, {8, 0.5, 1}, {-0.5, 6, 2.5}}};
+        for (const auto &pl : planes) {
+            const glm::dvec3 normal = glm::normalize(glm::cross(pl.width, pl.height));
+            for (int k = 0; k < 200; ++k) {
+                const double u = (k * 0.6180339887498949) - std::floor(k * 0.6180339887498949);
+                const double v = (k + 0.5) / 200.0;
+                const glm::dvec3 point = pl.point + u * pl.width + v * pl.height;
+                const glm::dvec3 tangent = glm::normalize(glm::cross(normal, glm::dvec3(0.3, 0.5, 0.7)));
+                const double tilt = k % 10 == 0 ? 1e-6 : (k % 10) * 0.17;
+                for (double side : {1.0, -1.0})
+                    spawns.push_back({toFloat(point), toFloat(side * normal),
+                        toFloat(glm::normalize(tangent + side * tilt * normal)), glm::vec4(0.0f), toFloat(pl.point),
+                        toFloat(pl.width), toFloat(pl.height), false, 0.0});
+            }
+        }
+        // First the offsets, on the GPU; then the spawned rays from there, on the GPU too.
+        std::vector<GpuCase> offsets;
+        for (const Spawn &s : spawns)
+            offsets.push_back(gpuCase(OffsetKernel, {v4(s.point), v4(s.normal)}));
+        const std::vector<GpuResult> moved = m_harness->run(offsets);
+        std::vector<GpuCase> rays;
+        for (std::size_t i = 0; i < spawns.size(); ++i) {
+            const Spawn &s = spawns[i];
+            const glm::vec3 origin(moved[i].a);
+            if (s.sphere.w > 0.0f)
+                rays.push_back(gpuCase(SphereKernel, {v4(origin), v4(s.direction), s.sphere}));
+            else
+                rays.push_back(gpuCase(PlaneKernel,
+                    {v4(origin), v4(s.direction), v4(s.planePoint), v4(s.width), v4(s.height),
+                        v4(toFloat(glm::normalize(glm::cross(glm::dvec3(s.width), glm::dvec3(s.height)))))}));
+        }
+        const std::vector<GpuResult> hits = m_harness->run(rays);
+        int shaderReHits = 0, referenceReHits = 0, sphereRays = 0, planeRays = 0;
+        double worstInwardRatio = HUGE_VAL, worstRefInwardRatio = HUGE_VAL;
+        for (std::size_t i = 0; i < spawns.size(); ++i) {
+            const Spawn &s = spawns[i];
+            const bool hit = hits[i].a.x != 0.0f;
+            const float t = hits[i].a.y;
+            // The reference's own rule on the same point (its offset, its intersection).
+            const glm::dvec3 refOrigin = reference::offsetRayOrigin(
+                glm::dvec3(s.point), glm::dvec3(s.normal), glm::dvec3(s.direction), glm::dvec3(0.0));
+            const reference::Ray refRay {refOrigin, glm::dvec3(s.direction)};
+            if (s.sphere.w > 0.0f) {
+                ++sphereRays;
+                const std::optional<double> ref
+                    = reference::intersectSphere(refRay, glm::dvec3(glm::vec3(s.sphere)), s.sphere.w);
+                if (s.inward) {
+                    // The far side, not the near one: at least a quarter of the chord away (the
+                    // offset shortens a grazing chord; a near-side re-hit is at ~eps / cos).
+                    worstInwardRatio = std::min(worstInwardRatio, hit ? t / s.chord : 0.0);
+                    worstRefInwardRatio = std::min(worstRefInwardRatio, ref ? *ref / s.chord : 0.0);
+                } else {
+                    shaderReHits += hit ? 1 : 0;
+                    referenceReHits += ref ? 1 : 0;
+                }
+            } else {
+                ++planeRays;
+                const std::optional<reference::PlaneHit> ref = reference::intersectPlane(
+                    refRay, glm::dvec3(s.planePoint), glm::dvec3(s.width), glm::dvec3(s.height));
+                shaderReHits += hit ? 1 : 0;
+                referenceReHits += ref ? 1 : 0;
+                if (hit)
+                    qInfo("re-hit: plane point (%g %g %g) normal (%g %g %g) t %g", s.point.x, s.point.y, s.point.z,
+                        s.normal.x, s.normal.y, s.normal.z, t);
+            }
+        }
+        qInfo("%d sphere and %d plane rays spawned", sphereRays, planeRays);
+        checkTable("offset_from_surface + intersection (shader) and offsetRayOrigin + intersection (reference)",
+            {{QStringLiteral("outward rays re-hitting their surface"), QStringLiteral("count"), 0.0,
+                 double(shaderReHits), 0.0, double(referenceReHits), 0.0, QString()},
+                {QStringLiteral("inward rays: 0.25 - t / chord"), QStringLiteral("far side"), 1.0,
+                    std::max(0.0, 0.25 - worstInwardRatio), 0.0, std::max(0.0, 0.25 - worstRefInwardRatio), 0.0,
+                    QString()}});
+    }
+};
+
+QTEST_GUILESS_MAIN(ShaderNumericsTest)
+#include "test_shader_numerics.moc"
