@@ -149,8 +149,7 @@ void BounceScene::init(const FixedFunctionGl &gl)
 
 void BounceScene::release()
 {
-    if (m_gl)
-        m_skyBox.release();
+    m_skyBox.release();
     m_gl = nullptr;
 }
 

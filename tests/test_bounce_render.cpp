@@ -26,13 +26,7 @@ namespace {
 
 constexpr int width = 320;
 constexpr int height = 240;
-const glm::vec3 skyColour(0.0f, 0.8f, 0.0f); // 204 of 255: exact in 8 bits
 constexpr int chrome = 0;
-
-bool isSky(const glm::dvec3 &c)
-{
-    return glm::length(c - glm::dvec3(skyColour)) < 0.02;
-}
 
 // A light-ball-free region: not within a few pixels of the light or its reflection.
 bool nearLight(double x, double y, float thtDegrees)
@@ -65,19 +59,13 @@ class BounceRenderTest : public QObject {
         return renderFrame(request);
     }
 
-    // Saved for a person to look at when a check fails, and on success too (cheap).
-    void keep(const Image &image, const QString &name)
-    {
-        writeImage((rt::test::outputDir() + QLatin1Char('/') + name + QStringLiteral(".png")).toStdString(), image);
-    }
-
 private slots:
     void initTestCase()
     {
         const QString folder = rt::test::outputDir() + QStringLiteral("/green-sky");
         QDir().mkpath(folder);
         m_skyFolder = folder.toStdString();
-        writeSolidSkybox(m_skyFolder, skyColour);
+        writeSolidSkybox(m_skyFolder, testSkyColour);
     }
 
     void ballAppearsWhereThePhysicsAndTheCameraPutIt_data()
@@ -99,15 +87,12 @@ private slots:
         const glm::dvec2 expected = imagePoint(centre, width, height);
         const double radiusPx = imageRadius(layout::ballRadius, glm::length(centre - glm::dvec3(layout::eye)), height);
         // Chrome under a white light is grey; nothing else near it is.
-        const PixelSet ball = selectPixels(image, [&](int x, int y, const glm::dvec3 &c) {
-            return glm::length(glm::dvec2(x + 0.5, y + 0.5) - expected) < 2.0 * radiusPx && chroma(c) < 0.04
-                && !isSky(c) && !nearLight(x + 0.5, y + 0.5, tht);
-        });
+        const PixelSet ball = greyBallPixels(image, centre, glm::dvec3(layout::lightPosition(tht)));
         const double expectedArea = 3.14159265358979 * radiusPx * radiusPx;
         const double offset = glm::length(ball.centroid - expected);
         qInfo("ball at (%.2f, %.2f), expected (%.2f, %.2f): off by %.3f px; %lld pixels, disc %.0f", ball.centroid.x,
             ball.centroid.y, expected.x, expected.y, offset, ball.count, expectedArea);
-        keep(image, QStringLiteral("ball-t%1-%2").arg(time).arg(QString::fromStdString(backendName(backend))));
+        keepImage(image, QStringLiteral("ball-t%1-%2").arg(time).arg(QString::fromStdString(backendName(backend))));
         QVERIFY2(offset < 0.5, "the ball's centroid is more than half a pixel from its projected centre");
         QVERIFY(std::abs(ball.count - expectedArea) < 0.08 * expectedArea);
     }
@@ -118,7 +103,7 @@ private slots:
         const double time = 0.5;
         const float tht = 270.0f;
         const Image image = render(time, chrome, tht);
-        keep(image, QStringLiteral("reflection"));
+        keepImage(image, QStringLiteral("reflection"));
         const glm::dvec3 centre = ballCentreAt(time);
         const glm::dvec3 mirrored = centre * glm::dvec3(1, -1, 1);
         const glm::dvec2 expected = imagePoint(mirrored, width, height);
@@ -181,7 +166,7 @@ private slots:
         QFETCH(double, time);
         QFETCH(float, tht);
         const Image image = render(time, chrome, tht);
-        keep(image, QStringLiteral("clip-t%1-%2").arg(time).arg(double(tht)));
+        keepImage(image, QStringLiteral("clip-t%1-%2").arg(time).arg(double(tht)));
         const glm::dvec3 centre = ballCentreAt(time);
         const glm::dvec2 ballAt = imagePoint(centre, width, height);
         const double radiusPx = imageRadius(layout::ballRadius, glm::length(centre - glm::dvec3(layout::eye)), height);
@@ -195,7 +180,7 @@ private slots:
             const bool ball = glm::length(p - ballAt) < radiusPx + 1.5;
             const glm::dvec2 lightAt = imagePoint(glm::dvec3(layout::lightPosition(tht)), width, height);
             const bool light = glm::length(p - lightAt) < 6.0;
-            return !nearFloor && !ball && !light && !isSky(c);
+            return !nearFloor && !ball && !light && !isTestSky(c);
         });
         qInfo("%lld pixels off the floor are neither sky, ball nor light", stray.count);
         QCOMPARE(stray.count, 0LL);
@@ -209,8 +194,8 @@ private slots:
         const double time = 0.5;
         const Image behind = render(time, chrome, 90.0f);
         const Image right = render(time, chrome, 0.0f);
-        keep(behind, QStringLiteral("light-reflection-behind"));
-        keep(right, QStringLiteral("light-reflection-right"));
+        keepImage(behind, QStringLiteral("light-reflection-behind"));
+        keepImage(right, QStringLiteral("light-reflection-right"));
         const glm::dvec3 mirroredBehind = glm::dvec3(layout::lightPosition(90.0f)) * glm::dvec3(1, -1, 1);
         const glm::dvec3 mirroredRight = glm::dvec3(layout::lightPosition(0.0f)) * glm::dvec3(1, -1, 1);
         const glm::dvec2 seenBehind = imagePoint(mirroredBehind, width, height);
@@ -224,7 +209,7 @@ private slots:
         qInfo("mirrored light behind: %.3f vs floor %.3f; mirrored light right: (%.3f %.3f %.3f)", glow, beside,
             pixelAt(right, seenRight).r, pixelAt(right, seenRight).g, pixelAt(right, seenRight).b);
         QVERIFY(glow > beside + 0.2);
-        QVERIFY(isSky(pixelAt(right, seenRight)));
+        QVERIFY(isTestSky(pixelAt(right, seenRight)));
     }
 
     void shadowLiesOnTheFloorWhereTheLightCastsIt_data()
@@ -239,7 +224,7 @@ private slots:
         QFETCH(float, tht);
         const double time = 0.4;
         const Image image = render(time, chrome, tht);
-        keep(image, QStringLiteral("shadow-%1").arg(double(tht)));
+        keepImage(image, QStringLiteral("shadow-%1").arg(double(tht)));
         const glm::dvec3 light(layout::lightPosition(tht));
         const glm::dvec3 centre = ballCentreAt(time);
 
@@ -330,37 +315,15 @@ private slots:
         const double time = 0.0;
         const float tht = 300.0f;
         const Image image = render(time, k, tht);
-        keep(image, QStringLiteral("material-%1").arg(k + 1));
+        keepImage(image, QStringLiteral("material-%1").arg(k + 1));
         const glm::dvec3 centre = ballCentreAt(time);
         const glm::dvec3 light(layout::lightPosition(tht));
-        const glm::dvec3 eye(layout::eye);
-
-        // Body: pixels well inside the silhouette and away from the highlight.
-        glm::dvec3 bodySum(0.0), bodyError(0.0);
-        int bodyCount = 0;
-        for (int y = 0; y < height; ++y) {
-            for (int x = 0; x < width; ++x) {
-                const glm::dvec3 dir = pixelDirection(x + 0.5, y + 0.5, width, height);
-                const auto t = hitSphere(eye, dir, centre, layout::ballRadius);
-                if (!t)
-                    continue;
-                const glm::dvec3 P = eye + *t * dir;
-                const glm::dvec3 N = glm::normalize(P - centre);
-                const glm::dvec3 H = glm::normalize(glm::normalize(light - P) + glm::normalize(eye - P));
-                if (glm::dot(N, -dir) < 0.5 || glm::dot(N, H) > 0.9)
-                    continue;
-                const glm::dvec3 expected = fixedFunctionColour(k, P, N, light);
-                bodyError += glm::abs(pixel(image, x, y) - expected);
-                bodySum += pixel(image, x, y);
-                ++bodyCount;
-            }
-        }
-        const glm::dvec3 meanError = bodyError / double(bodyCount);
-        const glm::dvec3 meanBody = bodySum / double(bodyCount);
-        qInfo("%s body: %d pixels, mean (%.3f %.3f %.3f), mean |error| (%.4f %.4f %.4f)", materialNames[k], bodyCount,
-            meanBody.r, meanBody.g, meanBody.b, meanError.r, meanError.g, meanError.b);
-        QVERIFY(bodyCount > 200);
-        QVERIFY(meanError.r < 0.015 && meanError.g < 0.015 && meanError.b < 0.015);
+        const BodyComparison body = compareBody(image, k, centre, light);
+        qInfo("%s body: %d pixels, mean (%.3f %.3f %.3f), mean |error| (%.4f %.4f %.4f)", materialNames[k], body.count,
+            body.meanColour.r, body.meanColour.g, body.meanColour.b, body.meanError.r, body.meanError.g,
+            body.meanError.b);
+        QVERIFY(body.count > 200);
+        QVERIFY(body.meanError.r < 0.015 && body.meanError.g < 0.015 && body.meanError.b < 0.015);
 
         // Highlight: the brightest pixel near where N bisects the light and the eye has
         // there the colour the equation gives with N.H = 1.

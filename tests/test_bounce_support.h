@@ -6,6 +6,7 @@
 
 #include "Materials.h"
 #include "SceneLayout.h"
+#include "support/TestSupport.h"
 
 #include "image/Image.h"
 #include "image/ImageFile.h"
@@ -23,6 +24,8 @@
 #include <functional>
 #include <optional>
 #include <string>
+
+#include <QString>
 
 namespace rt::bounce::test {
 
@@ -188,7 +191,67 @@ inline bool onFloorImage(const glm::dvec2 &p, int width, int height)
     return true;
 }
 
-// --- A test skybox: six one-colour faces, written as PNG into `folder`.
+// --- The test skybox: pure green, 204 of 255 (exact in 8 bits), a colour nothing in
+// the scene has, so sky, ball and floor can be told apart.
+inline const glm::vec3 testSkyColour(0.0f, 0.8f, 0.0f);
+inline bool isTestSky(const glm::dvec3 &c)
+{
+    return glm::length(c - glm::dvec3(testSkyColour)) < 0.02;
+}
+
+// The chrome ball's pixels: grey under the white light, within two radii of where the
+// camera puts `centre`, not the sky and not the light's own (white) image.
+inline PixelSet greyBallPixels(const Image &frame, const glm::dvec3 &centre, const glm::dvec3 &light)
+{
+    const glm::dvec2 expected = imagePoint(centre, frame.width, frame.height);
+    const double radiusPx
+        = imageRadius(layout::ballRadius, glm::length(centre - glm::dvec3(layout::eye)), frame.height);
+    const glm::dvec2 lightAt = imagePoint(light, frame.width, frame.height);
+    const double lightPx
+        = imageRadius(layout::lightBallRadius, glm::length(light - glm::dvec3(layout::eye)), frame.height) + 4.0;
+    return selectPixels(frame, [&](int x, int y, const glm::dvec3 &c) {
+        const glm::dvec2 p(x + 0.5, y + 0.5);
+        return glm::length(p - expected) < 2.0 * radiusPx && glm::length(p - lightAt) > lightPx && chroma(c) < 0.04
+            && !isTestSky(c);
+    });
+}
+
+// A ball of material k against OpenGL's lighting equation, pixel by pixel where the
+// eye's ray hits the sphere well inside its silhouette (N.V >= 0.5) and away from the
+// highlight (N.H <= 0.9, where per-vertex interpolation matters).
+struct BodyComparison {
+    int count = 0;
+    glm::dvec3 meanColour {0.0};
+    glm::dvec3 meanError {0.0}; // mean |frame - equation| per channel
+};
+inline BodyComparison compareBody(const Image &frame, int k, const glm::dvec3 &centre, const glm::dvec3 &light)
+{
+    const glm::dvec3 eye(layout::eye);
+    BodyComparison result;
+    for (int y = 0; y < frame.height; ++y) {
+        for (int x = 0; x < frame.width; ++x) {
+            const glm::dvec3 dir = pixelDirection(x + 0.5, y + 0.5, frame.width, frame.height);
+            const auto t = hitSphere(eye, dir, centre, layout::ballRadius);
+            if (!t)
+                continue;
+            const glm::dvec3 P = eye + *t * dir;
+            const glm::dvec3 N = glm::normalize(P - centre);
+            const glm::dvec3 H = glm::normalize(glm::normalize(light - P) + glm::normalize(eye - P));
+            if (glm::dot(N, -dir) < 0.5 || glm::dot(N, H) > 0.9)
+                continue;
+            result.meanColour += pixel(frame, x, y);
+            result.meanError += glm::abs(pixel(frame, x, y) - fixedFunctionColour(k, P, N, light));
+            ++result.count;
+        }
+    }
+    if (result.count > 0) {
+        result.meanColour /= double(result.count);
+        result.meanError /= double(result.count);
+    }
+    return result;
+}
+
+// A test skybox: six one-colour faces, written as PNG into `folder`.
 inline void writeSolidSkybox(const std::string &folder, const glm::vec3 &colour)
 {
     Image face(8, 8);
@@ -198,6 +261,12 @@ inline void writeSolidSkybox(const std::string &folder, const glm::vec3 &colour)
     }
     for (const char *name : {"px", "nx", "py", "ny", "pz", "nz"})
         writeImage(folder + "/" + name + ".png", face);
+}
+
+// Saves a frame as <name>.png in the test's output folder, for a person to look at.
+inline void keepImage(const Image &image, const QString &name)
+{
+    writeImage((rt::test::outputDir() + QLatin1Char('/') + name + QStringLiteral(".png")).toStdString(), image);
 }
 
 } // namespace rt::bounce::test

@@ -22,13 +22,7 @@ using namespace rt::bounce::test;
 
 namespace {
 
-const glm::vec3 skyColour(0.0f, 0.8f, 0.0f);
 constexpr float startAngle = 270.0f; // the light in front of the ball, lighting its visible side
-
-bool isSky(const glm::dvec3 &c)
-{
-    return glm::length(c - glm::dvec3(skyColour)) < 0.02;
-}
 
 } // namespace
 
@@ -47,53 +41,24 @@ class BounceWindowTest : public QObject {
         return m_window->capturedFrame();
     }
 
-    void keep(const Image &image, const QString &name)
+    // How far the grey chrome ball's centroid in the frame is from where the camera puts
+    // the scene's ball.
+    double ballOffset(const Image &frame)
     {
-        writeImage((rt::test::outputDir() + QLatin1Char('/') + name + QStringLiteral(".png")).toStdString(), image);
-    }
-
-    // The grey chrome ball's centroid near where it should be, and its distance from there.
-    double ballOffset(const Image &frame, const glm::dvec3 &centre)
-    {
+        const glm::dvec3 centre(m_window->scene().ballCentre());
         const glm::dvec2 expected = imagePoint(centre, frame.width, frame.height);
-        const double radiusPx
-            = imageRadius(layout::ballRadius, glm::length(centre - glm::dvec3(layout::eye)), frame.height);
-        const glm::dvec2 light = imagePoint(glm::dvec3(m_window->scene().lightPosition()), frame.width, frame.height);
-        const PixelSet ball = selectPixels(frame, [&](int x, int y, const glm::dvec3 &c) {
-            const glm::dvec2 p(x + 0.5, y + 0.5);
-            return glm::length(p - expected) < 2.0 * radiusPx && glm::length(p - light) > 8.0 && chroma(c) < 0.04
-                && !isSky(c);
-        });
+        const PixelSet ball = greyBallPixels(frame, centre, glm::dvec3(m_window->scene().lightPosition()));
         qInfo("ball centroid (%.2f, %.2f), projected (%.2f, %.2f), %lld pixels", ball.centroid.x, ball.centroid.y,
             expected.x, expected.y, ball.count);
         return ball.count > 0 ? glm::length(ball.centroid - expected) : 1e9;
     }
 
-    // Mean |rendered - lighting equation| over the lit body of the ball.
+    // Mean |frame - lighting equation for material k| over the ball's lit body.
     double bodyError(const Image &frame, int k)
     {
-        const glm::dvec3 centre(m_window->scene().ballCentre());
-        const glm::dvec3 light(m_window->scene().lightPosition());
-        const glm::dvec3 eye(layout::eye);
-        double error = 0.0;
-        int count = 0;
-        for (int y = 0; y < frame.height; ++y) {
-            for (int x = 0; x < frame.width; ++x) {
-                const glm::dvec3 dir = pixelDirection(x + 0.5, y + 0.5, frame.width, frame.height);
-                const auto t = hitSphere(eye, dir, centre, layout::ballRadius);
-                if (!t)
-                    continue;
-                const glm::dvec3 P = eye + *t * dir;
-                const glm::dvec3 N = glm::normalize(P - centre);
-                const glm::dvec3 H = glm::normalize(glm::normalize(light - P) + glm::normalize(eye - P));
-                if (glm::dot(N, -dir) < 0.5 || glm::dot(N, H) > 0.9)
-                    continue;
-                const glm::dvec3 d = glm::abs(pixel(frame, x, y) - fixedFunctionColour(k, P, N, light));
-                error += (d.r + d.g + d.b) / 3.0;
-                ++count;
-            }
-        }
-        return count > 100 ? error / count : 1e9;
+        const BodyComparison body = compareBody(
+            frame, k, glm::dvec3(m_window->scene().ballCentre()), glm::dvec3(m_window->scene().lightPosition()));
+        return body.count > 100 ? (body.meanError.r + body.meanError.g + body.meanError.b) / 3.0 : 1e9;
     }
 
 private slots:
@@ -101,7 +66,7 @@ private slots:
     {
         const QString folder = rt::test::outputDir() + QStringLiteral("/green-sky");
         QDir().mkpath(folder);
-        writeSolidSkybox(folder.toStdString(), skyColour);
+        writeSolidSkybox(folder.toStdString(), testSkyColour);
         SceneOptions options;
         options.skyboxFolders = {folder.toStdString()};
         options.lightAngleDegrees = startAngle;
@@ -114,7 +79,7 @@ private slots:
         const Image first = capture();
         QVERIFY2(m_failure.isEmpty(), qPrintable(m_failure));
         QVERIFY2(!first.empty(), "the window painted no frame");
-        keep(first, QStringLiteral("first"));
+        keepImage(first, QStringLiteral("first"));
     }
     void cleanupTestCase() { m_window.reset(); }
 
@@ -122,7 +87,7 @@ private slots:
     {
         const Image frame = capture();
         QVERIFY2(m_failure.isEmpty(), qPrintable(m_failure));
-        QVERIFY(isSky(pixel(frame, 2, 2)));
+        QVERIFY(isTestSky(pixel(frame, 2, 2)));
         // The light: pure white emission where the camera puts it.
         const glm::dvec2 light = imagePoint(glm::dvec3(m_window->scene().lightPosition()), frame.width, frame.height);
         QVERIFY(glm::length(pixelAt(frame, light) - glm::dvec3(1.0)) < 1e-6);
@@ -136,10 +101,10 @@ private slots:
         const Image frozen = capture();
         QTest::qWait(300);
         const Image later = capture();
-        keep(frozen, QStringLiteral("paused"));
+        keepImage(frozen, QStringLiteral("paused"));
         QCOMPARE(m_window->scene().ball().time(), pausedAt);
-        QVERIFY(ballOffset(frozen, glm::dvec3(m_window->scene().ballCentre())) < 0.5);
-        QVERIFY(ballOffset(later, glm::dvec3(m_window->scene().ballCentre())) < 0.5);
+        QVERIFY(ballOffset(frozen) < 0.5);
+        QVERIFY(ballOffset(later) < 0.5);
 
         // The key presses happen somewhere inside keyClick(): the time between them is
         // bracketed by the wall time between the two calls' ends and their starts.
@@ -158,8 +123,8 @@ private slots:
         // Exactly the time it ran, none of the paused interval.
         QVERIFY(resumedFor >= innerSeconds - 1e-3 && resumedFor <= outerSeconds + 1e-3);
         const Image moved = capture();
-        keep(moved, QStringLiteral("resumed"));
-        QVERIFY(ballOffset(moved, glm::dvec3(m_window->scene().ballCentre())) < 0.5);
+        keepImage(moved, QStringLiteral("resumed"));
+        QVERIFY(ballOffset(moved) < 0.5);
     }
 
     void digitsChooseTheMaterials()
@@ -170,7 +135,7 @@ private slots:
             QTest::keyClick(m_window.get(), Qt::Key(Qt::Key_1 + k));
             QCOMPARE(m_window->scene().material(), k);
             const Image frame = capture();
-            keep(frame, QStringLiteral("material-%1").arg(k + 1));
+            keepImage(frame, QStringLiteral("material-%1").arg(k + 1));
             const double error = bodyError(frame, k);
             qInfo("key %d (%s): mean |frame - lighting equation| %.4f", k + 1, materialNames[k], error);
             QVERIFY(error < 0.02);
@@ -198,8 +163,8 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_Left);
         QCOMPARE(m_window->scene().lightAngle(), before - 2.0f * layout::lightStepDegrees);
         const Image left = capture();
-        keep(right, QStringLiteral("light-right"));
-        keep(left, QStringLiteral("light-left"));
+        keepImage(right, QStringLiteral("light-right"));
+        keepImage(left, QStringLiteral("light-left"));
 
         const glm::dvec3 white(1.0);
         const glm::dvec2 atRight = imagePoint(
