@@ -17,4 +17,4 @@ foreach(module image skybox scene context shader gl reference cli window bench)
 endforeach()
 
 add_executable(raytrace main.cpp)
-target_link_libraries(raytrace PRIVATE rt_cli rt_bench Qt5::Core rt_warnings)
+target_link_libraries(raytrace PRIVATE rt_cli rt_window rt_bench Qt5::Core rt_warnings)

@@ -6,6 +6,7 @@
 #include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
 #include "cli/RenderCommands.h"
+#include "window/WindowMain.h"
 
 #include <QCoreApplication>
 
@@ -65,5 +66,5 @@ int main(int argc, char **argv)
     }
     if (!hasDisplay())
         return renderWithoutDisplay(options);
-    return renderWithoutDisplay(options);
+    return rt::runWindow(options, argc, argv);
 }

@@ -49,6 +49,11 @@ rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
 rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)
 
+# --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher
+rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
+rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS rt_window)
+rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
+
 # --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
 rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)
 rt_add_test(test_bounce_materials SOURCES test_bounce_materials.cpp LIBS rt_bounce)
@@ -74,3 +79,17 @@ rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
 rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_gl rt_context rt_reference rt_shader)
+
+# --- the RayWindow in a real window (app/window). Each test runs in its own Xvfb;
+# -a searches a free display from the given number up, a start of its own per test so
+# that tests run in parallel do not race for one display. The test starts openbox itself
+# (fullscreen needs a window manager).
+function(rt_add_ray_window_test name display)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE rt_test_support rt_warnings ${T_LIBS})
+  add_test(NAME ${name} COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x720x24" $<TARGET_FILE:${name}>)
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
+endfunction()
+rt_add_ray_window_test(test_ray_window 150 SOURCES test_ray_window.cpp LIBS rt_window rt_context TIMEOUT 600)

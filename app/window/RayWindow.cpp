@@ -1,0 +1,838 @@
+#include "window/RayWindow.h"
+
+#include "cli/BuiltinScene.h"
+#include "gl/RayRenderer.h"
+#include "image/ImageFile.h"
+#include "scene/SceneLoader.h"
+#include "skybox/SkyboxLoader.h"
+
+#include <QCursor>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
+#include <QScreen>
+#include <QStyleHints>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace rt {
+
+namespace {
+
+// How long a status message (screenshot saved, quality changed) stays on screen.
+constexpr int messageMs = 3000;
+
+bool sameCamera(const Camera &a, const Camera &b)
+{
+    return a.position == b.position && a.target == b.target && a.up == b.up && a.fovYDegrees == b.fovYDegrees;
+}
+
+// Paths are kept absolute, so that the watcher's path and the shown one compare equal.
+QString absolutePath(const QString &path)
+{
+    return path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+}
+
+QString sceneDisplayName(const QString &path)
+{
+    return path.isEmpty() ? QStringLiteral("built-in scene") : QFileInfo(path).fileName();
+}
+
+// The sample scenes next/previous steps through, by file name.
+QStringList sampleScenes()
+{
+    const QDir dir(QString::fromStdString(sampleSceneDir()));
+    QStringList paths;
+    for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        paths << dir.absoluteFilePath(name);
+    return paths;
+}
+
+struct HelpLine {
+    const char *keys;
+    const char *action;
+};
+
+// The F1 overlay; docs/ray-window.md has the same table.
+constexpr HelpLine helpLines[] = {
+    {"left click", "track: the mouse orbits the view (click again to leave)"},
+    {"left drag", "orbit the view around the target"},
+    {"right click, F11", "fullscreen on / off"},
+    {"wheel", "closer / farther"},
+    {"W S, Up Down", "fly forward / back"},
+    {"A D, Left Right", "fly left / right"},
+    {"Q E", "fly down / up"},
+    {"R", "reset the view to the scene's camera"},
+    {"T", "ray tracing / Phong only"},
+    {"+ -", "max depth up / down"},
+    {"] [", "samples per pixel up / down"},
+    {"N, Shift+N", "next / previous scene in scenes/"},
+    {"K, Shift+K", "next / previous skybox"},
+    {"P", "screenshot (PNG, the traced frame)"},
+    {"I", "info overlay on / off"},
+    {"F1", "this help"},
+    {"Esc", "leave tracking, then fullscreen, then quit"},
+};
+
+// A translucent panel of text lines in a corner of bounds. A line "keys\taction" is
+// set in two columns.
+void drawPanel(
+    QPainter &painter, const QRect &bounds, Qt::Alignment corner, const QStringList &lines, const QColor &textColor)
+{
+    const QFontMetrics metrics = painter.fontMetrics();
+    const int margin = 6, gap = 16;
+    int firstColumn = 0;
+    for (const QString &line : lines)
+        if (line.contains(QLatin1Char('\t')))
+            firstColumn = std::max(firstColumn, metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 0, 0)));
+    int width = 0;
+    for (const QString &line : lines) {
+        const bool twoColumns = line.contains(QLatin1Char('\t'));
+        width = std::max(width,
+            twoColumns ? firstColumn + gap + metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 1))
+                       : metrics.horizontalAdvance(line));
+    }
+    const QSize size(width + 2 * margin, static_cast<int>(lines.size()) * metrics.height() + 2 * margin);
+    QRect panel(QPoint(0, 0), size);
+    if (corner & Qt::AlignBottom)
+        panel.moveBottomLeft(bounds.bottomLeft());
+    else
+        panel.moveTopLeft(bounds.topLeft());
+    painter.fillRect(panel, QColor(0, 0, 0, 170));
+    painter.setPen(textColor);
+    const int x = panel.left() + margin;
+    int y = panel.top() + margin + metrics.ascent();
+    for (const QString &line : lines) {
+        if (line.contains(QLatin1Char('\t'))) {
+            painter.drawText(x, y, line.section(QLatin1Char('\t'), 0, 0));
+            painter.drawText(x + firstColumn + gap, y, line.section(QLatin1Char('\t'), 1));
+        } else {
+            painter.drawText(x, y, line);
+        }
+        y += metrics.height();
+    }
+}
+
+} // namespace
+
+RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
+    : QOpenGLWindow(QOpenGLWindow::PartialUpdateBlit)
+    , m_scene(scene)
+    , m_scenePath(absolutePath(scenePath))
+    , m_browsePath(m_scenePath)
+    , m_camera(scene.camera)
+{
+    // PartialUpdateBlit: the frame lives in an FBO that outlasts the swap, so
+    // grabFramebuffer() returns what was drawn, not an undefined back buffer.
+    setFormat(requiredFormat());
+    m_watcher.watch(m_scenePath);
+    connect(&m_watcher, &SceneWatcher::sceneChanged, this, &RayWindow::reloadScene);
+    updateTitle();
+}
+
+RayWindow::~RayWindow()
+{
+    releaseGL();
+}
+
+QSurfaceFormat RayWindow::requiredFormat()
+{
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setStencilBufferSize(8); // QPainter clips through the stencil
+    return format;
+}
+
+void RayWindow::releaseGL()
+{
+    if (!m_renderer)
+        return;
+    makeCurrent();
+    m_renderer.reset();
+    doneCurrent();
+}
+
+QString RayWindow::sceneName() const
+{
+    return sceneDisplayName(m_scenePath);
+}
+
+int RayWindow::accumulatedPasses() const
+{
+    return m_renderer ? m_renderer->accumulatedPasses() : 0;
+}
+
+void RayWindow::initializeGL()
+{
+    // The context goes when the platform window does (destroy(), a screen change): the
+    // renderer's GL objects must go first, with it current.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &RayWindow::releaseGL, Qt::UniqueConnection);
+    QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    try {
+        auto renderer = std::make_unique<RayRenderer>(
+            [ctx](const char *n) { return reinterpret_cast<rt::GlProc>(ctx->getProcAddress(n)); });
+        Scene shown = m_scene;
+        shown.camera = m_camera.camera();
+        renderer->setScene(shown);
+        m_renderer = std::move(renderer);
+    } catch (const std::exception &e) {
+        showError(QString::fromStdString(e.what()));
+    }
+    m_cameraChanged = false;
+    m_timeNextFrame = false;
+    updateTitle();
+}
+
+void RayWindow::resizeGL(int, int)
+{
+    // The device size, not the logical one Qt passes, is what the shader traces.
+    m_governor.reset();
+    if (m_renderer)
+        m_renderer->restartAccumulation();
+}
+
+void RayWindow::paintGL()
+{
+    // Until X has unmapped a hidden window Qt still counts it as exposed and paints it:
+    // nothing is traced then, and nothing more is asked for.
+    if (!isVisible())
+        return;
+    QElapsedTimer frameClock;
+    frameClock.start();
+    QOpenGLFunctions *gl = context()->functions();
+    m_deviceSize = size() * devicePixelRatio();
+    if (!m_renderer) {
+        gl->glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+        gl->glClear(GL_COLOR_BUFFER_BIT);
+        paintOverlay();
+        return;
+    }
+    const bool moving = isMoving();
+    m_renderScale = moving ? m_governor.scale() : 1.0;
+    m_renderSize = QSize(std::max(1, static_cast<int>(std::lround(m_deviceSize.width() * m_renderScale))),
+        std::max(1, static_cast<int>(std::lround(m_deviceSize.height() * m_renderScale))));
+    try {
+        if (m_cameraChanged) {
+            m_renderer->setCamera(m_camera.camera());
+            m_renderer->restartAccumulation();
+            m_cameraChanged = false;
+        }
+        m_renderer->drawProgressive(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height(),
+            m_renderSize.width(), m_renderSize.height());
+    } catch (const std::exception &e) {
+        // Nothing more is requested: a failing draw must not become a busy loop of errors.
+        showError(QString::fromStdString(e.what()));
+        paintOverlay();
+        return;
+    }
+    paintOverlay();
+    // The time of this frame is the time to finish it; without glFinish the tracer
+    // would still be running when the clock stops.
+    gl->glFinish();
+    m_lastFrameMs = static_cast<double>(frameClock.nsecsElapsed()) / 1e6;
+    if (m_timeNextFrame)
+        m_governor.addFrame(m_lastFrameMs, m_renderScale);
+    m_timeNextFrame = true;
+    ++m_framesPainted;
+    if (isMoving() || accumulatedPasses() < convergedPasses)
+        renderLater();
+}
+
+// update(), not requestUpdate(): a QPaintDeviceWindow paints on an update request only
+// when a region is dirty, and update() is what marks it.
+void RayWindow::renderLater()
+{
+    update();
+}
+
+bool RayWindow::isMoving() const
+{
+    return flyDirection() != glm::dvec3(0.0) || m_camera.isZooming()
+        || (m_sinceCameraChange.isValid() && m_sinceCameraChange.elapsed() < restDelayMs);
+}
+
+void RayWindow::cameraChanged()
+{
+    m_cameraChanged = true;
+    m_sinceCameraChange.start();
+    renderLater();
+}
+
+// ---- the scene ---------------------------------------------------------------------
+
+bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QString &refusalContext)
+{
+    const QString path = absolutePath(anyPath);
+    const bool newFileCamera = path != m_scenePath || !sameCamera(scene.camera, m_scene.camera);
+    const OrbitCamera camera = newFileCamera ? OrbitCamera(scene.camera) : m_camera;
+    if (m_renderer) {
+        Scene shown = scene;
+        shown.camera = camera.camera();
+        makeCurrent();
+        try {
+            m_renderer->setScene(shown);
+            m_renderer->restartAccumulation();
+        } catch (const std::exception &e) {
+            doneCurrent();
+            showError(refusalContext + QString::fromStdString(e.what()));
+            return false;
+        }
+        doneCurrent();
+    }
+    m_scene = scene;
+    m_camera = camera;
+    m_cameraChanged = false;
+    m_scenePath = path;
+    m_error.clear();
+    m_governor.reset();
+    m_timeNextFrame = false;
+    if (m_watcher.path() != path)
+        m_watcher.watch(path);
+    updateTitle();
+    renderLater();
+    emit sceneShown(sceneName());
+    return true;
+}
+
+void RayWindow::loadScene(const QString &path, const QString &refusalContext)
+{
+    try {
+        showScene(loadSceneFile(path.toStdString()), path, refusalContext);
+    } catch (const SceneError &e) {
+        showError(refusalContext + QString::fromStdString(e.what()));
+    }
+}
+
+void RayWindow::reloadScene(const QString &path)
+{
+    // A refused save keeps the last good scene on screen, with the reason over it.
+    loadScene(path, QStringLiteral("reload refused, still showing the last good scene:\n"));
+}
+
+void RayWindow::stepScene(int direction)
+{
+    const QStringList scenes = sampleScenes();
+    if (scenes.isEmpty()) {
+        showError(QStringLiteral("no scenes in ") + QString::fromStdString(sampleSceneDir()));
+        return;
+    }
+    const int current = static_cast<int>(scenes.indexOf(QFileInfo(m_browsePath).absoluteFilePath()));
+    const int count = static_cast<int>(scenes.size());
+    const int next = current < 0 ? (direction > 0 ? 0 : count - 1) : (current + direction + count) % count;
+    // Remembered even if refused, so the next step goes past a broken scene.
+    m_browsePath = scenes[next];
+    loadScene(m_browsePath, QString());
+}
+
+void RayWindow::stepSkybox(int direction)
+{
+    const std::vector<std::string> names = bundledSkyboxNames();
+    if (names.empty()) {
+        showError(QStringLiteral("no bundled skyboxes in ") + QString::fromStdString(bundledSkyboxRoot()));
+        return;
+    }
+    const int count = static_cast<int>(names.size());
+    int current = -1;
+    if (m_scene.skybox) {
+        const QString shown = QFileInfo(QString::fromStdString(m_scene.skybox->folder)).canonicalFilePath();
+        for (int i = 0; i < count; ++i) {
+            const auto folder = findSkyboxFolder(names[static_cast<std::size_t>(i)], std::string());
+            if (folder && QFileInfo(QString::fromStdString(*folder)).canonicalFilePath() == shown)
+                current = i;
+        }
+    }
+    const int next = current < 0 ? (direction > 0 ? 0 : count - 1) : (current + direction + count) % count;
+    const std::string &name = names[static_cast<std::size_t>(next)];
+    Scene changed = m_scene;
+    try {
+        const auto folder = findSkyboxFolder(name, std::string());
+        if (!folder)
+            throw ImageError("skybox " + name + " is not in " + bundledSkyboxRoot());
+        changed.skybox = loadCubeMap(*folder, limits::maxImageSide);
+    } catch (const ImageError &e) {
+        showError(QString::fromStdString(e.what()));
+        return;
+    }
+    if (showScene(changed, m_scenePath, QString()))
+        showMessage(QStringLiteral("skybox ") + QString::fromStdString(name));
+}
+
+void RayWindow::changeQuality(int depthChange, int samplesFactorLog2)
+{
+    Scene changed = m_scene;
+    RenderSettings &render = changed.render;
+    render.maxDepth = std::clamp(render.maxDepth + depthChange, 0, limits::maxDepth);
+    const int samples = samplesFactorLog2 >= 0 ? render.samplesPerPixel << samplesFactorLog2
+                                               : render.samplesPerPixel >> -samplesFactorLog2;
+    render.samplesPerPixel = std::clamp(samples, 1, limits::maxSamplesPerPixel);
+    if (showScene(changed, m_scenePath, QString()))
+        showMessage(
+            QStringLiteral("max depth %1, %2 samples per pixel").arg(render.maxDepth).arg(render.samplesPerPixel));
+}
+
+void RayWindow::toggleShading()
+{
+    Scene changed = m_scene;
+    const bool toPhong = changed.render.shading == Shading::RayTrace;
+    changed.render.shading = toPhong ? Shading::Phong : Shading::RayTrace;
+    if (showScene(changed, m_scenePath, QString()))
+        showMessage(toPhong ? QStringLiteral("Phong only") : QStringLiteral("ray tracing"));
+}
+
+void RayWindow::resetView()
+{
+    m_camera = OrbitCamera(m_scene.camera);
+    cameraChanged();
+}
+
+// ---- tracking, fullscreen, quitting -------------------------------------------------
+
+void RayWindow::setTrack(bool track)
+{
+    if (track == m_tracking)
+        return;
+    m_tracking = track;
+    m_leftDown = m_dragging = false;
+    if (track) {
+        // Each time tracking starts, motion counts from the window's centre.
+        setCursor(Qt::BlankCursor);
+        setMouseGrabEnabled(true);
+        centreCursor();
+    } else {
+        setMouseGrabEnabled(false);
+        unsetCursor();
+    }
+    renderLater();
+}
+
+void RayWindow::centreCursor()
+{
+    m_trackCentre = QPointF(width() / 2, height() / 2);
+    QCursor::setPos(screen(), mapToGlobal(m_trackCentre.toPoint()));
+}
+
+void RayWindow::toggleFullScreen()
+{
+    if (windowStates() & Qt::WindowFullScreen)
+        showNormal();
+    else
+        showFullScreen();
+}
+
+void RayWindow::leaveOrQuit()
+{
+    if (m_tracking)
+        setTrack(false);
+    else if (windowStates() & Qt::WindowFullScreen)
+        showNormal();
+    else
+        close();
+}
+
+// ---- mouse --------------------------------------------------------------------------
+
+void RayWindow::mousePressEvent(QMouseEvent *ev)
+{
+    if (ev->button() == Qt::RightButton) {
+        toggleFullScreen();
+    } else if (ev->button() == Qt::LeftButton) {
+        if (m_tracking) {
+            setTrack(false);
+        } else {
+            // Click or drag is decided by the motion that follows, before the release.
+            m_leftDown = true;
+            m_dragging = false;
+            m_pressPos = m_lastDragPos = ev->localPos();
+        }
+    }
+    ev->accept();
+}
+
+void RayWindow::mouseReleaseEvent(QMouseEvent *ev)
+{
+    if (ev->button() == Qt::LeftButton && m_leftDown) {
+        const bool clicked = !m_dragging;
+        m_leftDown = m_dragging = false;
+        if (clicked)
+            setTrack(true);
+    }
+    ev->accept();
+}
+
+void RayWindow::mouseMoveEvent(QMouseEvent *ev)
+{
+    if (m_tracking) {
+        const QPointF delta = ev->localPos() - m_trackCentre;
+        // The cursor is put back at the centre after each motion: the warp's own event
+        // arrives at the centre and moves nothing.
+        if (delta.isNull())
+            return;
+        m_camera.orbitByPixels(delta.x(), delta.y());
+        cameraChanged();
+        centreCursor();
+    } else if (m_leftDown && (ev->buttons() & Qt::LeftButton)) {
+        const QPointF pos = ev->localPos();
+        if (!m_dragging && (pos - m_pressPos).manhattanLength() >= QGuiApplication::styleHints()->startDragDistance())
+            m_dragging = true; // the motion so far counts: m_lastDragPos is the press
+        if (m_dragging) {
+            const QPointF delta = pos - m_lastDragPos;
+            m_lastDragPos = pos;
+            m_camera.orbitByPixels(delta.x(), delta.y());
+            cameraChanged();
+        }
+    }
+    ev->accept();
+}
+
+void RayWindow::wheelEvent(QWheelEvent *ev)
+{
+    // One notch is 120; touchpads and smooth wheels send fractions of it.
+    const double steps = ev->angleDelta().y() / 120.0;
+    if (steps != 0.0) {
+        m_camera.zoomBySteps(steps);
+        startMotion();
+        cameraChanged();
+    }
+    ev->accept();
+}
+
+// ---- the window ---------------------------------------------------------------------
+
+void RayWindow::resizeEvent(QResizeEvent *ev)
+{
+    QOpenGLWindow::resizeEvent(ev);
+    if (m_tracking)
+        centreCursor();
+    renderLater();
+}
+
+void RayWindow::moveEvent(QMoveEvent *ev)
+{
+    QOpenGLWindow::moveEvent(ev);
+    // On another screen the device pixel ratio may differ: resizeGL is not called then.
+    if (m_renderer && size() * devicePixelRatio() != m_deviceSize) {
+        m_governor.reset();
+        m_renderer->restartAccumulation();
+    }
+    if (m_tracking)
+        centreCursor();
+    renderLater();
+}
+
+void RayWindow::hideEvent(QHideEvent *ev)
+{
+    // Hidden, the window neither holds the mouse nor flies: no timer runs, and as it is
+    // not exposed Qt paints nothing, so no frame is traced until it shows again.
+    setTrack(false);
+    m_heldKeys.clear();
+    m_motionTimer.stop();
+    m_leftDown = m_dragging = false;
+    QOpenGLWindow::hideEvent(ev);
+}
+
+void RayWindow::focusOutEvent(QFocusEvent *ev)
+{
+    // A key released in another window never reaches this one: stop flying.
+    if (!m_heldKeys.isEmpty()) {
+        advanceMotion();
+        m_heldKeys.clear();
+    }
+    QOpenGLWindow::focusOutEvent(ev);
+}
+
+// ---- keys and motion ----------------------------------------------------------------
+
+namespace {
+
+// The view-frame direction one held key flies in (x right, y up, z forward).
+glm::dvec3 keyDirection(int key)
+{
+    switch (key) {
+    case Qt::Key_W:
+    case Qt::Key_Up:
+        return {0, 0, 1};
+    case Qt::Key_S:
+    case Qt::Key_Down:
+        return {0, 0, -1};
+    case Qt::Key_D:
+    case Qt::Key_Right:
+        return {1, 0, 0};
+    case Qt::Key_A:
+    case Qt::Key_Left:
+        return {-1, 0, 0};
+    case Qt::Key_E:
+        return {0, 1, 0};
+    case Qt::Key_Q:
+        return {0, -1, 0};
+    default:
+        return {0, 0, 0};
+    }
+}
+
+bool isFlyKey(int key)
+{
+    return keyDirection(key) != glm::dvec3(0.0);
+}
+
+} // namespace
+
+glm::dvec3 RayWindow::flyDirection() const
+{
+    glm::dvec3 direction(0.0);
+    for (int key : m_heldKeys)
+        direction += keyDirection(key);
+    return direction;
+}
+
+void RayWindow::keyPressEvent(QKeyEvent *ev)
+{
+    // Held keys fly by the motion clock, not by the system's key repeat; and no other
+    // action wants repeating (each may recompile the shader).
+    if (ev->isAutoRepeat()) {
+        ev->accept();
+        return;
+    }
+    const int key = ev->key();
+    const bool shift = ev->modifiers() & Qt::ShiftModifier;
+    if (isFlyKey(key)) {
+        if (!m_heldKeys.contains(key)) {
+            advanceMotion();
+            m_heldKeys.insert(key);
+            startMotion();
+        }
+        ev->accept();
+        return;
+    }
+    switch (key) {
+    case Qt::Key_Escape:
+        leaveOrQuit();
+        break;
+    case Qt::Key_F11:
+        toggleFullScreen();
+        break;
+    case Qt::Key_F1:
+        m_helpVisible = !m_helpVisible;
+        renderLater();
+        break;
+    case Qt::Key_I:
+        setOverlayVisible(!m_overlayVisible);
+        break;
+    case Qt::Key_R:
+        resetView();
+        break;
+    case Qt::Key_T:
+        toggleShading();
+        break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        changeQuality(+1, 0);
+        break;
+    case Qt::Key_Minus:
+        changeQuality(-1, 0);
+        break;
+    case Qt::Key_BracketRight:
+        changeQuality(0, +1);
+        break;
+    case Qt::Key_BracketLeft:
+        changeQuality(0, -1);
+        break;
+    case Qt::Key_N:
+        stepScene(shift ? -1 : +1);
+        break;
+    case Qt::Key_K:
+        stepSkybox(shift ? -1 : +1);
+        break;
+    case Qt::Key_P:
+        saveScreenshot();
+        break;
+    default:
+        QOpenGLWindow::keyPressEvent(ev);
+        return;
+    }
+    ev->accept();
+}
+
+void RayWindow::keyReleaseEvent(QKeyEvent *ev)
+{
+    if (ev->isAutoRepeat()) {
+        ev->accept();
+        return;
+    }
+    if (m_heldKeys.contains(ev->key())) {
+        // Fly up to this moment with the key still held, so a hold of T ms flies T ms.
+        advanceMotion();
+        m_heldKeys.remove(ev->key());
+        ev->accept();
+        return;
+    }
+    QOpenGLWindow::keyReleaseEvent(ev);
+}
+
+void RayWindow::startMotion()
+{
+    if (m_motionTimer.isActive())
+        return;
+    m_motionClock.start();
+    m_motionTimer.start(motionTickMs, Qt::PreciseTimer, this);
+}
+
+void RayWindow::advanceMotion()
+{
+    if (!m_motionTimer.isActive())
+        return;
+    const double seconds = static_cast<double>(m_motionClock.nsecsElapsed()) / 1e9;
+    m_motionClock.start();
+    const glm::dvec3 direction = flyDirection();
+    const bool zooming = m_camera.isZooming();
+    if (direction != glm::dvec3(0.0))
+        m_camera.fly(direction, seconds);
+    m_camera.advance(seconds);
+    if (direction != glm::dvec3(0.0) || zooming)
+        cameraChanged();
+}
+
+void RayWindow::timerEvent(QTimerEvent *ev)
+{
+    if (ev->timerId() == m_motionTimer.timerId()) {
+        advanceMotion();
+        if (m_heldKeys.isEmpty() && !m_camera.isZooming())
+            m_motionTimer.stop();
+    } else if (ev->timerId() == m_messageTimer.timerId()) {
+        m_messageTimer.stop();
+        m_message.clear();
+        renderLater();
+    } else {
+        QOpenGLWindow::timerEvent(ev);
+    }
+}
+
+// ---- screenshot, overlay, title -----------------------------------------------------
+
+void RayWindow::saveScreenshot()
+{
+    if (!m_renderer)
+        return;
+    const QSize device = size() * devicePixelRatio();
+    const QString folder = m_screenshotFolder.isEmpty() ? QDir::currentPath() : m_screenshotFolder;
+    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+    const QString base = m_scenePath.isEmpty() ? QStringLiteral("builtin") : QFileInfo(m_scenePath).completeBaseName();
+    const QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.png").arg(base, stamp));
+    try {
+        // The traced frame at full precision and the window's device size, not a
+        // grab of the screen (no overlay, no upscaling of a moving frame).
+        makeCurrent();
+        const Image image = m_renderer->renderImage(device.width(), device.height());
+        doneCurrent();
+        writeImage(path.toStdString(), image);
+    } catch (const std::exception &e) {
+        showError(QStringLiteral("screenshot failed: ") + QString::fromStdString(e.what()));
+        return;
+    }
+    showMessage(QStringLiteral("saved ") + path);
+    emit screenshotSaved(path);
+}
+
+void RayWindow::setOverlayVisible(bool visible)
+{
+    m_overlayVisible = visible;
+    renderLater();
+}
+
+void RayWindow::showMessage(const QString &message)
+{
+    m_message = message;
+    m_messageTimer.start(messageMs, this);
+    renderLater();
+}
+
+void RayWindow::showError(const QString &message)
+{
+    m_error = message;
+    std::cerr << "raytrace: " << message.toStdString() << std::endl;
+    emit errorShown(message);
+    updateTitle();
+    renderLater();
+}
+
+void RayWindow::paintOverlay()
+{
+    if (!m_overlayVisible && !m_helpVisible && m_error.isEmpty() && m_message.isEmpty())
+        return;
+    // The renderer uploads tightly packed images (unpack alignment 1); QPainter's glyph
+    // cache uploads rows padded to 4 bytes and assumes GL's default, or text comes out
+    // sheared.
+    context()->functions()->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    QPainter painter(this);
+    QFont font = painter.font();
+    font.setPixelSize(13);
+    painter.setFont(font);
+    const QRect bounds = QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8);
+    if (m_helpVisible) {
+        QStringList lines {QStringLiteral("Controls")};
+        for (const HelpLine &line : helpLines)
+            lines << QString::fromUtf8(line.keys) + QLatin1Char('\t') + QString::fromUtf8(line.action);
+        drawPanel(painter, bounds, Qt::AlignTop, lines, Qt::white);
+    } else if (m_overlayVisible) {
+        QStringList features;
+        if (m_renderer)
+            for (const std::string &name : m_renderer->features().names())
+                features << QString::fromStdString(name);
+        const RenderSettings &render = m_scene.render;
+        const QString state = isMoving()             ? QStringLiteral("moving")
+            : accumulatedPasses() >= convergedPasses ? QStringLiteral("converged, idle")
+                                                     : QStringLiteral("refining");
+        const QStringList lines {
+            QStringLiteral("%1   %2 ms/frame   pass %3/%4 (%5)")
+                .arg(sceneName())
+                .arg(m_lastFrameMs, 0, 'f', 1)
+                .arg(accumulatedPasses())
+                .arg(convergedPasses)
+                .arg(state),
+            QStringLiteral("traced %1x%2 of %3x%4 (scale %5), budget %6 ms while moving")
+                .arg(m_renderSize.width())
+                .arg(m_renderSize.height())
+                .arg(m_deviceSize.width())
+                .arg(m_deviceSize.height())
+                .arg(m_renderScale, 0, 'f', 2)
+                .arg(m_governor.budgetMs(), 0, 'f', 0),
+            QStringLiteral("%1, max depth %2, %3 spp")
+                .arg(render.shading == Shading::Phong ? QStringLiteral("Phong only") : QStringLiteral("ray tracing"))
+                .arg(render.maxDepth)
+                .arg(render.samplesPerPixel),
+            QStringLiteral("shader: ") + features.join(QLatin1Char(' ')),
+            QStringLiteral("F1 help"),
+        };
+        drawPanel(painter, bounds, Qt::AlignTop, lines, Qt::white);
+    }
+    QStringList bottom;
+    if (!m_message.isEmpty())
+        bottom << m_message;
+    if (!m_error.isEmpty())
+        bottom << m_error.split(QLatin1Char('\n'));
+    if (!bottom.isEmpty())
+        drawPanel(
+            painter, bounds, Qt::AlignBottom, bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100));
+}
+
+void RayWindow::updateTitle()
+{
+    const QString title
+        = sceneName() + (m_error.isEmpty() ? QString() : QStringLiteral(" (error)")) + QStringLiteral(" - raytrace");
+    if (title != m_title) {
+        m_title = title;
+        setTitle(title);
+    }
+}
+
+} // namespace rt

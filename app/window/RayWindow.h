@@ -1,0 +1,171 @@
+// RayWindow: the interactive ray tracer (design document, section 4.2.2).
+//
+// The scene is traced live by the one GL renderer (rt::RayRenderer) in a
+// QOpenGLWindow. The document's functions keep their roles:
+//   initializeGL  builds the renderer: shader program, scene buffers, skybox
+//   paintGL       traces one progressive pass and draws the overlay
+//   resizeGL      the new size restarts the accumulation
+//   mousePress/Move/Release, wheel, key press/release and timerEvent steer the view
+//   resizeEvent, moveEvent, hideEvent  follow the window (hiding leaves tracking and
+//                 stops rendering)
+//   setTrack      enters or leaves tracking: the captured cursor steers the view
+//
+// Rendering is progressive and governed: while the view moves, frames are traced at
+// the resolution the ResolutionGovernor says fits the frame-time budget; at rest
+// passes accumulate at full resolution until convergedPasses, and then the window
+// stops drawing until something changes. Device pixels go to the shader, logical
+// pixels to the camera (a drag turns the view alike on any screen).
+//
+// The user-facing description of every control is docs/ray-window.md.
+#pragma once
+
+#include "scene/Scene.h"
+#include "window/OrbitCamera.h"
+#include "window/ResolutionGovernor.h"
+#include "window/SceneWatcher.h"
+
+#include <QBasicTimer>
+#include <QElapsedTimer>
+#include <QOpenGLWindow>
+#include <QPointF>
+#include <QSet>
+#include <QString>
+#include <QSurfaceFormat>
+
+#include <memory>
+
+namespace rt {
+
+class RayRenderer;
+
+class RayWindow : public QOpenGLWindow {
+    Q_OBJECT
+public:
+    // Passes averaged before the picture counts as converged and drawing stops.
+    static constexpr int convergedPasses = 32;
+    // The view counts as moving until it has been still this long: a drag that pauses
+    // between two mouse events must not flip to a full-resolution frame and back.
+    static constexpr int restDelayMs = 100;
+    // Period of the motion timer while keys are held or the zoom glides.
+    static constexpr int motionTickMs = 16;
+
+    // scene is already validated; scenePath is the file it came from (watched and
+    // reloaded on save), empty for the built-in scene.
+    RayWindow(const Scene &scene, const QString &scenePath);
+    ~RayWindow() override;
+
+    // OpenGL 4.5 core: the renderer's SSBOs and #version 450; QPainter draws the overlay
+    // on the same context.
+    static QSurfaceFormat requiredFormat();
+
+    // The document's setTrack: tracking captures the cursor, hides it and lets its
+    // motion orbit the view; leaving gives the cursor back.
+    void setTrack(bool track);
+    bool isTracking() const { return m_tracking; }
+
+    // What the window shows, for the overlay, the title and tests.
+    const OrbitCamera &orbitCamera() const { return m_camera; }
+    const Scene &scene() const { return m_scene; }
+    QString scenePath() const { return m_scenePath; }
+    QString sceneName() const;
+    QString errorText() const { return m_error; }
+    int framesPainted() const { return m_framesPainted; }
+    int accumulatedPasses() const;
+    double renderScale() const { return m_renderScale; }
+    double lastFrameMs() const { return m_lastFrameMs; }
+    bool isMoving() const;
+    const ResolutionGovernor &governor() const { return m_governor; }
+
+    // The info overlay (scene, timing, shader); on by default, key I toggles it.
+    void setOverlayVisible(bool visible);
+    bool isOverlayVisible() const { return m_overlayVisible; }
+    bool isHelpVisible() const { return m_helpVisible; }
+
+    // Where key P saves screenshots; the current folder by default.
+    void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
+
+signals:
+    void screenshotSaved(const QString &path);
+    // Something was refused (a reload, a scene switch, a screenshot); message says why
+    // and stays on screen until a scene is shown.
+    void errorShown(const QString &message);
+    void sceneShown(const QString &name);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int w, int h) override;
+
+    void mousePressEvent(QMouseEvent *ev) override;
+    void mouseReleaseEvent(QMouseEvent *ev) override;
+    void mouseMoveEvent(QMouseEvent *ev) override;
+    void wheelEvent(QWheelEvent *ev) override;
+    void resizeEvent(QResizeEvent *ev) override;
+    void moveEvent(QMoveEvent *ev) override;
+    void hideEvent(QHideEvent *ev) override;
+    void focusOutEvent(QFocusEvent *ev) override;
+    void keyPressEvent(QKeyEvent *ev) override;
+    void keyReleaseEvent(QKeyEvent *ev) override;
+    void timerEvent(QTimerEvent *ev) override;
+
+private:
+    void releaseGL();
+    // Makes scene the one shown (compiling its program); on failure keeps the old one,
+    // shows why and returns false.
+    bool showScene(const Scene &scene, const QString &path, const QString &refusalContext);
+    void loadScene(const QString &path, const QString &refusalContext);
+    void reloadScene(const QString &path);
+    void stepScene(int direction);
+    void stepSkybox(int direction);
+    void changeQuality(int depthChange, int samplesFactorLog2);
+    void toggleShading();
+    void resetView();
+    void toggleFullScreen();
+    void leaveOrQuit();
+
+    void cameraChanged();
+    void renderLater();
+    void startMotion();
+    void advanceMotion();
+    glm::dvec3 flyDirection() const;
+    void centreCursor();
+    void showMessage(const QString &message);
+    void showError(const QString &message);
+
+    void saveScreenshot();
+    void paintOverlay();
+    void updateTitle();
+
+    std::unique_ptr<RayRenderer> m_renderer;
+    Scene m_scene; // the last good scene, its camera as in the file
+    QString m_scenePath;
+    QString m_browsePath; // the scene last tried by next/previous, shown or not
+    OrbitCamera m_camera;
+    bool m_sceneChanged = true, m_cameraChanged = true;
+    SceneWatcher m_watcher;
+    ResolutionGovernor m_governor;
+
+    bool m_tracking = false;
+    QPointF m_trackCentre;
+    bool m_leftDown = false, m_dragging = false;
+    QPointF m_pressPos, m_lastDragPos;
+
+    QSet<int> m_heldKeys;
+    QBasicTimer m_motionTimer;
+    QElapsedTimer m_motionClock;
+    QElapsedTimer m_sinceCameraChange;
+
+    bool m_overlayVisible = true, m_helpVisible = false;
+    QString m_error, m_message;
+    QBasicTimer m_messageTimer;
+    QString m_screenshotFolder;
+    QString m_title;
+
+    int m_framesPainted = 0;
+    bool m_timeNextFrame = false; // false right after a new program: LLVM compiles on first draw
+    double m_lastFrameMs = 0.0;
+    double m_renderScale = 1.0;
+    QSize m_renderSize, m_deviceSize;
+};
+
+} // namespace rt

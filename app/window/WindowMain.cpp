@@ -1,0 +1,45 @@
+#include "window/WindowMain.h"
+
+#include "cli/RenderCommands.h"
+#include "scene/SceneLoader.h"
+#include "window/RayWindow.h"
+
+#include <QGuiApplication>
+#include <QOpenGLContext>
+
+#include <iostream>
+
+namespace rt {
+
+int runWindow(const CliOptions &options, int argc, char **argv)
+{
+    // Device pixels follow the screen's scale (HiDPI); fractional scales are kept, not
+    // rounded, so a 1.5x screen gets a sharp 1.5x frame.
+    QGuiApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
+    QGuiApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
+    QGuiApplication app(argc, argv);
+    QGuiApplication::setApplicationName(QStringLiteral("raytrace"));
+
+    Scene scene;
+    try {
+        scene = loadSceneOrBuiltin(options.scenePath);
+    } catch (const SceneError &e) {
+        std::cerr << "raytrace: " << e.what() << std::endl;
+        return 2;
+    }
+    // Asked before the window opens: a window whose context fails can show nothing,
+    // not even why.
+    QOpenGLContext probe;
+    probe.setFormat(RayWindow::requiredFormat());
+    if (!probe.create() || probe.format().version() < qMakePair(4, 5)) {
+        std::cerr << "raytrace: the display offers no OpenGL 4.5 core context (got " << probe.format().majorVersion()
+                  << "." << probe.format().minorVersion() << ")" << std::endl;
+        return 1;
+    }
+    RayWindow window(scene, QString::fromStdString(options.scenePath));
+    window.resize(640, 480);
+    window.show();
+    return QGuiApplication::exec();
+}
+
+} // namespace rt

@@ -1,0 +1,583 @@
+// Tests for app/window/RayWindow in a real window: Xvfb, the xcb platform, a window
+// manager (openbox, for fullscreen), events from Qt Test's simulation.
+//
+// Fails, never skips, when X, the window manager or GL is missing: a skip would pass
+// in ctest and hide a broken machine.
+#include "cli/BuiltinScene.h"
+#include "context/HeadlessContext.h"
+#include "gl/RayRenderer.h"
+#include "image/ImageCompare.h"
+#include "image/ImageFile.h"
+#include "scene/SceneLoader.h"
+#include "support/TestSupport.h"
+#include "window/RayWindow.h"
+
+#include <QDir>
+#include <QFile>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QProcess>
+#include <QScreen>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+using namespace rt;
+
+namespace {
+
+const QSize testSize(320, 240);
+
+// 8-bit window pixels against float renders: half a step of rounding, and a step of
+// slack for the float-to-fixed conversion of the blit.
+constexpr double eightBitTolerance = 2.0 / 255.0;
+
+// How long a frame may take to arrive on llvmpipe, first draws (LLVM compiling the
+// shader) included.
+constexpr int frameTimeoutMs = 30000;
+
+Image fromQImage(const QImage &grabbed)
+{
+    const QImage rgb = grabbed.convertToFormat(QImage::Format_RGB888);
+    Image image(rgb.width(), rgb.height());
+    for (int y = 0; y < rgb.height(); ++y)
+        for (int x = 0; x < rgb.width(); ++x) {
+            const QRgb p = rgb.pixel(x, y);
+            image.set(x, y, {qRed(p) / 255.0f, qGreen(p) / 255.0f, qBlue(p) / 255.0f});
+        }
+    return image;
+}
+
+// What an 8-bit framebuffer can hold of a float render.
+Image clamped(Image image)
+{
+    for (float &v : image.pixels)
+        v = std::clamp(v, 0.0f, 1.0f);
+    return image;
+}
+
+// The headless render (EGL, no X) of scene at width x height: what the window must show.
+// The EGL context is gone before any Qt context is made current (one current context
+// per thread with GLVND, docs/headless-gl.md).
+Image headlessRender(const Scene &scene, int width, int height)
+{
+    auto context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+    Image image;
+    {
+        RayRenderer renderer(context->resolver());
+        renderer.setScene(scene);
+        image = renderer.renderImage(width, height);
+    }
+    context->doneCurrent();
+    return image;
+}
+
+double horizontalAngle(glm::dvec3 a, glm::dvec3 b)
+{
+    a.y = 0.0;
+    b.y = 0.0;
+    return std::atan2(glm::dot(glm::cross(a, b), glm::dvec3(0, 1, 0)), glm::dot(a, b));
+}
+
+void writeFile(const QString &path, const QByteArray &content)
+{
+    QFile file(path);
+    QVERIFY2(file.open(QIODevice::WriteOnly | QIODevice::Truncate), qPrintable(path));
+    file.write(content);
+}
+
+// Sends a wheel turn of `notches` (120 units each) at the window's centre. Qt 5's
+// QTest has no wheel simulation; the event is the one xcb delivers for a wheel notch.
+void turnWheel(QWindow *window, double notches)
+{
+    const QPoint centre(window->width() / 2, window->height() / 2);
+    QWheelEvent wheel(centre, window->mapToGlobal(centre), QPoint(), QPoint(0, static_cast<int>(120 * notches)),
+        Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QGuiApplication::sendEvent(window, &wheel);
+}
+
+} // namespace
+
+class RayWindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QVERIFY2(QGuiApplication::platformName() == QLatin1String("xcb"),
+            "run under Xvfb with QT_QPA_PLATFORM=xcb (ctest does)");
+        // Rendered before the first Qt context exists; see headlessRender.
+        m_scene = loadBuiltinScene();
+        m_expected = headlessRender(m_scene, testSize.width(), testSize.height());
+        // Without a window manager a fullscreen request changes Qt's state, not the size.
+        m_windowManager.start(QStringLiteral("openbox"), {QStringLiteral("--sm-disable")});
+        QVERIFY2(m_windowManager.waitForStarted(10000), "openbox is needed for fullscreen: apt-get install openbox");
+        QTest::qWait(500);
+        QVERIFY2(m_windowManager.state() == QProcess::Running, "openbox exited at start");
+    }
+
+    void cleanupTestCase()
+    {
+        m_windowManager.terminate();
+        m_windowManager.waitForFinished(5000);
+    }
+
+    void cleanup() { m_window.reset(); }
+
+    void firstFrameEqualsTheHeadlessRender()
+    {
+        // Pass 0 at full resolution is the renderer's renderImage: the window's frame, as
+        // grabbed, must be the headless EGL render of the same scene and camera.
+        QImage grabbed;
+        openWindow(m_scene, QString(), testSize, [&](RayWindow *window) {
+            if (grabbed.isNull() && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
+                grabbed = window->grabFramebuffer();
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+        QCOMPARE(grabbed.size(), testSize);
+        const Image shown = fromQImage(grabbed);
+        const Image expected = clamped(m_expected);
+        const ImageDifference d = compareImages(shown, expected, eightBitTolerance);
+        qInfo("window pass 0 vs headless EGL render: %s", d.summary().c_str());
+        if (d.fractionOver > 0.0)
+            test::saveFailedComparison(QStringLiteral("first-frame"), shown, expected);
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
+    }
+
+    void framesConvergeAndThenStop()
+    {
+        openWindow(m_scene, QString(), testSize);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->accumulatedPasses() >= RayWindow::convergedPasses, 60000);
+        const int frames = m_window->framesPainted();
+        QTest::qWait(800);
+        qInfo("converged after %d frames; %d frames in the 800 ms after", frames, m_window->framesPainted() - frames);
+        QCOMPARE(m_window->framesPainted(), frames);
+        QCOMPARE(m_window->accumulatedPasses(), RayWindow::convergedPasses);
+        // A change starts it again.
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+        QVERIFY(m_window->accumulatedPasses() < RayWindow::convergedPasses);
+    }
+
+    void horizontalDragOrbitsAtConstantDistance()
+    {
+        openWindow(m_scene, QString(), testSize);
+        const Camera before = m_window->orbitCamera().camera();
+        const int pixels = 120;
+        const QPoint start(60, 120);
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, start);
+        for (int step = 1; step <= 6; ++step)
+            QTest::mouseMove(m_window.get(), start + QPoint(pixels * step / 6, 0));
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(pixels, 0));
+        const Camera after = m_window->orbitCamera().camera();
+        const double angle = horizontalAngle(before.position - before.target, after.position - after.target);
+        const double expected = -pixels * OrbitCamera::radiansPerPixel;
+        const double d0 = glm::length(before.position - before.target);
+        const double d1 = glm::length(after.position - after.target);
+        qInfo("drag of %d px: turned %.6f rad (expected %.6f), distance %.9f -> %.9f", pixels, angle, expected, d0, d1);
+        QVERIFY(std::abs(angle - expected) < 1e-9);
+        QVERIFY(std::abs(d1 - d0) < 1e-9);
+        QVERIFY(glm::length(after.target - before.target) < 1e-12);
+        QVERIFY2(!m_window->isTracking(), "a drag is not a click");
+        QVERIFY(m_window->isMoving());
+    }
+
+    void clickTogglesTrackingAndTheMouseSteers()
+    {
+        openWindow(m_scene, QString(), testSize);
+        const QPoint centre(testSize.width() / 2, testSize.height() / 2);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, centre);
+        QVERIFY(m_window->isTracking());
+        QCOMPARE(m_window->cursor().shape(), Qt::BlankCursor);
+        // Tracking: motion without a button orbits; each motion counts from the centre,
+        // where the window puts the cursor back. (Distinct positions: Qt drops a motion
+        // to where the cursor already is, and the warp's own event may not have come yet.)
+        const double yaw = m_window->orbitCamera().yaw();
+        const double distance = m_window->orbitCamera().distance();
+        for (int dx : {10, 20, 30})
+            QTest::mouseMove(m_window.get(), centre + QPoint(dx, 0));
+        const double turned = m_window->orbitCamera().yaw() - yaw;
+        qInfo("tracking: motions of 10, 20, 30 px from the centre turned %.6f rad", turned);
+        QVERIFY(std::abs(turned + 60 * OrbitCamera::radiansPerPixel) < 1e-9);
+        QCOMPARE(m_window->orbitCamera().distance(), distance);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, centre);
+        QVERIFY(!m_window->isTracking());
+        QCOMPARE(m_window->cursor().shape(), Qt::ArrowCursor);
+    }
+
+    void wheelStepScalesTheDistanceWithinItsClamp()
+    {
+        openWindow(m_scene, QString(), testSize);
+        const double start = m_window->orbitCamera().distance();
+        turnWheel(m_window.get(), 1.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->orbitCamera().isZooming(), 5000);
+        const double closer = m_window->orbitCamera().distance();
+        qInfo("one notch: distance %.6f -> %.6f (factor %.6f)", start, closer, start / closer);
+        QVERIFY(std::abs(start / closer - OrbitCamera::wheelStepFactor) < 1e-9);
+        turnWheel(m_window.get(), -2.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->orbitCamera().isZooming(), 5000);
+        QVERIFY(std::abs(m_window->orbitCamera().distance() / start - OrbitCamera::wheelStepFactor) < 1e-9);
+        turnWheel(m_window.get(), 500.0);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->orbitCamera().isZooming(), 5000);
+        QVERIFY(std::abs(m_window->orbitCamera().distance() - start / OrbitCamera::zoomRange) < 1e-9);
+    }
+
+    void rightClickTogglesFullscreenAndBack()
+    {
+        openWindow(m_scene, QString(), testSize);
+        const QSize screen = m_window->screen()->size();
+        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, QPoint(100, 100));
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->windowStates() & Qt::WindowFullScreen, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), screen, 5000);
+        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, QPoint(100, 100));
+        QTRY_VERIFY_WITH_TIMEOUT(!(m_window->windowStates() & Qt::WindowFullScreen), 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), testSize, 5000);
+    }
+
+    void heldKeyFliesSpeedTimesTimeIgnoringAutoRepeat()
+    {
+        openWindow(m_scene, QString(), testSize);
+        const Camera before = m_window->orbitCamera().camera();
+        const double speed = m_window->orbitCamera().moveSpeed();
+        QElapsedTimer held;
+        held.start();
+        QTest::keyPress(m_window.get(), Qt::Key_W);
+        int repeats = 0;
+        // The X server's key repeat: release and press pairs flagged as auto-repeat.
+        while (held.elapsed() < 600) {
+            QTest::qWait(20);
+            QTest::simulateEvent(m_window.get(), false, Qt::Key_W, Qt::NoModifier, QStringLiteral("w"), true);
+            QTest::simulateEvent(m_window.get(), true, Qt::Key_W, Qt::NoModifier, QStringLiteral("w"), true);
+            ++repeats;
+        }
+        const double seconds = static_cast<double>(held.nsecsElapsed()) / 1e9;
+        QTest::keyRelease(m_window.get(), Qt::Key_W);
+        const Camera after = m_window->orbitCamera().camera();
+        const double moved = glm::length(after.position - before.position);
+        const double expected = speed * seconds;
+        qInfo("held %.3f s with %d auto-repeats: moved %.4f, speed x time %.4f (%.2f %%)", seconds, repeats, moved,
+            expected, 100.0 * (moved - expected) / expected);
+        // The window's clock starts and stops within a millisecond of the test's.
+        QVERIFY(std::abs(moved - expected) < 0.02 * expected);
+        const glm::dvec3 forward = glm::normalize(before.target - before.position);
+        QVERIFY(glm::length(glm::normalize(after.position - before.position) - forward) < 1e-9);
+        // Released: no more flying.
+        QTest::qWait(200);
+        QVERIFY(glm::length(m_window->orbitCamera().camera().position - after.position) < 1e-12);
+    }
+
+    void hidingStopsFrames()
+    {
+        openWindow(m_scene, QString(), testSize);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+        QVERIFY(m_window->isTracking());
+        QTest::keyPress(m_window.get(), Qt::Key_D);
+        const int shown = m_window->framesPainted();
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > shown + 2, frameTimeoutMs);
+        m_window->hide();
+        QVERIFY(!m_window->isTracking());
+        const int atHide = m_window->framesPainted();
+        const glm::dvec3 where = m_window->orbitCamera().position();
+        QTest::qWait(800);
+        qInfo("frames: %d before hiding, %d 800 ms after", atHide, m_window->framesPainted());
+        QCOMPARE(m_window->framesPainted(), atHide);
+        QVERIFY2(glm::length(m_window->orbitCamera().position() - where) < 1e-12, "hidden, it must not fly on");
+        m_window->show();
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > atHide, frameTimeoutMs);
+    }
+
+    void keysSwitchShadingQualitySceneAndSkybox()
+    {
+        openWindow(m_scene, QString(), testSize);
+        QTest::keyClick(m_window.get(), Qt::Key_T);
+        QCOMPARE(m_window->scene().render.shading, Shading::Phong);
+        QTest::keyClick(m_window.get(), Qt::Key_T);
+        QCOMPARE(m_window->scene().render.shading, Shading::RayTrace);
+
+        const int depth = m_window->scene().render.maxDepth;
+        QTest::keyClick(m_window.get(), Qt::Key_Plus);
+        QCOMPARE(m_window->scene().render.maxDepth, depth + 1);
+        QTest::keyClick(m_window.get(), Qt::Key_Minus);
+        QTest::keyClick(m_window.get(), Qt::Key_Minus);
+        QCOMPARE(m_window->scene().render.maxDepth, depth - 1);
+        QTest::keyClick(m_window.get(), Qt::Key_BracketRight);
+        QTest::keyClick(m_window.get(), Qt::Key_BracketRight);
+        QCOMPARE(m_window->scene().render.samplesPerPixel, 4);
+        QTest::keyClick(m_window.get(), Qt::Key_BracketLeft);
+        QCOMPARE(m_window->scene().render.samplesPerPixel, 2);
+
+        const QString skybox = QString::fromStdString(m_window->scene().skybox->folder);
+        QTest::keyClick(m_window.get(), Qt::Key_K);
+        QVERIFY(m_window->scene().skybox);
+        QVERIFY(QString::fromStdString(m_window->scene().skybox->folder) != skybox);
+
+        const QStringList scenes
+            = QDir(test::scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+        QTest::keyClick(m_window.get(), Qt::Key_N);
+        QCOMPARE(m_window->sceneName(), scenes.first());
+        QTest::keyClick(m_window.get(), Qt::Key_N);
+        QCOMPARE(m_window->sceneName(), scenes.at(1));
+        QTest::keyClick(m_window.get(), Qt::Key_N, Qt::ShiftModifier);
+        QCOMPARE(m_window->sceneName(), scenes.first());
+        QTest::keyClick(m_window.get(), Qt::Key_N, Qt::ShiftModifier);
+        QCOMPARE(m_window->sceneName(), scenes.last());
+        QVERIFY2(m_window->errorText().isEmpty(), qPrintable(m_window->errorText()));
+        // Every switch compiled and drew.
+        const int frames = m_window->framesPainted();
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+        QVERIFY2(m_window->errorText().isEmpty(), qPrintable(m_window->errorText()));
+    }
+
+    void resetViewReturnsToTheSceneCamera()
+    {
+        openWindow(m_scene, QString(), testSize);
+        turnWheel(m_window.get(), 2.0);
+        QTest::keyPress(m_window.get(), Qt::Key_A);
+        QTest::qWait(100);
+        QTest::keyRelease(m_window.get(), Qt::Key_A);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->orbitCamera().isZooming(), 5000);
+        QVERIFY(glm::length(m_window->orbitCamera().position() - m_scene.camera.position) > 0.1);
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QVERIFY(glm::length(m_window->orbitCamera().position() - m_scene.camera.position) < 1e-9);
+        QVERIFY(glm::length(m_window->orbitCamera().target() - m_scene.camera.target) < 1e-9);
+    }
+
+    void screenshotIsTheTracedFrameAtDeviceSize()
+    {
+        QTemporaryDir folder;
+        openWindow(m_scene, QString(), testSize);
+        m_window->setScreenshotFolder(folder.path());
+        QSignalSpy saved(m_window.get(), &RayWindow::screenshotSaved);
+        QTest::keyClick(m_window.get(), Qt::Key_P);
+        QCOMPARE(saved.count(), 1);
+        const QString path = saved.first().first().toString();
+        QVERIFY2(path.endsWith(QLatin1String(".png")) && QFile::exists(path), qPrintable(path));
+        const Image image = readImage(path.toStdString(), 4096);
+        const Image expected = clamped(m_expected);
+        QCOMPARE(image.width, testSize.width());
+        QCOMPARE(image.height, testSize.height());
+        // The float frame, written once to 8 bits: half a step of rounding at most.
+        const ImageDifference d = compareImages(image, expected, 0.5 / 255.0 + 1e-6);
+        qInfo("screenshot vs headless render: %s", d.summary().c_str());
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
+    }
+
+    void escapeLeavesTrackingThenFullscreenThenQuits()
+    {
+        openWindow(m_scene, QString(), testSize);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+        QVERIFY(m_window->isTracking());
+        QTest::keyClick(m_window.get(), Qt::Key_F11);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->windowStates() & Qt::WindowFullScreen, 5000);
+        QVERIFY(m_window->isTracking());
+        QTest::keyClick(m_window.get(), Qt::Key_Escape);
+        QVERIFY(!m_window->isTracking());
+        QVERIFY(m_window->isVisible());
+        QTest::keyClick(m_window.get(), Qt::Key_Escape);
+        QTRY_VERIFY_WITH_TIMEOUT(!(m_window->windowStates() & Qt::WindowFullScreen), 5000);
+        QVERIFY(m_window->isVisible());
+        QTest::keyClick(m_window.get(), Qt::Key_Escape);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->isVisible(), 5000);
+    }
+
+    void helpAndInfoOverlaysDrawOverTheFrame()
+    {
+        // Also the documentation's screenshots: docs/images/window_*.png come from here.
+        QImage plain, info, help;
+        openWindow(m_scene, QString(), QSize(640, 480), [&](RayWindow *window) {
+            if (window->accumulatedPasses() == RayWindow::convergedPasses) {
+                QImage &slot = window->isHelpVisible() ? help : window->isOverlayVisible() ? info : plain;
+                slot = window->grabFramebuffer();
+            }
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(!plain.isNull(), 60000);
+        m_window->setOverlayVisible(true);
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QTRY_VERIFY_WITH_TIMEOUT(!info.isNull(), 60000);
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QTRY_VERIFY_WITH_TIMEOUT(!help.isNull(), 60000);
+        QVERIFY(info != plain);
+        QVERIFY(help != info);
+        // The overlay sits in the top-left corner; the rest of the frame is the scene.
+        QCOMPARE(info.copy(0, 400, 640, 80), plain.copy(0, 400, 640, 80));
+        QVERIFY(info.copy(0, 0, 200, 40) != plain.copy(0, 0, 200, 40));
+        for (const auto &[name, image] :
+            {std::pair {"window_default", plain}, {"window_info", info}, {"window_help", help}})
+            QVERIFY(image.save(test::outputDir() + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
+        qInfo("overlay screenshots in %s", qPrintable(test::outputDir()));
+    }
+
+    void hotReloadShowsValidEditsAndKeepsTheLastGoodScene()
+    {
+        QTemporaryDir folder;
+        const QString path = folder.filePath(QStringLiteral("scene.json"));
+        QByteArray json = reloadJson();
+        writeFile(path, json);
+        const Scene first = loadSceneFile(path.toStdString());
+        openWindow(first, path, testSize);
+        QSignalSpy shown(m_window.get(), &RayWindow::sceneShown);
+        QSignalSpy refused(m_window.get(), &RayWindow::errorShown);
+
+        // The user has turned the view; an edit elsewhere than the camera keeps it.
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+        QTest::mouseMove(m_window.get(), QPoint(140, 100));
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(140, 100));
+        const double yaw = m_window->orbitCamera().yaw();
+
+        // A valid edit, saved in place.
+        writeFile(path, json.replace("\"radius\": 0.8", "\"radius\": 0.6"));
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->scene().spheres[0].radius, 0.6, 5000);
+        QCOMPARE(m_window->orbitCamera().yaw(), yaw);
+        QVERIFY(m_window->errorText().isEmpty());
+
+        // A broken save: the error is shown, the previous scene stays and keeps rendering.
+        writeFile(path, "{ \"version\": 1, \"camera\": ");
+        QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 5000);
+        qInfo("shown for a broken save: %s", qPrintable(m_window->errorText()));
+        QVERIFY(m_window->errorText().contains(QLatin1String("scene.json")));
+        QVERIFY(m_window->errorText().contains(QLatin1String("JSON")));
+        QCOMPARE(m_window->scene().spheres[0].radius, 0.6);
+        QVERIFY(m_window->title().contains(QLatin1String("error")));
+        const int frames = m_window->framesPainted();
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames + 1, frameTimeoutMs);
+        QVERIFY(m_window->accumulatedPasses() > 0);
+
+        // A save refused by validation names the JSON path.
+        refused.clear();
+        writeFile(path, QByteArray(json).replace("\"radius\": 0.6", "\"radius\": -1"));
+        QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 5000);
+        QVERIFY2(m_window->errorText().contains(QLatin1String("spheres[0].radius")), qPrintable(m_window->errorText()));
+
+        // Deleted and recreated (and saved by rename, as vim does): still watched.
+        QVERIFY(QFile::remove(path));
+        QTest::qWait(3 * SceneWatcher::settleMs + 200);
+        QCOMPARE(m_window->scene().spheres[0].radius, 0.6);
+        writeFile(path, json.replace("\"radius\": 0.6", "\"radius\": 0.5"));
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->scene().spheres[0].radius, 0.5, 5000);
+        QVERIFY(m_window->errorText().isEmpty());
+        QVERIFY(!m_window->title().contains(QLatin1String("error")));
+        const QString temporary = path + QStringLiteral("~");
+        writeFile(temporary, json.replace("\"radius\": 0.5", "\"radius\": 0.4"));
+        QVERIFY(std::rename(qPrintable(temporary), qPrintable(path)) == 0);
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->scene().spheres[0].radius, 0.4, 5000);
+
+        // An edit of the camera itself moves the view there.
+        writeFile(path, json.replace("\"position\": [0, 2, 8]", "\"position\": [0, 2, 6]"));
+        QTRY_VERIFY_WITH_TIMEOUT(glm::length(m_window->orbitCamera().position() - glm::dvec3(0, 2, 6)) < 1e-9, 5000);
+        QVERIFY(shown.count() >= 4);
+
+        // And the window shows what it loaded.
+        QImage grabbed;
+        connect(m_window.get(), &QOpenGLWindow::frameSwapped, this, [&] {
+            if (grabbed.isNull() && m_window->accumulatedPasses() == 1 && m_window->renderScale() == 1.0)
+                grabbed = m_window->grabFramebuffer();
+        });
+        QTest::keyClick(m_window.get(), Qt::Key_R);
+        QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+        m_window->hide();
+        m_window.reset();
+        const Image expected = clamped(headlessRender(loadSceneFile(path.toStdString()), 320, 240));
+        const ImageDifference d = compareImages(fromQImage(grabbed), expected, eightBitTolerance);
+        qInfo("reloaded scene vs its headless render: %s", d.summary().c_str());
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
+    }
+
+    void movingFramesKeepTheBudgetAt640x480()
+    {
+        // The report of the issue: frame times of the default scene at 640x480, moving
+        // (a held key) and at rest, on this machine's GL.
+        QVector<double> moving, resting;
+        QVector<double> movingScales;
+        openWindow(m_scene, QString(), QSize(640, 480), [&](RayWindow *window) {
+            if (window->isMoving()) {
+                moving << window->lastFrameMs();
+                movingScales << window->renderScale();
+            } else if (window->accumulatedPasses() > 1) {
+                resting << window->lastFrameMs();
+            }
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(resting.size() >= 8, 60000);
+        QTest::keyPress(m_window.get(), Qt::Key_D);
+        QTest::qWait(3000);
+        QTest::keyRelease(m_window.get(), Qt::Key_D);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->accumulatedPasses() >= RayWindow::convergedPasses, 60000);
+        auto median = [](QVector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v.isEmpty() ? 0.0 : v[v.size() / 2];
+        };
+        // The first moving frames still use the rest frames' estimate; judge the settled ones.
+        const QVector<double> settled = moving.mid(3);
+        const double budget = m_window->governor().budgetMs();
+        m_window->makeCurrent();
+        const QString renderer = QString::fromLatin1(
+            reinterpret_cast<const char *>(m_window->context()->functions()->glGetString(GL_RENDERER)));
+        m_window->doneCurrent();
+        qInfo(
+            "640x480 %s: at rest %.1f ms/frame (median of %d), moving %.1f ms/frame (median of %d, scale %.3f..%.3f), "
+            "budget %.0f ms",
+            qPrintable(renderer), median(resting), static_cast<int>(resting.size()), median(settled),
+            static_cast<int>(settled.size()), *std::min_element(movingScales.begin(), movingScales.end()),
+            *std::max_element(movingScales.begin(), movingScales.end()), budget);
+        QVERIFY(settled.size() >= 10);
+        // Within 1.5 times the budget, allowing for a machine shared with other tests.
+        QVERIFY2(median(settled) <= 1.5 * budget, qPrintable(QString::number(median(settled))));
+        if (median(resting) > budget)
+            QVERIFY(*std::max_element(movingScales.begin() + 3, movingScales.end()) < 1.0);
+    }
+
+private:
+    // Opens a window at size, waits for its first frame; onFrame runs after every frame.
+    void openWindow(const Scene &scene, const QString &path, const QSize &size,
+        const std::function<void(RayWindow *)> &onFrame = {})
+    {
+        m_window = std::make_unique<RayWindow>(scene, path);
+        m_window->setOverlayVisible(false);
+        m_window->resize(size);
+        m_window->setPosition(20, 20);
+        RayWindow *window = m_window.get();
+        if (onFrame)
+            connect(window, &QOpenGLWindow::frameSwapped, this, [window, onFrame] { onFrame(window); });
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window));
+        QTRY_VERIFY_WITH_TIMEOUT(window->framesPainted() > 0, frameTimeoutMs);
+        QVERIFY2(window->errorText().isEmpty(), qPrintable(window->errorText()));
+    }
+
+    // The scene the hot-reload test edits: its own, so that edits of the sample scenes
+    // cannot break it. The edits replace exact substrings of it.
+    static QByteArray reloadJson()
+    {
+        return R"({
+  "version": 1,
+  "camera": { "position": [0, 2, 8], "target": [0, 0.8, 0], "up": [0, 1, 0], "fov_y": 45 },
+  "skybox": "lake",
+  "ambient": [0.3, 0.3, 0.3],
+  "lights": [ { "position": [4, 6, 4] } ],
+  "materials": {
+    "glass": { "phong_factor": 0.0, "eta": 1.5 },
+    "red":   { "phong_factor": 1.0, "eta": 0.0, "diffuse": [0.8, 0.1, 0.1], "specular": [0.5, 0.5, 0.5], "shininess": 32 }
+  },
+  "spheres": [ { "center": [0, 0.8, 0], "radius": 0.8, "material": "glass" },
+               { "center": [1.5, 0.45, -1], "radius": 0.45, "material": "red" } ],
+  "planes": [ { "point": [-5, 0, 5], "width": [10, 0, 0], "height": [0, 0, -10], "material": "red" } ]
+}
+)";
+    }
+
+    QProcess m_windowManager;
+    Scene m_scene;
+    Image m_expected;
+    std::unique_ptr<RayWindow> m_window;
+};
+
+QTEST_MAIN(RayWindowTest)
+#include "test_ray_window.moc"
