@@ -93,3 +93,8 @@ function(rt_add_ray_window_test name display)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
 endfunction()
 rt_add_ray_window_test(test_ray_window 150 SOURCES test_ray_window.cpp LIBS rt_window rt_context TIMEOUT 600)
+
+# --- numerical stability: the shader's own functions against exact arithmetic, scene
+# invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
+rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_gl rt_context rt_reference rt_shader)
+rt_add_test(test_scene_invariants SOURCES test_scene_invariants.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
