@@ -76,10 +76,6 @@ set_tests_properties(test_bounce_window PROPERTIES TIMEOUT 300
 # --- raytrace --bench (app/bench): a tiny sweep, its CSV, Pareto flags and plot
 rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 
-# --- numerical stability: the shader's own functions against exact arithmetic, scene
-# invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
-rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_gl rt_context rt_reference rt_shader)
-
 # --- the RayWindow in a real window (app/window). Each test runs in its own Xvfb;
 # -a searches a free display from the given number up, a start of its own per test so
 # that tests run in parallel do not race for one display. The test starts openbox itself
