@@ -296,7 +296,7 @@ private slots:
         const Scene scene = loadInvariantScene("grazing_planes");
         const Image glsl = renderGlsl(scene, QStringLiteral("grazing_mirror-glsl"));
         const Image cpu = renderCpu(scene, QStringLiteral("grazing_mirror-reference"));
-        checkEqual(QStringLiteral("grazing_mirror-glsl-vs-reference"), glsl, cpu, {0.02, 0.01});
+        checkEqual(QStringLiteral("grazing_mirror-glsl-vs-reference"), glsl, cpu, {0.02, 0.001});
     }
 
     void concentricSpheresAHairApartDoNotLeak()
