@@ -76,19 +76,21 @@ set_tests_properties(test_bounce_window PROPERTIES TIMEOUT 300
 # --- raytrace --bench (app/bench): a tiny sweep, its CSV, Pareto flags and plot
 rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 
-# --- the RayWindow in a real window (app/window). Each test runs in its own Xvfb;
-# -a searches a free display from the given number up, a start of its own per test so
-# that tests run in parallel do not race for one display. The test starts openbox itself
-# (fullscreen needs a window manager).
-function(rt_add_ray_window_test name display)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE rt_test_support rt_warnings ${T_LIBS})
-  add_test(NAME ${name} COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x720x24" $<TARGET_FILE:${name}>)
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
-endfunction()
-rt_add_ray_window_test(test_ray_window 150 SOURCES test_ray_window.cpp LIBS rt_window rt_context TIMEOUT 600)
+# --- the RayWindow in a real window (app/window), under Xvfb; the test starts openbox
+# itself (fullscreen needs a window manager). Run twice: at scale 1, and at a device
+# pixel ratio of 2 (logical pixels to the camera, device pixels to the shader). Each run
+# has its own Xvfb: -a searches a free display from -n up, a start of its own per run
+# so that runs in parallel do not race for one display.
+add_executable(test_ray_window test_ray_window.cpp)
+target_link_libraries(test_ray_window PRIVATE rt_test_support rt_warnings rt_window rt_context)
+foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
+  list(GET run 0 name)
+  list(GET run 1 display)
+  list(GET run 2 scale)
+  add_test(NAME ${name} COMMAND xvfb-run -a -n ${display} -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_window>)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
+endforeach()
 
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)

@@ -2,7 +2,8 @@
 // manager (openbox, for fullscreen), events from Qt Test's simulation.
 //
 // Fails, never skips, when X, the window manager or GL is missing: a skip would pass
-// in ctest and hide a broken machine.
+// in ctest and hide a broken machine. Run twice by ctest: at scale 1 and, as
+// test_ray_window_hidpi, at QT_SCALE_FACTOR=2.
 #include "cli/BuiltinScene.h"
 #include "context/HeadlessContext.h"
 #include "gl/RayRenderer.h"
@@ -34,7 +35,10 @@ using namespace rt;
 
 namespace {
 
-const QSize testSize(320, 240);
+// Frames are compared at 320x240 device pixels. The same tests also run with
+// QT_SCALE_FACTOR=2 (test_ray_window_hidpi): there the window is 160x120 logical, the
+// camera gets logical pixels and the shader device pixels.
+const QSize deviceTestSize(320, 240);
 
 // 8-bit window pixels against float renders: half a step of rounding, and a step of
 // slack for the float-to-fixed conversion of the blit.
@@ -115,7 +119,11 @@ private slots:
             "run under Xvfb with QT_QPA_PLATFORM=xcb (ctest does)");
         // Rendered before the first Qt context exists; see headlessRender.
         m_scene = loadBuiltinScene();
-        m_expected = headlessRender(m_scene, testSize.width(), testSize.height());
+        m_dpr = QGuiApplication::primaryScreen()->devicePixelRatio();
+        m_testSize = logical(deviceTestSize);
+        qInfo(
+            "device pixel ratio %.2f: windows of %dx%d logical pixels", m_dpr, m_testSize.width(), m_testSize.height());
+        m_expected = headlessRender(m_scene, deviceTestSize.width(), deviceTestSize.height());
         // Without a window manager a fullscreen request changes Qt's state, not the size.
         m_windowManager.start(QStringLiteral("openbox"), {QStringLiteral("--sm-disable")});
         QVERIFY2(m_windowManager.waitForStarted(10000), "openbox is needed for fullscreen: apt-get install openbox");
@@ -136,12 +144,12 @@ private slots:
         // Pass 0 at full resolution is the renderer's renderImage: the window's frame, as
         // grabbed, must be the headless EGL render of the same scene and camera.
         QImage grabbed;
-        openWindow(m_scene, QString(), testSize, [&](RayWindow *window) {
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
             if (grabbed.isNull() && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
                 grabbed = window->grabFramebuffer();
         });
         QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
-        QCOMPARE(grabbed.size(), testSize);
+        QCOMPARE(grabbed.size(), deviceTestSize);
         const Image shown = fromQImage(grabbed);
         const Image expected = clamped(m_expected);
         const ImageDifference d = compareImages(shown, expected, eightBitTolerance);
@@ -153,7 +161,7 @@ private slots:
 
     void framesConvergeAndThenStop()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->accumulatedPasses() >= RayWindow::convergedPasses, 60000);
         const int frames = m_window->framesPainted();
         QTest::qWait(800);
@@ -168,10 +176,10 @@ private slots:
 
     void horizontalDragOrbitsAtConstantDistance()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         const Camera before = m_window->orbitCamera().camera();
-        const int pixels = 120;
-        const QPoint start(60, 120);
+        const int pixels = m_testSize.width() * 3 / 8;
+        const QPoint start(m_testSize.width() / 8, m_testSize.height() / 2);
         QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, start);
         for (int step = 1; step <= 6; ++step)
             QTest::mouseMove(m_window.get(), start + QPoint(pixels * step / 6, 0));
@@ -191,8 +199,8 @@ private slots:
 
     void clickTogglesTrackingAndTheMouseSteers()
     {
-        openWindow(m_scene, QString(), testSize);
-        const QPoint centre(testSize.width() / 2, testSize.height() / 2);
+        openWindow(m_scene, QString(), m_testSize);
+        const QPoint centre(m_testSize.width() / 2, m_testSize.height() / 2);
         QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, centre);
         QVERIFY(m_window->isTracking());
         QCOMPARE(m_window->cursor().shape(), Qt::BlankCursor);
@@ -214,7 +222,7 @@ private slots:
 
     void wheelStepScalesTheDistanceWithinItsClamp()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         const double start = m_window->orbitCamera().distance();
         turnWheel(m_window.get(), 1.0);
         QTRY_VERIFY_WITH_TIMEOUT(!m_window->orbitCamera().isZooming(), 5000);
@@ -231,19 +239,19 @@ private slots:
 
     void rightClickTogglesFullscreenAndBack()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         const QSize screen = m_window->screen()->size();
-        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, QPoint(100, 100));
+        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, centre());
         QTRY_VERIFY_WITH_TIMEOUT(m_window->windowStates() & Qt::WindowFullScreen, 5000);
         QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), screen, 5000);
-        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, QPoint(100, 100));
+        QTest::mouseClick(m_window.get(), Qt::RightButton, Qt::NoModifier, centre());
         QTRY_VERIFY_WITH_TIMEOUT(!(m_window->windowStates() & Qt::WindowFullScreen), 5000);
-        QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), testSize, 5000);
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), m_testSize, 5000);
     }
 
     void heldKeyFliesSpeedTimesTimeIgnoringAutoRepeat()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         const Camera before = m_window->orbitCamera().camera();
         const double speed = m_window->orbitCamera().moveSpeed();
         QElapsedTimer held;
@@ -275,8 +283,8 @@ private slots:
 
     void hidingStopsFrames()
     {
-        openWindow(m_scene, QString(), testSize);
-        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+        openWindow(m_scene, QString(), m_testSize);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, centre());
         QVERIFY(m_window->isTracking());
         QTest::keyPress(m_window.get(), Qt::Key_D);
         const int shown = m_window->framesPainted();
@@ -295,7 +303,7 @@ private slots:
 
     void keysSwitchShadingQualitySceneAndSkybox()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         QTest::keyClick(m_window.get(), Qt::Key_T);
         QCOMPARE(m_window->scene().render.shading, Shading::Phong);
         QTest::keyClick(m_window.get(), Qt::Key_T);
@@ -337,7 +345,7 @@ private slots:
 
     void resetViewReturnsToTheSceneCamera()
     {
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         turnWheel(m_window.get(), 2.0);
         QTest::keyPress(m_window.get(), Qt::Key_A);
         QTest::qWait(100);
@@ -352,7 +360,7 @@ private slots:
     void screenshotIsTheTracedFrameAtDeviceSize()
     {
         QTemporaryDir folder;
-        openWindow(m_scene, QString(), testSize);
+        openWindow(m_scene, QString(), m_testSize);
         m_window->setScreenshotFolder(folder.path());
         QSignalSpy saved(m_window.get(), &RayWindow::screenshotSaved);
         QTest::keyClick(m_window.get(), Qt::Key_P);
@@ -361,8 +369,8 @@ private slots:
         QVERIFY2(path.endsWith(QLatin1String(".png")) && QFile::exists(path), qPrintable(path));
         const Image image = readImage(path.toStdString(), 4096);
         const Image expected = clamped(m_expected);
-        QCOMPARE(image.width, testSize.width());
-        QCOMPARE(image.height, testSize.height());
+        QCOMPARE(image.width, deviceTestSize.width());
+        QCOMPARE(image.height, deviceTestSize.height());
         // The float frame, written once to 8 bits: half a step of rounding at most.
         const ImageDifference d = compareImages(image, expected, 0.5 / 255.0 + 1e-6);
         qInfo("screenshot vs headless render: %s", d.summary().c_str());
@@ -371,8 +379,8 @@ private slots:
 
     void escapeLeavesTrackingThenFullscreenThenQuits()
     {
-        openWindow(m_scene, QString(), testSize);
-        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+        openWindow(m_scene, QString(), m_testSize);
+        QTest::mouseClick(m_window.get(), Qt::LeftButton, Qt::NoModifier, centre());
         QVERIFY(m_window->isTracking());
         QTest::keyClick(m_window.get(), Qt::Key_F11);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->windowStates() & Qt::WindowFullScreen, 5000);
@@ -391,7 +399,7 @@ private slots:
     {
         // Also the documentation's screenshots: docs/images/window_*.png come from here.
         QImage plain, info, help;
-        openWindow(m_scene, QString(), QSize(640, 480), [&](RayWindow *window) {
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
             if (window->accumulatedPasses() == RayWindow::convergedPasses) {
                 QImage &slot = window->isHelpVisible() ? help : window->isOverlayVisible() ? info : plain;
                 slot = window->grabFramebuffer();
@@ -422,14 +430,14 @@ private slots:
         QByteArray json = reloadJson();
         writeFile(path, json);
         const Scene first = loadSceneFile(path.toStdString());
-        openWindow(first, path, testSize);
+        openWindow(first, path, m_testSize);
         QSignalSpy shown(m_window.get(), &RayWindow::sceneShown);
         QSignalSpy refused(m_window.get(), &RayWindow::errorShown);
 
         // The user has turned the view; an edit elsewhere than the camera keeps it.
-        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
-        QTest::mouseMove(m_window.get(), QPoint(140, 100));
-        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(140, 100));
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(10, 50));
+        QTest::mouseMove(m_window.get(), QPoint(50, 50));
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, QPoint(50, 50));
         const double yaw = m_window->orbitCamera().yaw();
 
         // A valid edit, saved in place.
@@ -446,10 +454,16 @@ private slots:
         QVERIFY(m_window->errorText().contains(QLatin1String("JSON")));
         QCOMPARE(m_window->scene().spheres[0].radius, 0.6);
         QVERIFY(m_window->title().contains(QLatin1String("error")));
+        QImage refusedFrame;
+        connect(m_window.get(), &QOpenGLWindow::frameSwapped, this, [&] {
+            if (refusedFrame.isNull() && !m_window->errorText().isEmpty())
+                refusedFrame = m_window->grabFramebuffer();
+        });
         const int frames = m_window->framesPainted();
         QTest::keyClick(m_window.get(), Qt::Key_R);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames + 1, frameTimeoutMs);
         QVERIFY(m_window->accumulatedPasses() > 0);
+        QVERIFY(refusedFrame.save(test::outputDir() + QStringLiteral("/window_reload_error.png")));
 
         // A save refused by validation names the JSON path.
         refused.clear();
@@ -497,14 +511,19 @@ private slots:
         // (a held key) and at rest, on this machine's GL.
         QVector<double> moving, resting;
         QVector<double> movingScales;
-        openWindow(m_scene, QString(), QSize(640, 480), [&](RayWindow *window) {
+        QImage movingFrame;
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
             if (window->isMoving()) {
                 moving << window->lastFrameMs();
                 movingScales << window->renderScale();
+                if (moving.size() == 10)
+                    movingFrame = window->grabFramebuffer();
             } else if (window->accumulatedPasses() > 1) {
                 resting << window->lastFrameMs();
             }
         });
+        // As a user sees it: the overlay's cost is in the frame time.
+        m_window->setOverlayVisible(true);
         QTRY_VERIFY_WITH_TIMEOUT(resting.size() >= 8, 60000);
         QTest::keyPress(m_window.get(), Qt::Key_D);
         QTest::qWait(3000);
@@ -528,6 +547,7 @@ private slots:
             static_cast<int>(settled.size()), *std::min_element(movingScales.begin(), movingScales.end()),
             *std::max_element(movingScales.begin(), movingScales.end()), budget);
         QVERIFY(settled.size() >= 10);
+        QVERIFY(movingFrame.save(test::outputDir() + QStringLiteral("/window_moving.png")));
         // Within 1.5 times the budget, allowing for a machine shared with other tests.
         QVERIFY2(median(settled) <= 1.5 * budget, qPrintable(QString::number(median(settled))));
         if (median(resting) > budget)
@@ -573,7 +593,12 @@ private:
 )";
     }
 
+    QSize logical(const QSize &device) const { return device / m_dpr; }
+    QPoint centre() const { return QPoint(m_window->width() / 2, m_window->height() / 2); }
+
     QProcess m_windowManager;
+    double m_dpr = 1.0;
+    QSize m_testSize;
     Scene m_scene;
     Image m_expected;
     std::unique_ptr<RayWindow> m_window;

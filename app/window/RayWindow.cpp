@@ -84,13 +84,40 @@ constexpr HelpLine helpLines[] = {
     {"Esc", "leave tracking, then fullscreen, then quit"},
 };
 
+// Breaks text into lines no wider than width: after a space or a slash where one fits
+// (messages carry long file paths), anywhere otherwise.
+QStringList wrapped(const QFontMetrics &metrics, const QString &text, int width)
+{
+    QStringList lines;
+    QString rest = text;
+    while (metrics.horizontalAdvance(rest) > width && rest.size() > 1) {
+        int fits = 1;
+        while (fits < rest.size() && metrics.horizontalAdvance(rest.left(fits + 1)) <= width)
+            ++fits;
+        int cut = fits;
+        for (int i = fits; i > fits / 2; --i)
+            if (rest[i - 1] == QLatin1Char(' ') || rest[i - 1] == QLatin1Char('/')) {
+                cut = i;
+                break;
+            }
+        lines << rest.left(cut);
+        rest = rest.mid(cut);
+    }
+    lines << rest;
+    return lines;
+}
+
 // A translucent panel of text lines in a corner of bounds. A line "keys\taction" is
-// set in two columns.
+// set in two columns; other lines wrap at the width of bounds.
 void drawPanel(
-    QPainter &painter, const QRect &bounds, Qt::Alignment corner, const QStringList &lines, const QColor &textColor)
+    QPainter &painter, const QRect &bounds, Qt::Alignment corner, const QStringList &text, const QColor &textColor)
 {
     const QFontMetrics metrics = painter.fontMetrics();
     const int margin = 6, gap = 16;
+    QStringList lines;
+    for (const QString &line : text)
+        lines << (line.contains(QLatin1Char('\t')) ? QStringList {line}
+                                                   : wrapped(metrics, line, bounds.width() - 2 * margin));
     int firstColumn = 0;
     for (const QString &line : lines)
         if (line.contains(QLatin1Char('\t')))
@@ -187,7 +214,8 @@ void RayWindow::initializeGL()
         renderer->setScene(shown);
         m_renderer = std::move(renderer);
     } catch (const std::exception &e) {
-        showError(QString::fromStdString(e.what()));
+        m_glFailed = true;
+        showError(QStringLiteral("cannot trace in this window: ") + QString::fromStdString(e.what()));
     }
     m_cameraChanged = false;
     m_timeNextFrame = false;
@@ -294,7 +322,9 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     m_camera = camera;
     m_cameraChanged = false;
     m_scenePath = path;
-    m_error.clear();
+    // A window without a renderer keeps saying why; a scene shown clears any other error.
+    if (!m_glFailed)
+        m_error.clear();
     m_governor.reset();
     m_timeNextFrame = false;
     if (m_watcher.path() != path)
@@ -309,7 +339,7 @@ void RayWindow::loadScene(const QString &path, const QString &refusalContext)
 {
     try {
         showScene(loadSceneFile(path.toStdString()), path, refusalContext);
-    } catch (const SceneError &e) {
+    } catch (const std::exception &e) {
         showError(refusalContext + QString::fromStdString(e.what()));
     }
 }

@@ -157,6 +157,7 @@ private:
 
     bool m_overlayVisible = true, m_helpVisible = false;
     QString m_error, m_message;
+    bool m_glFailed = false; // no renderer could be made: nothing is traced
     QBasicTimer m_messageTimer;
     QString m_screenshotFolder;
     QString m_title;
