@@ -24,7 +24,18 @@
 #include "geometry.glsl"
 #include "optics.glsl"
 
-// --- Scene buffers (std430; layout written by app/gl/SceneBuffers.cpp) -------------
+// llvmpipe (and SIMD GPUs) run both sides of an `if` under a lane mask, so a block that
+// no lane of a SIMD group needs still costs its full time; a loop, though, is left as
+// soon as no lane is active. BRANCH_IF is an `if` written as a loop of at most one trip
+// (its start is not a constant, so the compiler cannot turn it back into an `if`): the
+// block is skipped when no lane wants it. Used where a block is large and often unneeded.
+#define BRANCH_IF(condition) for (int branch_once = (condition) ? 0 : 1; branch_once < 1; ++branch_once)
+
+// --- Scene buffers (layout written by app/gl/SceneBuffers.cpp) ---------------------
+// The scene lives in uniform blocks (std140; every member a vec4, so std140 and the
+// host's packing agree): llvmpipe reads a uniform block at a loop index known at compile
+// time as one scalar load, where a storage buffer costs a load per SIMD lane. The
+// capacities are the loader's limits (app/scene/Scene.h) and fit the 64 KiB a block may hold.
 struct GpuMaterial {
     vec4 ambient_phong;        // xyz ambient, w phong_factor
     vec4 diffuse_eta;          // xyz diffuse, w eta
@@ -42,7 +53,7 @@ struct GpuPlane {
     vec4 normal;
 };
 struct GpuBox {
-    vec4 min_first_face;       // w: index in planes[] of the first of its six faces
+    vec4 min_material;         // w: material index (exact as a float)
     vec4 max;
 };
 struct GpuLight {
@@ -53,12 +64,13 @@ struct GpuTexture {
     ivec4 offset_size;         // x first texel in texels[], y width, z height
 };
 
-layout(std430, binding = 0) readonly restrict buffer Materials { GpuMaterial materials[]; };
-layout(std430, binding = 1) readonly restrict buffer Spheres { GpuSphere spheres[]; };
-layout(std430, binding = 2) readonly restrict buffer Planes { GpuPlane planes[]; };
-layout(std430, binding = 3) readonly restrict buffer Boxes { GpuBox boxes[]; };
-layout(std430, binding = 4) readonly restrict buffer Lights { GpuLight lights[]; };
-layout(std430, binding = 5) readonly restrict buffer Textures { GpuTexture textures[]; };
+layout(std140, binding = 0) uniform Materials { GpuMaterial materials[MATERIAL_CAPACITY]; };
+layout(std140, binding = 1) uniform Spheres { GpuSphere spheres[SPHERE_CAPACITY]; };
+layout(std140, binding = 2) uniform Planes { GpuPlane planes[PLANE_CAPACITY]; };
+layout(std140, binding = 3) uniform Boxes { GpuBox boxes[BOX_CAPACITY]; };
+layout(std140, binding = 4) uniform Lights { GpuLight lights[LIGHT_CAPACITY]; };
+layout(std140, binding = 5) uniform Textures { GpuTexture textures[TEXTURE_CAPACITY]; };
+// Texels are many and read a few per hit: a storage buffer.
 layout(std430, binding = 6) readonly restrict buffer Texels { vec4 texels[]; };
 
 uniform samplerCube skybox;
@@ -67,10 +79,24 @@ uniform vec2 image_size;       // the image in pixels (the camera's W x H)
 uniform vec3 camera_right;     // R, U, F of the contract's pinhole camera, scaled:
 uniform vec3 camera_up;        // right by aspect * tan(fov/2), up by tan(fov/2)
 uniform vec3 camera_forward;
+// Object counts: compile-time constants in a specialised shader (the loops unroll and
+// every scene read becomes a scalar load), uniforms in the full one.
+#ifndef SPHERE_COUNT
 uniform int sphere_count;
-uniform int plane_count;       // free planes; box faces follow them in planes[]
+#define SPHERE_COUNT sphere_count
+#endif
+#ifndef PLANE_COUNT
+uniform int plane_count;
+#define PLANE_COUNT plane_count
+#endif
+#ifndef BOX_COUNT
 uniform int box_count;
+#define BOX_COUNT box_count
+#endif
+#ifndef LIGHT_COUNT
 uniform int light_count;
+#define LIGHT_COUNT light_count
+#endif
 uniform vec3 scene_ambient;
 uniform int max_depth;
 uniform float min_power;
@@ -107,17 +133,55 @@ plane plane_at(int index)
 }
 
 #ifdef FEATURE_BOXES
-// Slab test against a box's bounds: rays that miss it skip its six faces.
-bool ray_meets_box(in vec3 origin, in vec3 inv_direction, in GpuBox b, in float max_dist)
+// A box is its six bounded faces (the scene format). A ray meets them where it enters
+// the slab intersection of the box (from outside) or leaves it (from inside), so the
+// slab test finds the same hit as the six plane tests at a fraction of the cost. Faces
+// are numbered as app/scene's boxFaces lists them: 0 -X, 1 +X, 2 -Y, 3 +Y, 4 -Z, 5 +Z.
+bool line_box_intersection(in vec3 origin, in vec3 inv_direction, in GpuBox b, out float dist, out int face)
 {
-    vec3 t0 = (b.min_first_face.xyz - origin) * inv_direction;
+    vec3 t0 = (b.min_material.xyz - origin) * inv_direction;
     vec3 t1 = (b.max.xyz - origin) * inv_direction;
     vec3 lo = min(t0, t1), hi = max(t0, t1);
     float enter = max(max(lo.x, lo.y), lo.z);
     float leave = min(min(hi.x, hi.y), hi.z);
-    // A relative slack keeps rays that graze an edge (or start on a face) from being culled.
-    float slack = 1e-4 * (1.0 + abs(leave));
-    return leave + slack >= max(enter, 0.0) && enter <= max_dist;
+    dist = 0.0;
+    face = 0;
+    if (leave < enter || leave <= 0.0)
+        return false;
+    bool from_outside = enter > 0.0;
+    dist = from_outside ? enter : leave;
+    vec3 t_axis = from_outside ? lo : hi;
+    int axis = t_axis.x == dist ? 0 : (t_axis.y == dist ? 1 : 2);
+    // Entering through a face means travelling against its outward normal; leaving, along it.
+    bool positive_face = from_outside ? inv_direction[axis] < 0.0 : inv_direction[axis] > 0.0;
+    face = 2 * axis + (positive_face ? 1 : 0);
+    return true;
+}
+
+vec3 box_face_normal(int face)
+{
+    vec3 n = vec3(0.0);
+    n[face / 2] = (face % 2 == 1) ? 1.0 : -1.0;
+    return n;
+}
+
+// (u, v) over the face's width and height as boxFaces spans them.
+vec2 box_face_uv(in GpuBox b, int face, in vec3 hit)
+{
+    vec3 rel = (hit - b.min_material.xyz) / (b.max.xyz - b.min_material.xyz);
+    if (face == 0) return rel.zy;
+    if (face == 1) return rel.yz;
+    if (face == 2) return rel.xz;
+    if (face == 3) return rel.zx;
+    if (face == 4) return rel.yx;
+    return rel.xy;
+}
+
+// 1/direction for the slab test, with zero components replaced by a tiny number so that
+// 0 * infinity never makes a NaN for a ray that starts on a face plane.
+vec3 slab_inverse(in vec3 direction)
+{
+    return 1.0 / mix(direction, vec3(1e-30), equal(direction, vec3(0.0)));
 }
 #endif
 
@@ -163,7 +227,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     int hit_plane = -1;
     float dist;
 #ifdef FEATURE_SPHERES
-    for (int i = 0; i < sphere_count; ++i) {
+    for (int i = 0; i < SPHERE_COUNT; ++i) {
         if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < nearest) {
             nearest = dist;
             hit_sphere = i;
@@ -171,7 +235,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     }
 #endif
 #ifdef FEATURE_PLANES
-    for (int i = 0; i < plane_count; ++i) {
+    for (int i = 0; i < PLANE_COUNT; ++i) {
         if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < nearest) {
             nearest = dist;
             hit_plane = i;
@@ -180,47 +244,64 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     }
 #endif
 #ifdef FEATURE_BOXES
-    vec3 inv_direction = 1.0 / direction;
-    for (int b = 0; b < box_count; ++b) {
-        GpuBox box = boxes[b];
-        if (!ray_meets_box(origin, inv_direction, box, nearest))
-            continue;
-        int first = int(box.min_first_face.w);
-        for (int i = first; i < first + 6; ++i) {
-            if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < nearest) {
-                nearest = dist;
-                hit_plane = i;
-                hit_sphere = -1;
-            }
+    int hit_box = -1;
+    int hit_face = 0;
+    vec3 inv_direction = slab_inverse(direction);
+    for (int b = 0; b < BOX_COUNT; ++b) {
+        int face;
+        if (line_box_intersection(origin, inv_direction, boxes[b], dist, face) && dist < nearest) {
+            nearest = dist;
+            hit_box = b;
+            hit_face = face;
+            hit_sphere = -1;
+            hit_plane = -1;
         }
     }
+#else
+    const int hit_box = -1;
 #endif
-    if (hit_sphere < 0 && hit_plane < 0) {
+    if (hit_sphere < 0 && hit_plane < 0 && hit_box < 0) {
         normal = vec3(0.0);
         mat = material_at(0);
         return false;
     }
     vec3 hit = origin + nearest * direction;
+    vec2 uv = vec2(0.0);
     if (hit_sphere >= 0) {
-        sphere s = sphere_at(hit_sphere);
+        sphere s = sphere_at(max(hit_sphere, 0));
         normal = normalize(hit - s.center);
         // Re-project onto the surface: the hit point's rounding error is then that of the
         // centre and radius, not of the (possibly long) ray.
         hit = s.center + s.radius * normal;
         mat = material_at(s.mat);
 #ifdef FEATURE_TEXTURES
-        if (mat.texture >= 0)
-            mat.diffuse = texture_color(mat.texture, sphere_uv(normal));
+        uv = sphere_uv(normal);
 #endif
-    } else {
-        plane p = plane_at(hit_plane);
+    }
+#ifdef FEATURE_BOXES
+    if (hit_box >= 0) {
+        GpuBox box = boxes[max(hit_box, 0)];
+        normal = box_face_normal(hit_face);
+        mat = material_at(int(box.min_material.w));
+#ifdef FEATURE_TEXTURES
+        uv = box_face_uv(box, hit_face, hit);
+#endif
+    }
+#endif
+    if (hit_plane >= 0) {
+        plane p = plane_at(max(hit_plane, 0));
         normal = p.normal;
         mat = material_at(p.mat);
 #ifdef FEATURE_TEXTURES
-        if (mat.texture >= 0)
-            mat.diffuse = texture_color(mat.texture, plane_uv(p, hit));
+        uv = plane_uv(p, hit);
 #endif
     }
+#ifdef FEATURE_TEXTURES
+    BRANCH_IF(mat.texture >= 0)
+    {
+        mat.diffuse = texture_color(mat.texture, uv);
+    }
+#endif
     origin = hit;
     return true;
 }
@@ -232,28 +313,23 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
 {
     float dist;
 #ifdef FEATURE_SPHERES
-    for (int i = 0; i < sphere_count; ++i) {
+    for (int i = 0; i < SPHERE_COUNT; ++i) {
         if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < light_distance)
             return true;
     }
 #endif
 #ifdef FEATURE_PLANES
-    for (int i = 0; i < plane_count; ++i) {
+    for (int i = 0; i < PLANE_COUNT; ++i) {
         if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < light_distance)
             return true;
     }
 #endif
 #ifdef FEATURE_BOXES
-    vec3 inv_direction = 1.0 / direction;
-    for (int b = 0; b < box_count; ++b) {
-        GpuBox box = boxes[b];
-        if (!ray_meets_box(origin, inv_direction, box, light_distance))
-            continue;
-        int first = int(box.min_first_face.w);
-        for (int i = first; i < first + 6; ++i) {
-            if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < light_distance)
-                return true;
-        }
+    vec3 inv_direction = slab_inverse(direction);
+    for (int b = 0; b < BOX_COUNT; ++b) {
+        int face;
+        if (line_box_intersection(origin, inv_direction, boxes[b], dist, face) && dist < light_distance)
+            return true;
     }
 #endif
     return false;
@@ -303,7 +379,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 {
     vec3 color = mat.ambiant * scene_ambient;
     vec3 shadow_origin = offset_from_surface(hit, n);
-    for (int i = 0; i < light_count; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         GpuLight light = lights[i];
         vec3 l = normalize(light.position_radius.xyz - hit);
         float n_dot_l = dot(n, l);
@@ -347,12 +423,34 @@ ray queue[QMAX];
 int queue_head;
 int queue_count;
 
+// Queue slots are read and written through loops over constant indices: unrolled, each
+// slot is a register, and an access is a few selects. A plain queue[i] with an index
+// that differs between the SIMD lanes llvmpipe runs together costs a scatter or gather
+// per lane, which made the queue the largest cost of the whole shader.
+void queue_store(int index, in ray r)
+{
+    for (int k = 0; k < QMAX; ++k) {
+        if (k == index)
+            queue[k] = r;
+    }
+}
+
+ray queue_load(int index)
+{
+    ray r = queue[0];
+    for (int k = 1; k < QMAX; ++k) {
+        if (k == index)
+            r = queue[k];
+    }
+    return r;
+}
+
 // Drops what the contract drops: too deep, too weak, or no room left.
 void enqueue(in ray r)
 {
     if (r.depth > max_depth || r.power < min_power || queue_count >= QMAX)
         return;
-    queue[(queue_head + queue_count) % QMAX] = r;
+    queue_store((queue_head + queue_count) % QMAX, r);
     ++queue_count;
 }
 #endif
@@ -365,44 +463,54 @@ vec3 shade_ray(in ray r)
     vec3 hit = r.origin;
     vec3 normal;
     material mat;
-    if (!next_intersection(hit, r.direction, normal, mat))
-        return r.power * sky_color(r.direction);
-    // The outward normal says whether the ray enters or leaves; shading uses n, turned
-    // against the ray, for both sides of a surface.
-    bool arrives_from_outside = dot(r.direction, normal) < 0.0;
-    vec3 n = arrives_from_outside ? normal : -normal;
+    bool hit_surface = next_intersection(hit, r.direction, normal, mat);
     vec3 color = vec3(0.0);
+    BRANCH_IF(!hit_surface)
+    {
+        color = r.power * sky_color(r.direction);
+    }
+    BRANCH_IF(hit_surface)
+    {
+        // The outward normal says whether the ray enters or leaves; shading uses n,
+        // turned against the ray, for both sides of a surface.
+        bool arrives_from_outside = dot(r.direction, normal) < 0.0;
+        vec3 n = arrives_from_outside ? normal : -normal;
 #ifdef FEATURE_LOCAL
-    if (mat.phong_factor > 0.0)
-        color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
+        BRANCH_IF(mat.phong_factor > 0.0)
+        {
+            color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
+        }
 #endif
 #ifdef FEATURE_TRANSPORT
-    if (mat.phong_factor < 1.0) {
-        float q = r.power * (1.0 - mat.phong_factor);
-        ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
+        BRANCH_IF(mat.phong_factor < 1.0)
+        {
+            float q = r.power * (1.0 - mat.phong_factor);
+            ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
+            ray refracted = ray(0.0, hit, r.direction, r.depth + 1);
+            bool has_refracted = false;
 #ifdef FEATURE_REFRACTION
-        if (mat.eta > 0.0) {
-            float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
-            vec3 t;
-            float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
-            reflected.power = q * kr;
-            if (kr < 1.0) {
-                ray refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n), t, r.depth + 1);
-                // Strongest first, the reflected ray first on a tie.
-                if (refracted.power > reflected.power) {
+            BRANCH_IF(mat.eta > 0.0)
+            {
+                float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
+                vec3 t;
+                float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
+                reflected.power = q * kr;
+                has_refracted = kr < 1.0; // no refracted ray under total internal reflection
+                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n), t, r.depth + 1);
+            }
+#endif
+            // Strongest first, the reflected ray first on a tie.
+            if (has_refracted && refracted.power > reflected.power) {
+                enqueue(refracted);
+                enqueue(reflected);
+            } else {
+                enqueue(reflected);
+                if (has_refracted)
                     enqueue(refracted);
-                    enqueue(reflected);
-                } else {
-                    enqueue(reflected);
-                    enqueue(refracted);
-                }
-                return color;
             }
         }
 #endif
-        enqueue(reflected);
     }
-#endif
     return color;
 }
 #endif
@@ -431,7 +539,7 @@ vec3 trace(in vec3 primary)
     enqueue(ray(1.0, vec3(0.0), primary, 0));
     vec3 color = vec3(0.0);
     while (queue_count > 0) {
-        ray r = queue[queue_head];
+        ray r = queue_load(queue_head);
         queue_head = (queue_head + 1) % QMAX;
         --queue_count;
         color += shade_ray(r);

@@ -38,9 +38,22 @@ GLuint compileShader(const GlFunctions &gl, GLenum stage, const std::string &sou
     return shader;
 }
 
-template<typename T> void upload(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data)
+// A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
+// zero-padded: a bound range smaller than the block would be read past its end.
+template<typename T>
+void uploadBlock(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data, int capacity)
 {
-    // An empty SSBO binding is an error in some drivers: keep at least one element.
+    std::vector<T> padded(static_cast<std::size_t>(capacity));
+    std::copy_n(data.begin(), std::min(data.size(), padded.size()), padded.begin());
+    gl.BindBuffer(GL_UNIFORM_BUFFER, buffer);
+    gl.BufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(padded.size() * sizeof(T)), padded.data(), GL_STATIC_DRAW);
+    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, buffer);
+}
+
+template<typename T>
+void uploadStorage(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data)
+{
+    // An empty storage binding is an error in some drivers: keep at least one element.
     static const T empty {};
     const void *bytes = data.empty() ? static_cast<const void *>(&empty) : data.data();
     const GLsizeiptr size = static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T));
@@ -142,12 +155,11 @@ void RayRenderer::uploadGeometry()
 {
     const PackedScene packed = packScene(m_scene, m_scene.camera.position);
     const GlFunctions &gl = *m_gl;
-    upload(gl, m_buffers[Materials], Materials, packed.materials);
-    upload(gl, m_buffers[Spheres], Spheres, packed.spheres);
-    upload(gl, m_buffers[Planes], Planes, packed.planes);
-    upload(gl, m_buffers[Boxes], Boxes, packed.boxes);
-    upload(gl, m_buffers[Lights], Lights, packed.lights);
-    m_freePlaneCount = packed.freePlaneCount;
+    uploadBlock(gl, m_buffers[Materials], Materials, packed.materials, gpuCapacity::materials);
+    uploadBlock(gl, m_buffers[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
+    uploadBlock(gl, m_buffers[Planes], Planes, packed.planes, gpuCapacity::planes);
+    uploadBlock(gl, m_buffers[Boxes], Boxes, packed.boxes, gpuCapacity::boxes);
+    uploadBlock(gl, m_buffers[Lights], Lights, packed.lights, gpuCapacity::lights);
     gl.check("uploading the scene");
 }
 
@@ -157,8 +169,8 @@ void RayRenderer::uploadImages()
     // Textures live in storage buffers and are filtered by glsl.frag itself, with the
     // weights the CPU reference uses (docs/tracing-conventions.md).
     const PackedScene packed = packScene(m_scene, glm::dvec3(0.0));
-    upload(gl, m_buffers[Textures], Textures, packed.textures);
-    upload(gl, m_buffers[Texels], Texels, packed.texels);
+    uploadBlock(gl, m_buffers[Textures], Textures, packed.textures, gpuCapacity::textures);
+    uploadStorage(gl, m_buffers[Texels], Texels, packed.texels);
 
     // The skybox as a float cube map: GL_LINEAR within a face, clamped at its edges, no
     // mipmaps, seamless filtering off (the conventions). No skybox: one black texel.
@@ -201,7 +213,7 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.Uniform3f(location("camera_up"), frame.up.x, frame.up.y, frame.up.z);
     gl.Uniform3f(location("camera_forward"), frame.forward.x, frame.forward.y, frame.forward.z);
     gl.Uniform1i(location("sphere_count"), static_cast<int>(m_scene.spheres.size()));
-    gl.Uniform1i(location("plane_count"), m_freePlaneCount);
+    gl.Uniform1i(location("plane_count"), static_cast<int>(m_scene.planes.size()));
     gl.Uniform1i(location("box_count"), static_cast<int>(m_scene.boxes.size()));
     gl.Uniform1i(location("light_count"), static_cast<int>(m_scene.lights.size()));
     const glm::vec3 ambient(m_scene.ambient);
@@ -213,8 +225,9 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
     gl.Uniform1i(location("skybox"), 0);
-    for (GLuint binding = 0; binding < BufferCount; ++binding)
-        gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, m_buffers[binding]);
+    for (GLuint binding = 0; binding < Texels; ++binding)
+        gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, m_buffers[binding]);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, Texels, m_buffers[Texels]);
     gl.BindVertexArray(m_vertexArray);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");

@@ -80,7 +80,6 @@ private:
     int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;
     ShaderFeatures m_features;
-    int m_freePlaneCount = 0;
     unsigned m_accumulationFramebuffer = 0, m_accumulationTexture = 0;
     int m_accumulationWidth = 0, m_accumulationHeight = 0;
     int m_passes = 0;

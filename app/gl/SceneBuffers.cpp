@@ -34,13 +34,9 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
             {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)});
     for (const Plane &p : scene.planes)
         packed.planes.push_back(packPlane(p, origin));
-    packed.freePlaneCount = static_cast<int>(scene.planes.size());
-    for (const Box &box : scene.boxes) {
-        const float firstFace = static_cast<float>(packed.planes.size());
-        packed.boxes.push_back({relative(box.min, origin, firstFace), relative(box.max, origin, 0.0f)});
-        for (const Plane &face : boxFaces(box))
-            packed.planes.push_back(packPlane(face, origin));
-    }
+    for (const Box &box : scene.boxes)
+        packed.boxes.push_back(
+            {relative(box.min, origin, static_cast<float>(box.material)), relative(box.max, origin, 0.0f)});
     for (const Light &l : scene.lights) {
         packed.lights.push_back({relative(l.position, origin, static_cast<float>(l.radius)),
             glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "scene/Scene.h"
+#include "shader/ShaderCapacities.h"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -16,7 +17,8 @@
 
 namespace rt {
 
-// Each struct mirrors the one of the same name in glsl.frag (std430, vec4-aligned).
+// Each struct mirrors the one of the same name in glsl.frag (std140 = std430 here:
+// every member is a 16-byte vector).
 struct GpuMaterial {
     glm::vec4 ambientPhong; // xyz ambient, w phong_factor
     glm::vec4 diffuseEta; // xyz diffuse, w eta
@@ -34,7 +36,7 @@ struct GpuPlane {
     glm::vec4 normal;
 };
 struct GpuBox {
-    glm::vec4 minFirstFace; // w: index in planes of its first face
+    glm::vec4 minMaterial; // w: material index as a float (glsl.frag meets its faces by a slab test)
     glm::vec4 max;
 };
 struct GpuLight {
@@ -48,12 +50,11 @@ struct GpuTexture {
 struct PackedScene {
     std::vector<GpuMaterial> materials;
     std::vector<GpuSphere> spheres;
-    std::vector<GpuPlane> planes; // the free planes, then six faces per box
+    std::vector<GpuPlane> planes;
     std::vector<GpuBox> boxes;
     std::vector<GpuLight> lights;
     std::vector<GpuTexture> textures;
     std::vector<glm::vec4> texels; // all textures' RGB texels, top row first
-    int freePlaneCount = 0;
 };
 
 // Geometry and lights relative to cameraPosition; textures and materials as they are.

@@ -1,5 +1,7 @@
 #include "shader/ShaderFeatures.h"
 
+#include "shader/ShaderCapacities.h"
+
 #include <algorithm>
 #include <tuple>
 
@@ -66,6 +68,18 @@ std::string ShaderFeatures::defines() const
             text += std::string("#define ") + name + "\n";
     }
     text += "#define QMAX " + std::to_string(std::max(queueSize, 1)) + "\n";
+    const std::pair<int, const char *> counts[] = {{sphereCount, "SPHERE_COUNT"}, {planeCount, "PLANE_COUNT"},
+        {boxCount, "BOX_COUNT"}, {lightCount, "LIGHT_COUNT"}};
+    for (const auto &[count, name] : counts) {
+        if (count >= 0)
+            text += std::string("#define ") + name + " " + std::to_string(count) + "\n";
+    }
+    const std::pair<int, const char *> capacities[]
+        = {{gpuCapacity::materials, "MATERIAL_CAPACITY"}, {gpuCapacity::spheres, "SPHERE_CAPACITY"},
+            {gpuCapacity::planes, "PLANE_CAPACITY"}, {gpuCapacity::boxes, "BOX_CAPACITY"},
+            {gpuCapacity::lights, "LIGHT_CAPACITY"}, {gpuCapacity::textures, "TEXTURE_CAPACITY"}};
+    for (const auto &[capacity, name] : capacities)
+        text += std::string("#define ") + name + " " + std::to_string(capacity) + "\n";
     return text;
 }
 
@@ -96,6 +110,10 @@ ShaderFeatures featuresFor(const Scene &scene)
     // Without refraction every hit spawns at most one ray, which is taken before the
     // next is spawned: one entry is all the queue can ever hold.
     f.queueSize = !f.transport ? 1 : (f.refraction ? scene.render.queueSize : 1);
+    f.sphereCount = static_cast<int>(scene.spheres.size());
+    f.planeCount = static_cast<int>(scene.planes.size());
+    f.boxCount = static_cast<int>(scene.boxes.size());
+    f.lightCount = static_cast<int>(scene.lights.size());
     return f;
 }
 

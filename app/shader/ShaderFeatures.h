@@ -26,6 +26,9 @@ struct ShaderFeatures {
     bool supersampling = false; // samples_per_pixel > 1
     bool phongShading = false; // render.shading "phong"
     int queueSize = 1; // QMAX: entries the queue needs
+    // Object counts compiled in as constants (loops unroll, scene reads become scalar);
+    // -1: read from a uniform at run time (the full shader).
+    int sphereCount = -1, planeCount = -1, boxCount = -1, lightCount = -1;
 
     bool operator==(const ShaderFeatures &other) const;
     bool operator!=(const ShaderFeatures &other) const { return !(*this == other); }
