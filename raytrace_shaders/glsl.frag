@@ -70,8 +70,9 @@ layout(std140, binding = 2) uniform Planes { GpuPlane planes[PLANE_CAPACITY]; };
 layout(std140, binding = 3) uniform Boxes { GpuBox boxes[BOX_CAPACITY]; };
 layout(std140, binding = 4) uniform Lights { GpuLight lights[LIGHT_CAPACITY]; };
 layout(std140, binding = 5) uniform Textures { GpuTexture textures[TEXTURE_CAPACITY]; };
-// Texels are many and read a few per hit: a storage buffer.
-layout(std430, binding = 6) readonly restrict buffer Texels { vec4 texels[]; };
+// Texels are many: a buffer texture. texelFetch goes through llvmpipe's SIMD texture
+// path, where a storage-buffer read at an index that differs per lane is a scalar loop.
+uniform samplerBuffer texels;
 
 uniform samplerCube skybox;
 
@@ -192,7 +193,7 @@ vec3 texel(in GpuTexture t, int x, int y)
     int w = t.offset_size.y, h = t.offset_size.z;
     x = ((x % w) + w) % w;
     y = ((y % h) + h) % h;
-    return texels[t.offset_size.x + y * w + x].rgb;
+    return texelFetch(texels, t.offset_size.x + y * w + x).rgb;
 }
 
 // Bilinear, texel centres at (x + 0.5)/W, v = 1 the image's top row (conventions doc).

@@ -59,6 +59,7 @@ using PFNGLBLENDFUNCPROC_RT = void(APIENTRYP)(GLenum, GLenum);
     X(PFNGLBLENDFUNCPROC_RT, BlendFunc)                                                                                \
     X(PFNGLBLENDCOLORPROC, BlendColor)                                                                                 \
     X(PFNGLUNIFORM1UIPROC, Uniform1ui)                                                                                 \
+    X(PFNGLTEXBUFFERPROC, TexBuffer)                                                                                   \
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                                                           \
     X(PFNGLCREATESHADERPROC, CreateShader)                                                                             \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                                             \

@@ -50,16 +50,16 @@ void uploadBlock(const GlFunctions &gl, GLuint buffer, GLuint binding, const std
     gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, buffer);
 }
 
-template<typename T>
-void uploadStorage(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data)
+// All textures' texels as one RGBA32F buffer texture (glsl.frag filters them itself).
+void uploadTexels(const GlFunctions &gl, GLuint buffer, GLuint texture, const std::vector<glm::vec4> &texels)
 {
-    // An empty storage binding is an error in some drivers: keep at least one element.
-    static const T empty {};
-    const void *bytes = data.empty() ? static_cast<const void *>(&empty) : data.data();
-    const GLsizeiptr size = static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T));
-    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
-    gl.BufferData(GL_SHADER_STORAGE_BUFFER, size, bytes, GL_STATIC_DRAW);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
+    const glm::vec4 none(0.0f); // a buffer texture needs some storage even with no textures
+    gl.BindBuffer(GL_TEXTURE_BUFFER, buffer);
+    gl.BufferData(GL_TEXTURE_BUFFER,
+        static_cast<GLsizeiptr>(std::max<std::size_t>(texels.size(), 1) * sizeof(glm::vec4)),
+        texels.empty() ? &none : texels.data(), GL_STATIC_DRAW);
+    gl.BindTexture(GL_TEXTURE_BUFFER, texture);
+    gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer);
 }
 
 } // namespace
@@ -70,6 +70,7 @@ RayRenderer::RayRenderer(const GlProcResolver &resolver)
     m_gl->GenVertexArrays(1, &m_vertexArray);
     m_gl->GenBuffers(BufferCount, m_buffers);
     m_gl->GenTextures(1, &m_skybox);
+    m_gl->GenTextures(1, &m_texelTexture);
     m_gl->check("creating the renderer's GL objects");
 }
 
@@ -79,6 +80,7 @@ RayRenderer::~RayRenderer()
         m_gl->DeleteProgram(entry.second);
     m_gl->DeleteBuffers(BufferCount, m_buffers);
     m_gl->DeleteTextures(1, &m_skybox);
+    m_gl->DeleteTextures(1, &m_texelTexture);
     m_gl->DeleteVertexArrays(1, &m_vertexArray);
     for (unsigned framebuffer : {m_targetFramebuffer, m_accumulationFramebuffer})
         if (framebuffer)
@@ -170,7 +172,7 @@ void RayRenderer::uploadImages()
     // weights the CPU reference uses (docs/tracing-conventions.md).
     const PackedScene packed = packScene(m_scene, glm::dvec3(0.0));
     uploadBlock(gl, m_buffers[Textures], Textures, packed.textures, gpuCapacity::textures);
-    uploadStorage(gl, m_buffers[Texels], Texels, packed.texels);
+    uploadTexels(gl, m_buffers[Texels], m_texelTexture, packed.texels);
 
     // The skybox as a float cube map: GL_LINEAR within a face, clamped at its edges, no
     // mipmaps, seamless filtering off (the conventions). No skybox: one black texel.
@@ -227,7 +229,10 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.Uniform1i(location("skybox"), 0);
     for (GLuint binding = 0; binding < Texels; ++binding)
         gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, m_buffers[binding]);
-    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, Texels, m_buffers[Texels]);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_BUFFER, m_texelTexture);
+    gl.Uniform1i(location("texels"), 1);
+    gl.ActiveTexture(GL_TEXTURE0);
     gl.BindVertexArray(m_vertexArray);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");

@@ -76,6 +76,7 @@ private:
     unsigned m_vertexArray = 0;
     unsigned m_buffers[7] = {}; // materials spheres planes boxes lights textures texels
     unsigned m_skybox = 0;
+    unsigned m_texelTexture = 0; // buffer texture over the texel buffer
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
     int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;
