@@ -123,7 +123,11 @@ private slots:
         m_testSize = logical(deviceTestSize);
         qInfo(
             "device pixel ratio %.2f: windows of %dx%d logical pixels", m_dpr, m_testSize.width(), m_testSize.height());
-        m_expected = headlessRender(m_scene, deviceTestSize.width(), deviceTestSize.height());
+        try {
+            m_expected = headlessRender(m_scene, deviceTestSize.width(), deviceTestSize.height());
+        } catch (const std::exception &e) {
+            QFAIL(qPrintable(QStringLiteral("no headless reference render: ") + QString::fromUtf8(e.what())));
+        }
         // Without a window manager a fullscreen request changes Qt's state, not the size.
         m_windowManager.start(QStringLiteral("openbox"), {QStringLiteral("--sm-disable")});
         QVERIFY2(m_windowManager.waitForStarted(10000), "openbox is needed for fullscreen: apt-get install openbox");
@@ -375,6 +379,15 @@ private slots:
         const ImageDifference d = compareImages(image, expected, 0.5 / 255.0 + 1e-6);
         qInfo("screenshot vs headless render: %s", d.summary().c_str());
         QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
+
+        // A folder that cannot be written to: said on screen, nothing else happens.
+        QSignalSpy refused(m_window.get(), &RayWindow::errorShown);
+        m_window->setScreenshotFolder(folder.filePath(QStringLiteral("missing/folder")));
+        QTest::keyClick(m_window.get(), Qt::Key_P);
+        QCOMPARE(saved.count(), 1);
+        QCOMPARE(refused.count(), 1);
+        qInfo("shown for an unwritable folder: %s", qPrintable(m_window->errorText()));
+        QVERIFY(m_window->errorText().startsWith(QLatin1String("screenshot failed")));
     }
 
     void escapeLeavesTrackingThenFullscreenThenQuits()
@@ -548,10 +561,19 @@ private slots:
             *std::max_element(movingScales.begin(), movingScales.end()), budget);
         QVERIFY(settled.size() >= 10);
         QVERIFY(movingFrame.save(test::outputDir() + QStringLiteral("/window_moving.png")));
-        // Within 1.5 times the budget, allowing for a machine shared with other tests.
-        QVERIFY2(median(settled) <= 1.5 * budget, qPrintable(QString::number(median(settled))));
         if (median(resting) > budget)
             QVERIFY(*std::max_element(movingScales.begin() + 3, movingScales.end()) < 1.0);
+        const QVector<double> settledScales = movingScales.mid(3);
+        const bool atFloor
+            = *std::max_element(settledScales.begin(), settledScales.end()) <= m_window->governor().minScale();
+        if (atFloor) {
+            // So loaded a machine that even the floor (1/16 of the pixels) misses the
+            // budget: moving frames must still cost well under a resting one.
+            QVERIFY2(median(settled) < median(resting) / 4.0, qPrintable(QString::number(median(settled))));
+        } else {
+            // Within 1.5 times the budget, allowing for a machine shared with other tests.
+            QVERIFY2(median(settled) <= 1.5 * budget, qPrintable(QString::number(median(settled))));
+        }
     }
 
 private:

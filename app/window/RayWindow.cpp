@@ -177,7 +177,6 @@ QSurfaceFormat RayWindow::requiredFormat()
     QSurfaceFormat format;
     format.setVersion(4, 5);
     format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setStencilBufferSize(8); // QPainter clips through the stencil
     return format;
 }
 
@@ -562,8 +561,8 @@ void RayWindow::moveEvent(QMoveEvent *ev)
 
 void RayWindow::hideEvent(QHideEvent *ev)
 {
-    // Hidden, the window neither holds the mouse nor flies: no timer runs, and as it is
-    // not exposed Qt paints nothing, so no frame is traced until it shows again.
+    // Hidden, the window neither holds the mouse nor flies: no timer runs, and paintGL
+    // traces nothing (see there) until it shows again.
     setTrack(false);
     m_heldKeys.clear();
     m_motionTimer.stop();
@@ -758,14 +757,21 @@ void RayWindow::saveScreenshot()
     const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
     const QString base = m_scenePath.isEmpty() ? QStringLiteral("builtin") : QFileInfo(m_scenePath).completeBaseName();
     const QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.png").arg(base, stamp));
+    // The traced frame at full precision and the window's device size, not a grab of
+    // the screen (no overlay, no upscaling of a moving frame).
+    Image image;
+    makeCurrent();
     try {
-        // The traced frame at full precision and the window's device size, not a
-        // grab of the screen (no overlay, no upscaling of a moving frame).
-        makeCurrent();
-        const Image image = m_renderer->renderImage(device.width(), device.height());
-        doneCurrent();
-        writeImage(path.toStdString(), image);
+        image = m_renderer->renderImage(device.width(), device.height());
     } catch (const std::exception &e) {
+        doneCurrent();
+        showError(QStringLiteral("screenshot failed: ") + QString::fromStdString(e.what()));
+        return;
+    }
+    doneCurrent();
+    try {
+        writeImage(path.toStdString(), image);
+    } catch (const ImageError &e) {
         showError(QStringLiteral("screenshot failed: ") + QString::fromStdString(e.what()));
         return;
     }
