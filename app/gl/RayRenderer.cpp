@@ -176,8 +176,9 @@ void RayRenderer::uploadImages()
 
     // The skybox as a float cube map: GL_LINEAR within a face, clamped at its edges, no
     // mipmaps, seamless filtering off (the conventions). No skybox: one black texel.
+    // Float rows are always 4-byte aligned, so the default pixel-store alignment (4) is
+    // kept: a renderer sharing the context with QPainter must not change it.
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
-    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int face = 0; face < 6; ++face) {
         const float black[3] = {0.0f, 0.0f, 0.0f};
         const Image *image = m_scene.skybox ? &m_scene.skybox->faces[static_cast<std::size_t>(face)] : nullptr;
@@ -267,7 +268,6 @@ Image RayRenderer::renderImage(int width, int height)
     draw(m_targetFramebuffer, width, height);
     const GlFunctions &gl = *m_gl;
     std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
     gl.check("reading the frame back");
     // GL's rows count from the bottom; images are stored top row first.
