@@ -1,0 +1,43 @@
+# libFuzzer targets for the loaders: the scene loader and the image/skybox loading path fed
+# arbitrary bytes, under AddressSanitizer and UndefinedBehaviorSanitizer. A project of its
+# own, because libFuzzer needs clang (the project builds with g++); tests/fuzz/run.sh builds
+# and runs it (CI: .ci/run). The loaders' own sources are compiled here, instrumented.
+#   cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
+cmake_minimum_required(VERSION 3.25)
+project(raytrace_fuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+find_package(glm CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+set(RT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+set(RT_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+add_library(rt_fuzz_loaders STATIC
+  ${RT_ROOT}/app/scene/Scene.cpp
+  ${RT_ROOT}/app/scene/SceneLoader.cpp
+  ${RT_ROOT}/app/image/ImageFile.cpp
+  ${RT_ROOT}/app/skybox/SkyboxLoader.cpp
+  FuzzInputs.cpp
+)
+target_include_directories(rt_fuzz_loaders PUBLIC ${RT_ROOT}/app ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_SKYBOX_DIR="${RT_ROOT}/skyboxes")
+target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO)
+target_compile_options(rt_fuzz_loaders PUBLIC -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy
+  -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
+
+foreach(target fuzz_scene_loader fuzz_image_loading)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE rt_fuzz_loaders)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer ${RT_SANITIZERS})
+endforeach()
+target_compile_definitions(fuzz_scene_loader PRIVATE
+  RT_FUZZ_SCENE_BASE_DIR="${RT_ROOT}/tests/data/scene_loader")
