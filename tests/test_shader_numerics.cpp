@@ -467,7 +467,8 @@ std::vector<PlaneCase> planeCases()
     cases.push_back({"edge v = 1", {1.5f, 2, 3}, {0, 0, -1}, p, w, h});
     cases.push_back({"corner (0, 0)", {-2, -2, 1}, {0, 0, -1}, p, w, h});
     cases.push_back({"corner (1, 1)", {2, 2, 1}, {0, 0, -1}, p, w, h});
-    cases.push_back({"corner (1, 0), oblique", {4, -4, 2}, {0, 0.6f, -0.8f} /* exact 3-4-5 */, {-2, -5.5f, 0}, w, h});
+    cases.push_back(
+        {"corner (1, 0), oblique", {2, -7, 3}, {0, 0.5f, -1} /* not unit: exact in binary */, {-2, -5.5f, 0}, w, h});
     cases.push_back({"just outside edge u = 1 (miss)", {2.0001f, 0, 3}, {0, 0, -1}, p, w, h});
     cases.push_back({"plane behind the ray (miss)", {0, 0, 3}, {0, 0, 1}, p, w, h});
     // A floor seen at grazing angles far away: t ~ 1e3, cosine ~ 1e-3.
