@@ -28,7 +28,10 @@ Run raytrace(const QStringList &arguments)
     return run;
 }
 
-QString output(const QString &name) { return test::outputDir() + QLatin1Char('/') + name; }
+QString output(const QString &name)
+{
+    return test::outputDir() + QLatin1Char('/') + name;
+}
 
 QJsonArray badSceneCases()
 {
@@ -38,11 +41,41 @@ QJsonArray badSceneCases()
     return QJsonDocument::fromJson(file.readAll()).array();
 }
 
-}  // namespace
+} // namespace
 
 class CliTest : public QObject {
     Q_OBJECT
+    // Runs of every bad scene, by file name, made up front a few processes at a time:
+    // one after another they took two minutes, most of it process start-up.
+    QHash<QString, Run> m_badSceneRuns;
+
 private slots:
+    void initTestCase()
+    {
+        constexpr int concurrent = 6;
+        const QJsonArray cases = badSceneCases();
+        for (int first = 0; first < cases.size(); first += concurrent) {
+            std::vector<std::pair<QString, std::unique_ptr<QProcess>>> batch;
+            for (int i = first; i < std::min<int>(first + concurrent, cases.size()); ++i) {
+                const QString file = cases[i].toObject().value(QStringLiteral("file")).toString();
+                auto process = std::make_unique<QProcess>();
+                process->start(QStringLiteral(RT_RAYTRACE_BINARY),
+                    {QStringLiteral("--render"), test::testDataDir() + QStringLiteral("/bad_scenes/") + file,
+                        QStringLiteral("-o"), output(file + QStringLiteral(".png")), QStringLiteral("--size"),
+                        QStringLiteral("16x12")});
+                batch.emplace_back(file, std::move(process));
+            }
+            for (auto &[file, process] : batch) {
+                Run run;
+                if (process->waitForFinished(240000) && process->exitStatus() == QProcess::NormalExit)
+                    run.status = process->exitCode();
+                run.out = QString::fromUtf8(process->readAllStandardOutput());
+                run.err = QString::fromUtf8(process->readAllStandardError());
+                m_badSceneRuns.insert(file, run);
+            }
+        }
+    }
+
     void badSceneIsRefusedWithExit2AndItsPath_data()
     {
         QTest::addColumn<QString>("file");
@@ -60,25 +93,22 @@ private slots:
     {
         QFETCH(QString, file);
         QFETCH(QString, jsonPath);
-        const QString scene = test::testDataDir() + QStringLiteral("/bad_scenes/") + file;
-        const QString out = output(file + QStringLiteral(".png"));
-        QFile::remove(out);
-        const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), out, QStringLiteral("--size"),
-                                  QStringLiteral("16x12")});
+        QVERIFY2(m_badSceneRuns.contains(file), "run in initTestCase");
+        const Run &run = m_badSceneRuns[file];
         QCOMPARE(run.status, 2);
         const QStringList lines = run.err.trimmed().split(QLatin1Char('\n'));
-        QCOMPARE(lines.size(), 1);  // one clear message
+        QCOMPARE(lines.size(), 1); // one clear message
         QVERIFY2(run.err.contains(file), qPrintable(run.err));
         if (!jsonPath.isEmpty())
             QVERIFY2(run.err.contains(jsonPath), qPrintable(run.err));
-        QVERIFY2(!QFile::exists(out), "nothing is drawn from a refused scene");
+        QVERIFY2(!QFile::exists(output(file + QStringLiteral(".png"))), "nothing is drawn from a refused scene");
     }
 
     void referenceRefusesTheSameScenes()
     {
         const QString scene = test::testDataDir() + QStringLiteral("/bad_scenes/radius_string.json");
-        const Run run = raytrace({QStringLiteral("--reference"), scene, QStringLiteral("-o"), output(QStringLiteral("r.png")),
-                                  QStringLiteral("--size"), QStringLiteral("16x12")});
+        const Run run = raytrace({QStringLiteral("--reference"), scene, QStringLiteral("-o"),
+            output(QStringLiteral("r.png")), QStringLiteral("--size"), QStringLiteral("16x12")});
         QCOMPARE(run.status, 2);
     }
 
@@ -87,27 +117,25 @@ private slots:
         QTest::addColumn<QStringList>("arguments");
         const QString scene = test::scenesDir() + QStringLiteral("/glass_ball.json");
         const QString png = output(QStringLiteral("args.png"));
-        QTest::newRow("unknown option") << QStringList{QStringLiteral("--frobnicate")};
-        QTest::newRow("no output") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("--size"), QStringLiteral("8x8")};
-        QTest::newRow("no size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png};
-        QTest::newRow("bad size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
-                                                 QStringLiteral("--size"), QStringLiteral("8by8")};
-        QTest::newRow("zero size") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
-                                                  QStringLiteral("--size"), QStringLiteral("0x8")};
-        QTest::newRow("bad backend") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
-                                                    QStringLiteral("--size"), QStringLiteral("8x8"),
-                                                    QStringLiteral("--backend"), QStringLiteral("vulkan")};
-        QTest::newRow("bad frames") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
-                                                   QStringLiteral("--size"), QStringLiteral("8x8"),
-                                                   QStringLiteral("--frames"), QStringLiteral("0")};
-        QTest::newRow("unknown format") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("-o"),
-                                                       output(QStringLiteral("x.unknownformat")),
-                                                       QStringLiteral("--size"), QStringLiteral("8x8")};
-        QTest::newRow("both modes") << QStringList{QStringLiteral("--render"), scene, QStringLiteral("--reference"), scene,
-                                                   QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
-        QTest::newRow("missing scene file") << QStringList{QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"),
-                                                           QStringLiteral("-o"), png, QStringLiteral("--size"),
-                                                           QStringLiteral("8x8")};
+        QTest::newRow("unknown option") << QStringList {QStringLiteral("--frobnicate")};
+        QTest::newRow("no output") << QStringList {
+            QStringLiteral("--render"), scene, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("no size") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png};
+        QTest::newRow("bad size") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("8by8")};
+        QTest::newRow("zero size") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("0x8")};
+        QTest::newRow("bad backend") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("8x8"), QStringLiteral("--backend"), QStringLiteral("vulkan")};
+        QTest::newRow("bad frames") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("8x8"), QStringLiteral("--frames"), QStringLiteral("0")};
+        QTest::newRow("unknown format") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"),
+            output(QStringLiteral("x.unknownformat")), QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("both modes") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("--reference"),
+            scene, QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("missing scene file")
+            << QStringList {QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"), QStringLiteral("-o"),
+                   png, QStringLiteral("--size"), QStringLiteral("8x8")};
     }
 
     void badArgumentsExitWith2()
@@ -123,11 +151,12 @@ private slots:
         const QString out = output(QStringLiteral("stats.png"));
         QFile::remove(out);
         const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
-                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("40x30"),
-                                  QStringLiteral("--frames"), QStringLiteral("3"), QStringLiteral("--stats")});
+            QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("40x30"), QStringLiteral("--frames"),
+            QStringLiteral("3"), QStringLiteral("--stats")});
         QVERIFY2(run.status == 0, qPrintable(run.err));
         const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
-        for (const char *key : {"width", "height", "frames", "ms_per_frame_median", "backend", "gl_renderer", "features"})
+        for (const char *key :
+            {"width", "height", "frames", "ms_per_frame_median", "backend", "gl_renderer", "features"})
             QVERIFY2(stats.contains(QLatin1String(key)), key);
         QCOMPARE(stats.value(QStringLiteral("width")).toInt(), 40);
         QCOMPARE(stats.value(QStringLiteral("frames")).toInt(), 3);
@@ -145,8 +174,8 @@ private slots:
         const QString scene = test::testDataDir() + QStringLiteral("/cli/overexposed.json");
         const QString exr = output(QStringLiteral("bright.exr")), png = output(QStringLiteral("bright.png"));
         for (const QString &out : {exr, png}) {
-            const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), out, QStringLiteral("--size"),
-                                      QStringLiteral("21x21")});
+            const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), out,
+                QStringLiteral("--size"), QStringLiteral("21x21")});
             QVERIFY2(run.status == 0, qPrintable(run.err));
         }
         const Image floats = readImage(exr.toStdString(), 64), bytes = readImage(png.toStdString(), 64);
@@ -158,8 +187,7 @@ private slots:
     {
         const QString out = output(QStringLiteral("reference.exr"));
         const Run run = raytrace({QStringLiteral("--reference"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
-                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("32x24"),
-                                  QStringLiteral("--stats")});
+            QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("32x24"), QStringLiteral("--stats")});
         QVERIFY2(run.status == 0, qPrintable(run.err));
         const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
         QCOMPARE(stats.value(QStringLiteral("backend")).toString(), QStringLiteral("cpu-reference"));
@@ -170,18 +198,18 @@ private slots:
     {
         const QString out = output(QStringLiteral("osmesa.png"));
         const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
-                                  QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("24x16"),
-                                  QStringLiteral("--backend"), QStringLiteral("osmesa"), QStringLiteral("--stats")});
+            QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("24x16"), QStringLiteral("--backend"),
+            QStringLiteral("osmesa"), QStringLiteral("--stats")});
         QVERIFY2(run.status == 0, qPrintable(run.err));
         QCOMPARE(QJsonDocument::fromJson(run.out.toUtf8()).object().value(QStringLiteral("backend")).toString(),
-                 QStringLiteral("osmesa"));
+            QStringLiteral("osmesa"));
     }
 
     void unwritableOutputExitsWith1()
     {
-        const Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
-                                  QStringLiteral("-o"), QStringLiteral("/no/such/folder/out.png"), QStringLiteral("--size"),
-                                  QStringLiteral("8x8")});
+        const Run run = raytrace(
+            {QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"), QStringLiteral("-o"),
+                QStringLiteral("/no/such/folder/out.png"), QStringLiteral("--size"), QStringLiteral("8x8")});
         QCOMPARE(run.status, 1);
         QVERIFY(run.err.contains(QStringLiteral("/no/such/folder/out.png")));
     }
