@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -66,7 +67,37 @@ Scene loadSceneOrBuiltin(const std::string &path)
     return path.empty() ? loadBuiltinScene() : loadSceneFile(path);
 }
 
-int runRender(const CliOptions &options)
+namespace {
+
+struct TracedFrames {
+    Image image; // the last frame
+    std::vector<double> milliseconds;
+};
+
+// Traces the frame `frames` times, timing each trace from start to finished image.
+TracedFrames traceFrames(int frames, const std::function<Image()> &trace)
+{
+    TracedFrames result;
+    for (int frame = 0; frame < frames; ++frame) {
+        const Clock::time_point start = Clock::now();
+        result.image = trace();
+        result.milliseconds.push_back(millisecondsSince(start));
+    }
+    return result;
+}
+
+// What both commands report; each adds its own keys.
+QJsonObject commonStats(const CliOptions &options, const TracedFrames &traced, const ShaderFeatures &features)
+{
+    return {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
+        {QStringLiteral("frames"), options.frames},
+        {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(traced.milliseconds)},
+        {QStringLiteral("features"), featureList(features)},
+        {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
+}
+
+// Loads the scene (exit 2 on refusal), runs the command, maps failures to exit 1.
+int withScene(const CliOptions &options, const std::function<void(const Scene &)> &command)
 {
     Scene scene;
     try {
@@ -75,32 +106,7 @@ int runRender(const CliOptions &options)
         return fail(2, e.what());
     }
     try {
-        auto context = createHeadlessContext(options.backend, GlProfile::Core45);
-        RayRenderer renderer(context->resolver());
-        renderer.setScene(scene, options.specialize);
-        std::vector<double> times;
-        Image image;
-        for (int frame = 0; frame < options.frames; ++frame) {
-            const Clock::time_point start = Clock::now();
-            // renderImage ends with a readback, so the GPU has finished when it returns.
-            image = renderer.renderImage(options.width, options.height);
-            times.push_back(millisecondsSince(start));
-        }
-        writeImage(options.outputPath, image);
-        if (options.stats) {
-            QJsonObject stats {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
-                {QStringLiteral("frames"), options.frames},
-                {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
-                {QStringLiteral("ms_first_frame"), times.front()},
-                {QStringLiteral("backend"), QString::fromStdString(backendName(options.backend))},
-                {QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer())},
-                {QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion())},
-                {QStringLiteral("specialized"), options.specialize},
-                {QStringLiteral("features"), featureList(renderer.features())},
-                {QStringLiteral("queue_entries"), renderer.features().queueSize},
-                {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
-            printStats(stats);
-        }
+        command(scene);
         return 0;
     } catch (const GlContextError &e) {
         return fail(1, std::string("no GL context: ") + e.what());
@@ -109,42 +115,49 @@ int runRender(const CliOptions &options)
     }
 }
 
+} // namespace
+
+int runRender(const CliOptions &options)
+{
+    return withScene(options, [&](const Scene &scene) {
+        auto context = createHeadlessContext(options.backend, GlProfile::Core45);
+        RayRenderer renderer(context->resolver());
+        renderer.setScene(scene, options.specialize);
+        // renderImage ends with a readback, so the GPU has finished when it returns.
+        const TracedFrames traced
+            = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
+        writeImage(options.outputPath, traced.image);
+        if (!options.stats)
+            return;
+        QJsonObject stats = commonStats(options, traced, renderer.features());
+        stats.insert(QStringLiteral("ms_first_frame"), traced.milliseconds.front());
+        stats.insert(QStringLiteral("backend"), QString::fromStdString(backendName(options.backend)));
+        stats.insert(QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer()));
+        stats.insert(QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion()));
+        stats.insert(QStringLiteral("specialized"), options.specialize);
+        stats.insert(QStringLiteral("queue_entries"), renderer.features().queueSize);
+        printStats(stats);
+    });
+}
+
 int runReference(const CliOptions &options)
 {
-    Scene scene;
-    try {
-        scene = loadSceneOrBuiltin(options.scenePath);
-    } catch (const SceneError &e) {
-        return fail(2, e.what());
-    }
-    try {
+    return withScene(options, [&](const Scene &scene) {
         const int threads = options.threads > 0 ? options.threads
                                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-        std::vector<double> times;
-        Image image;
         ReferenceStats referenceStats;
-        for (int frame = 0; frame < options.frames; ++frame) {
-            const Clock::time_point start = Clock::now();
-            image = renderReference(scene, options.width, options.height, threads, &referenceStats);
-            times.push_back(millisecondsSince(start));
-        }
-        writeImage(options.outputPath, image);
-        if (options.stats) {
-            QJsonObject stats {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
-                {QStringLiteral("frames"), options.frames},
-                {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(times)},
-                {QStringLiteral("backend"), QStringLiteral("cpu-reference")},
-                {QStringLiteral("gl_renderer"), QStringLiteral("none (CPU, double precision)")},
-                {QStringLiteral("threads"), threads},
-                {QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced)},
-                {QStringLiteral("features"), featureList(featuresFor(scene))},
-                {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
-            printStats(stats);
-        }
-        return 0;
-    } catch (const std::exception &e) {
-        return fail(1, e.what());
-    }
+        const TracedFrames traced = traceFrames(options.frames,
+            [&] { return renderReference(scene, options.width, options.height, threads, &referenceStats); });
+        writeImage(options.outputPath, traced.image);
+        if (!options.stats)
+            return;
+        QJsonObject stats = commonStats(options, traced, featuresFor(scene));
+        stats.insert(QStringLiteral("backend"), QStringLiteral("cpu-reference"));
+        stats.insert(QStringLiteral("gl_renderer"), QStringLiteral("none (CPU, double precision)"));
+        stats.insert(QStringLiteral("threads"), threads);
+        stats.insert(QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced));
+        printStats(stats);
+    });
 }
 
 } // namespace rt
