@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 namespace {
@@ -33,7 +34,8 @@ int renderWithoutDisplay(const rt::CliOptions &windowOptions)
     std::cerr << "raytrace: no display (DISPLAY is not set); rendering the scene headlessly instead" << std::endl;
     const int status = rt::runRender(render);
     if (status == 0)
-        std::cout << "raytrace: wrote " << render.outputPath << " (640x480)" << std::endl;
+        std::cout << "raytrace: wrote " << std::filesystem::absolute(render.outputPath).string() << " (640x480)"
+                  << std::endl;
     return status;
 }
 
