@@ -82,6 +82,17 @@ Variant withAreaLightSamples(Variant variant, const Scene &scene, int samples)
     return variant;
 }
 
+BenchPoint scenePoint(Knob knob, const std::string &value, const Variant &variant, int width, int height)
+{
+    BenchPoint point;
+    point.knob = knob;
+    point.value = value;
+    point.variant = variant;
+    point.width = width;
+    point.height = height;
+    return point;
+}
+
 // One point per value of ladder + the scene's value, in the ladder's order (ascending,
 // or descending for min_power, where smaller is the more accurate).
 template<typename T>
@@ -96,27 +107,11 @@ std::vector<BenchPoint> ladderPoints(Knob knob, std::vector<T> ladder, std::opti
         std::reverse(ladder.begin(), ladder.end());
     std::vector<BenchPoint> points;
     for (const T value : ladder) {
-        BenchPoint point;
-        point.knob = knob;
-        point.value = formatNumber(static_cast<double>(value));
+        BenchPoint point = scenePoint(knob, formatNumber(static_cast<double>(value)), variantFor(value), width, height);
         point.isSceneSetting = sceneValue && value == *sceneValue;
-        point.variant = variantFor(value);
-        point.width = width;
-        point.height = height;
         points.push_back(std::move(point));
     }
     return points;
-}
-
-BenchPoint scenePoint(Knob knob, const std::string &value, const Variant &variant, int width, int height)
-{
-    BenchPoint point;
-    point.knob = knob;
-    point.value = value;
-    point.variant = variant;
-    point.width = width;
-    point.height = height;
-    return point;
 }
 
 } // namespace

@@ -84,7 +84,8 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
        << "Machine: " << machine << ".\n\n"
        << "Each knob is swept on its own from the scene's settings. Time: the median of the timed rounds per "
           "frame (draw to the end of the readback; the CPU tracer: one whole render), after one warm-up frame, "
-          "the variants of a knob interleaved round by round. Error: against a converged CPU reference at the "
+          "every variant of a scene interleaved round by round (one frame each per round). Error: against a converged "
+          "CPU reference at the "
           "bench size (a reduced resolution is first scaled up to it bilinearly, as the window shows it). "
           "Pareto: no other point of the scene is both faster and more accurate.\n";
     for (const SceneResult &result : results) {
@@ -93,6 +94,18 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
            << "- Scene settings: " << describeSettings(result.sceneSettings, result.areaLights) << ".\n"
            << "- Converged reference (CPU, double precision): " << describeSettings(result.converged, result.areaLights)
            << "; rendered in " << format("%.1f", result.referenceMs / 1000.0) << " s.\n";
+        std::vector<double> baselineMs;
+        for (const PointResult &point : result.points) {
+            const BenchPoint &p = point.point;
+            if (p.isSceneSetting && p.tracer == Tracer::Glsl && p.specialize && p.width == result.width
+                && p.height == result.height)
+                baselineMs.push_back(point.msMedian);
+        }
+        if (baselineMs.size() > 1) {
+            const auto [fastest, slowest] = std::minmax_element(baselineMs.begin(), baselineMs.end());
+            md << "- The scene's own settings, timed once in each knob's sweep: " << format("%.1f", *fastest) << " to "
+               << format("%.1f", *slowest) << " ms per frame (their spread is this run's timing noise).\n";
+        }
         if (const auto speedup = specializationSpeedup(result)) {
             md << "- **Specialised vs full shader:** full " << format("%.1f", speedup->fullMs) << " ms, specialised "
                << format("%.1f", speedup->specializedMs) << " ms per frame: " << format("%.2f", speedup->ratio())

@@ -106,36 +106,32 @@ double BenchRunner::timedFrame(Scene &working, const BenchPoint &point, Image &i
     return millisecondsSince(start);
 }
 
-std::vector<Image> BenchRunner::runSweep(
-    const std::string &name, const KnobSweep &sweep, Scene &working, const Image &reference, SceneResult &result)
+void BenchRunner::warmUp(const std::string &name, const std::vector<const BenchPoint *> &points, Scene &working)
 {
-    const std::size_t n = sweep.points.size();
-    std::vector<Image> images(n);
-    for (const BenchPoint &point : sweep.points) {
+    for (const BenchPoint *point : points) {
         ++m_pointsStarted;
         m_progress("[" + std::to_string(m_pointsStarted) + "/" + std::to_string(m_totalPoints) + "] " + name + ": "
-            + knobName(point.knob) + "=" + point.value + " ...");
+            + knobName(point->knob) + "=" + point->value + " ...");
         // The first draw of a program is LLVM compiling it; the CPU tracer has nothing
         // to warm up and one of its frames costs as much as dozens of GLSL ones.
-        if (point.tracer == Tracer::Glsl) {
-            Image warmUp;
-            timedFrame(working, point, warmUp);
+        if (point->tracer == Tracer::Glsl) {
+            Image warmUpImage;
+            timedFrame(working, *point, warmUpImage);
         }
     }
-    std::vector<std::vector<double>> times(n);
+}
+
+std::vector<std::vector<double>> BenchRunner::timeRounds(
+    const std::string &name, const std::vector<const BenchPoint *> &points, Scene &working, std::vector<Image> &images)
+{
+    std::vector<std::vector<double>> times(points.size());
     for (int round = 0; round < m_rounds; ++round) {
-        for (std::size_t i = 0; i < n; ++i)
-            times[i].push_back(timedFrame(working, sweep.points[i], images[i]));
+        m_progress(name + ": round " + std::to_string(round + 1) + "/" + std::to_string(m_rounds) + " over "
+            + std::to_string(points.size()) + " variants");
+        for (std::size_t i = 0; i < points.size(); ++i)
+            times[i].push_back(timedFrame(working, *points[i], images[i]));
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        PointResult point;
-        point.point = sweep.points[i];
-        point.msMedian = median(times[i]);
-        point.error = compareImages(scaleBilinear(images[i], result.width, result.height), reference, visibleThreshold);
-        m_progress("      " + resultText(point));
-        result.points.push_back(std::move(point));
-    }
-    return images;
+    return times;
 }
 
 SceneResult BenchRunner::run(
@@ -166,17 +162,29 @@ SceneResult BenchRunner::run(
     std::snprintf(took, sizeof took, "      took %.1f s", result.referenceMs / 1000.0);
     m_progress(took);
 
+    std::vector<const BenchPoint *> points;
     for (const KnobSweep &sweep : plan.sweeps) {
-        const std::vector<Image> images = runSweep(name, sweep, working, reference, result);
-        if (sweep.knob != Knob::Precision)
-            continue;
-        auto byTracer = [&](Tracer tracer) -> const Image & {
-            const auto found = std::find_if(sweep.points.begin(), sweep.points.end(),
-                [&](const BenchPoint &point) { return point.tracer == tracer; });
-            return images.at(static_cast<std::size_t>(found - sweep.points.begin()));
-        };
-        result.floatVsDouble = compareImages(byTracer(Tracer::Glsl), byTracer(Tracer::CpuReference), visibleThreshold);
+        for (const BenchPoint &point : sweep.points)
+            points.push_back(&point);
     }
+    warmUp(name, points, working);
+    std::vector<Image> images(points.size());
+    const std::vector<std::vector<double>> times = timeRounds(name, points, working, images);
+
+    std::optional<std::size_t> glslAtSceneSettings, cpuAtSceneSettings;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        PointResult point;
+        point.point = *points[i];
+        point.msMedian = median(times[i]);
+        point.error = compareImages(scaleBilinear(images[i], result.width, result.height), reference, visibleThreshold);
+        m_progress("      " + resultText(point));
+        result.points.push_back(std::move(point));
+        if (points[i]->knob == Knob::Precision)
+            (points[i]->tracer == Tracer::Glsl ? glslAtSceneSettings : cpuAtSceneSettings) = i;
+    }
+    if (glslAtSceneSettings && cpuAtSceneSettings)
+        result.floatVsDouble
+            = compareImages(images[*glslAtSceneSettings], images[*cpuAtSceneSettings], visibleThreshold);
     return result;
 }
 

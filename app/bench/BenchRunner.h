@@ -1,9 +1,10 @@
 // Runs a BenchPlan: times every variant and measures its error against the converged
 // reference, following docs/headless-gl.md ("Speed of llvmpipe"): each variant is
-// warmed up first (LLVM compiles a program at its first draw), then the variants of one
-// knob are timed round-robin, so that a slow-down of the machine (the second core
-// throttles after about a minute) falls on all of them alike; each gets the median of
-// its rounds.
+// warmed up first (LLVM compiles a program at its first draw), then every variant of the
+// scene, all knobs together, is timed round-robin, one frame each per round, so that a
+// slow-down of the machine (the second core throttles after about a minute) falls on all
+// of them alike and the Pareto front compares times taken under the same conditions.
+// Each variant gets the median of its rounds.
 #pragma once
 
 #include "bench/BenchPlan.h"
@@ -72,9 +73,10 @@ private:
     RayRenderer &rendererFor(int width, int height);
     // Renders one frame of point into image and returns its time in ms.
     double timedFrame(Scene &working, const BenchPoint &point, Image &image);
-    // Times the sweep's points interleaved; returns each point's last image.
-    std::vector<Image> runSweep(
-        const std::string &name, const KnobSweep &sweep, Scene &working, const Image &reference, SceneResult &result);
+    void warmUp(const std::string &name, const std::vector<const BenchPoint *> &points, Scene &working);
+    // Frame times per point, one per round; images gets each point's last image.
+    std::vector<std::vector<double>> timeRounds(const std::string &name, const std::vector<const BenchPoint *> &points,
+        Scene &working, std::vector<Image> &images);
 
     std::unique_ptr<HeadlessContext> m_context;
     // One renderer per image size, so that its float target is never re-allocated
