@@ -4,7 +4,10 @@
 #include "scene/Scene.h"
 
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QRegularExpression>
+
+#include <memory>
 
 namespace rt {
 
@@ -122,6 +125,12 @@ CliOptions parseBench(const Parser &p)
 
 std::string usageText()
 {
+    // helpText() reads the program name from the QCoreApplication, which must exist.
+    int argc = 1;
+    char name[] = "raytrace";
+    char *argv[] = {name, nullptr};
+    const bool needsApplication = QCoreApplication::instance() == nullptr;
+    std::unique_ptr<QCoreApplication> application(needsApplication ? new QCoreApplication(argc, argv) : nullptr);
     Parser p;
     return p.parser.helpText().toStdString();
 }
