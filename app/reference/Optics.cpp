@@ -24,8 +24,8 @@ Refraction refraction(const glm::dvec3 &incident, const glm::dvec3 &normal, doub
     // eta < 1, 1 - (1 - cos i)(1 + cos i) / eta / eta, exact near normal incidence where a
     // small eta magnifies rounding, and without eta^2, which underflows.
     const double s = 1.0 / eta;
-    const double cos2T = eta >= 1.0 ? (1.0 - s) * (1.0 + s) + (s * cosI) * (s * cosI)
-                                    : 1.0 - (1.0 - cosI) * (1.0 + cosI) / eta / eta;
+    const double cos2T
+        = eta >= 1.0 ? (1.0 - s) * (1.0 + s) + (s * cosI) * (s * cosI) : 1.0 - (1.0 - cosI) * (1.0 + cosI) / eta / eta;
 
     // Total internal reflection: no angle theta_t has that sine, everything is reflected.
     // The critical angle itself (cos(theta_t) = 0) has rs = rp = 1 and belongs here too,
