@@ -34,10 +34,10 @@ ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/l
   build-fuzz/fuzz_scene_loader "${common[@]}" -dict=tests/fuzz/scene.dict \
   -artifact_prefix="$run/scene_loader/findings/" "$run/scene_loader/corpus" >"$run/scene_loader/log" 2>&1 &
 scene_pid=$!
-# Leaks are not checked here: OpenImageIO's decoders leak on their error paths (libpng's
-# longjmp past a std::string, and more), third-party code the project cannot fix; every
-# crash, overflow and undefined behaviour is still caught.
-build-fuzz/fuzz_image_loading "${common[@]}" -detect_leaks=0 \
+# Leaks are not checked here, neither per input nor at exit: OpenImageIO's decoders leak on
+# their error paths (libpng's longjmp past a std::string, and more), third-party code the
+# project cannot fix; every crash, overflow and undefined behaviour is still caught.
+ASAN_OPTIONS=detect_leaks=0 build-fuzz/fuzz_image_loading "${common[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
 
