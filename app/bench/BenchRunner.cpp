@@ -1,5 +1,6 @@
 #include "bench/BenchRunner.h"
 
+#include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
 #include "reference/ReferenceTracer.h"
 
@@ -11,20 +12,6 @@
 namespace rt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
 
 std::string resultText(const PointResult &result)
 {
@@ -93,7 +80,7 @@ double BenchRunner::timedFrame(Scene &working, const BenchPoint &point, Image &i
 {
     applyVariant(point.variant, working);
     if (point.tracer == Tracer::CpuReference) {
-        const Clock::time_point start = Clock::now();
+        const FrameClock::time_point start = FrameClock::now();
         image = renderReference(working, point.width, point.height);
         return millisecondsSince(start);
     }
@@ -101,7 +88,7 @@ double BenchRunner::timedFrame(Scene &working, const BenchPoint &point, Image &i
     // frame after frame. renderImage ends with a readback, so the frame is finished.
     RayRenderer &renderer = rendererFor(point.width, point.height);
     renderer.setScene(working, point.specialize);
-    const Clock::time_point start = Clock::now();
+    const FrameClock::time_point start = FrameClock::now();
     image = renderer.renderImage(point.width, point.height);
     return millisecondsSince(start);
 }
@@ -155,7 +142,7 @@ SceneResult BenchRunner::run(
     m_progress(name + ": converged CPU reference at " + std::to_string(plan.width) + "x" + std::to_string(plan.height)
         + " (" + describeSettings(plan.converged, result.areaLights) + ") ...");
     applyVariant(plan.converged, working);
-    const Clock::time_point start = Clock::now();
+    const FrameClock::time_point start = FrameClock::now();
     const Image reference = renderReference(working, plan.width, plan.height);
     result.referenceMs = millisecondsSince(start);
     char took[64];

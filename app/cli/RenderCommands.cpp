@@ -1,6 +1,7 @@
 #include "cli/RenderCommands.h"
 
 #include "cli/BuiltinScene.h"
+#include "cli/FrameTiming.h"
 #include "gl/GlFunctions.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
@@ -23,22 +24,13 @@ namespace rt {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 // The median of the timed frames; the first frame (shader compilation by LLVM, cache
 // warm-up) is left out whenever there is more than one.
 double medianOfWarmFrames(std::vector<double> times)
 {
     if (times.size() > 1)
         times.erase(times.begin());
-    std::sort(times.begin(), times.end());
-    const std::size_t n = times.size();
-    return n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+    return median(times);
 }
 
 QJsonArray featureList(const ShaderFeatures &features)
@@ -79,7 +71,7 @@ TracedFrames traceFrames(int frames, const std::function<Image()> &trace)
 {
     TracedFrames result;
     for (int frame = 0; frame < frames; ++frame) {
-        const Clock::time_point start = Clock::now();
+        const FrameClock::time_point start = FrameClock::now();
         result.image = trace();
         result.milliseconds.push_back(millisecondsSince(start));
     }
