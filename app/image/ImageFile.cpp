@@ -33,7 +33,9 @@ Image readImage(const std::string &path, int maxSide)
     if (spec.width > maxSide || spec.height > maxSide)
         throw ImageError("image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
             + ", larger than the limit of " + std::to_string(maxSide) + " pixels a side");
-    const int channels = spec.nchannels;
+    // Only the colour channels are read: a hostile file may claim hundreds of channels,
+    // and reading them all would allocate gigabytes for a picture of at most 4096².
+    const int channels = std::min(spec.nchannels, 3);
     std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
     if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
         throw ImageError("cannot decode image " + path + ": " + input->geterror());
