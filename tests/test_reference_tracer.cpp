@@ -30,20 +30,7 @@ constexpr double pixelTolerance = 1e-6;
 // varies smoothly and no two directions far apart look alike.
 CubeMap directionalSky(int size)
 {
-    CubeMap cube;
-    for (int f = 0; f < 6; ++f) {
-        Image face(size, size);
-        for (int r = 0; r < size; ++r)
-            for (int c = 0; c < size; ++c) {
-                const double sc = 2.0 * (c + 0.5) / size - 1.0, tc = 2.0 * (r + 0.5) / size - 1.0;
-                // Table 8.19 solved for the direction: +X -X +Y -Y +Z -Z.
-                const glm::dvec3 d[6]
-                    = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
-                face.set(c, r, glm::vec3(0.5 + 0.5 * glm::normalize(d[f])));
-            }
-        cube.faces[static_cast<std::size_t>(f)] = face;
-    }
-    return cube;
+    return test::paintedSky(size, [](const glm::dvec3 &d) { return 0.5 + 0.5 * d; });
 }
 
 // Camera on +Z looking at the origin, 45 degrees, a direction-coloured sky, no objects.

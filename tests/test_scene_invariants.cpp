@@ -41,35 +41,16 @@ QString invariantScene(const char *name)
     return test::testDataDir() + QStringLiteral("/invariants/") + QLatin1String(name) + QStringLiteral(".json");
 }
 
-// A cube map painted by a function of the direction of each texel's centre (table 8.19
-// solved for the direction), so that the sky has whatever symmetry the function has.
-CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)> &color)
-{
-    CubeMap cube;
-    for (int f = 0; f < 6; ++f) {
-        Image face(size, size);
-        for (int r = 0; r < size; ++r)
-            for (int c = 0; c < size; ++c) {
-                const double sc = 2.0 * (c + 0.5) / size - 1.0, tc = 2.0 * (r + 0.5) / size - 1.0;
-                const glm::dvec3 d[6]
-                    = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
-                face.set(c, r, glm::vec3(color(glm::normalize(d[f]))));
-            }
-        cube.faces[static_cast<std::size_t>(f)] = face;
-    }
-    return cube;
-}
-
 // No two directions far apart look alike: a wrong ray direction shows.
 CubeMap directionalSky()
 {
-    return paintedSky(32, [](const glm::dvec3 &d) { return 0.5 + 0.5 * d; });
+    return test::paintedSky(32, [](const glm::dvec3 &d) { return 0.5 + 0.5 * d; });
 }
 
 // Symmetric under x -> -x, and still telling up from down and front from back.
 CubeMap mirrorSymmetricSky()
 {
-    return paintedSky(
+    return test::paintedSky(
         32, [](const glm::dvec3 &d) { return glm::dvec3(0.3 + 0.6 * d.x * d.x, 0.5 + 0.45 * d.y, 0.5 + 0.45 * d.z); });
 }
 

@@ -5,11 +5,22 @@
 
 #include <QDir>
 
+#include <glm/geometric.hpp>
+
 namespace rt::test {
 
-QString sourceDir() { return QStringLiteral(RT_SOURCE_DIR); }
-QString scenesDir() { return sourceDir() + QStringLiteral("/scenes"); }
-QString testDataDir() { return sourceDir() + QStringLiteral("/tests/data"); }
+QString sourceDir()
+{
+    return QStringLiteral(RT_SOURCE_DIR);
+}
+QString scenesDir()
+{
+    return sourceDir() + QStringLiteral("/scenes");
+}
+QString testDataDir()
+{
+    return sourceDir() + QStringLiteral("/tests/data");
+}
 
 QString outputDir()
 {
@@ -25,8 +36,27 @@ QString saveFailedComparison(const QString &name, const Image &rendered, const I
     writeImage((base + QStringLiteral("-rendered.exr")).toStdString(), rendered);
     writeImage((base + QStringLiteral("-expected.exr")).toStdString(), expected);
     if (rendered.width == expected.width && rendered.height == expected.height)
-        writeImage((base + QStringLiteral("-difference.png")).toStdString(), differenceImage(rendered, expected, 10.0f));
+        writeImage(
+            (base + QStringLiteral("-difference.png")).toStdString(), differenceImage(rendered, expected, 10.0f));
     return outputDir();
 }
 
-}  // namespace rt::test
+CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)> &color)
+{
+    CubeMap cube;
+    for (int f = 0; f < 6; ++f) {
+        Image face(size, size);
+        for (int r = 0; r < size; ++r)
+            for (int c = 0; c < size; ++c) {
+                const double sc = 2.0 * (c + 0.5) / size - 1.0, tc = 2.0 * (r + 0.5) / size - 1.0;
+                // Table 8.19 solved for the direction, faces +X -X +Y -Y +Z -Z.
+                const glm::dvec3 d[6]
+                    = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc}, {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+                face.set(c, r, glm::vec3(color(glm::normalize(d[f]))));
+            }
+        cube.faces[static_cast<std::size_t>(f)] = face;
+    }
+    return cube;
+}
+
+} // namespace rt::test

@@ -3,8 +3,13 @@
 #pragma once
 
 #include "image/Image.h"
+#include "skybox/CubeMap.h"
+
+#include <glm/vec3.hpp>
 
 #include <QString>
+
+#include <functional>
 
 namespace rt::test {
 
@@ -20,4 +25,9 @@ QString outputDir();
 // into outputDir() and returns the folder, for the failure message.
 QString saveFailedComparison(const QString &name, const Image &rendered, const Image &expected);
 
-}  // namespace rt::test
+// A cube map painted by a function of the direction of each texel's centre (OpenGL table
+// 8.19 solved for the direction, as the scene format tells a generator to paint one), so
+// the sky has whatever symmetry or smoothness the function has.
+CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)> &color);
+
+} // namespace rt::test
