@@ -12,6 +12,7 @@
 // bound. docs/numerical-stability.md lists the hard cases and summarises the errors.
 #include "context/HeadlessContext.h"
 #include "gl/GlFunctions.h"
+#include "gl/GlProgram.h"
 #include "reference/Optics.h"
 #include "reference/PlaneIntersection.h"
 #include "reference/RayOffset.h"
@@ -135,21 +136,7 @@ public:
             throw ShaderSourceError("assembleShader no longer starts with " + version);
         optics.erase(0, version.size());
         const std::string source = assembleShader("geometry.glsl", "") + optics + harnessMain;
-        const GLuint shader = m_gl.CreateShader(GL_COMPUTE_SHADER);
-        const char *text = source.c_str();
-        m_gl.ShaderSource(shader, 1, &text, nullptr);
-        m_gl.CompileShader(shader);
-        GLint ok = GL_FALSE;
-        m_gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-        if (!ok)
-            throw GlError("cannot compile the harness: " + shaderLog(shader));
-        m_program = m_gl.CreateProgram();
-        m_gl.AttachShader(m_program, shader);
-        m_gl.LinkProgram(m_program);
-        m_gl.DeleteShader(shader);
-        m_gl.GetProgramiv(m_program, GL_LINK_STATUS, &ok);
-        if (!ok)
-            throw GlError("cannot link the harness");
+        m_program = buildProgram(m_gl, {{GL_COMPUTE_SHADER, source, "the numerics harness"}}, "the numerics harness");
         m_gl.GenBuffers(2, m_buffers);
         m_gl.check("creating the harness");
     }
@@ -183,15 +170,6 @@ public:
     }
 
 private:
-    std::string shaderLog(GLuint shader) const
-    {
-        GLint length = 0;
-        m_gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        m_gl.GetShaderInfoLog(shader, length, nullptr, log.data());
-        return log.c_str();
-    }
-
     std::unique_ptr<HeadlessContext> m_context;
     GlFunctions m_gl;
     GLuint m_program = 0;

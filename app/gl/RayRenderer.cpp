@@ -1,6 +1,7 @@
 #include "gl/RayRenderer.h"
 
 #include "gl/GlFunctions.h"
+#include "gl/GlProgram.h"
 #include "gl/SceneBuffers.h"
 #include "shader/ShaderSource.h"
 
@@ -12,31 +13,6 @@ namespace rt {
 namespace {
 
 enum BufferBinding { Materials, Spheres, Planes, Boxes, Lights, Textures, Texels, BufferCount };
-
-std::string shaderLog(const GlFunctions &gl, GLuint shader)
-{
-    GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    gl.GetShaderInfoLog(shader, length, nullptr, log.data());
-    return log.c_str();
-}
-
-GLuint compileShader(const GlFunctions &gl, GLenum stage, const std::string &source, const char *name)
-{
-    const GLuint shader = gl.CreateShader(stage);
-    const char *text = source.c_str();
-    gl.ShaderSource(shader, 1, &text, nullptr);
-    gl.CompileShader(shader);
-    GLint ok = GL_FALSE;
-    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        const std::string log = shaderLog(gl, shader);
-        gl.DeleteShader(shader);
-        throw GlError(std::string("cannot compile ") + name + ":\n" + log);
-    }
-    return shader;
-}
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
@@ -105,31 +81,10 @@ unsigned RayRenderer::programFor(const ShaderFeatures &features)
     const std::string defines = features.defines();
     if (const auto found = m_programs.find(defines); found != m_programs.end())
         return found->second;
-    const GlFunctions &gl = *m_gl;
-    const GLuint vertex = compileShader(gl, GL_VERTEX_SHADER, assembleShader("fullscreen.vert", ""), "fullscreen.vert");
-    GLuint fragment = 0;
-    try {
-        fragment = compileShader(gl, GL_FRAGMENT_SHADER, assembleShader("glsl.frag", defines), "glsl.frag");
-    } catch (...) {
-        gl.DeleteShader(vertex);
-        throw;
-    }
-    const GLuint program = gl.CreateProgram();
-    gl.AttachShader(program, vertex);
-    gl.AttachShader(program, fragment);
-    gl.LinkProgram(program);
-    gl.DeleteShader(vertex);
-    gl.DeleteShader(fragment);
-    GLint ok = GL_FALSE;
-    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        gl.GetProgramInfoLog(program, length, nullptr, log.data());
-        gl.DeleteProgram(program);
-        throw GlError("cannot link the ray-tracing program:\n" + std::string(log.c_str()));
-    }
+    const GLuint program = buildProgram(*m_gl,
+        {{GL_VERTEX_SHADER, assembleShader("fullscreen.vert", ""), "fullscreen.vert"},
+            {GL_FRAGMENT_SHADER, assembleShader("glsl.frag", defines), "glsl.frag"}},
+        "the ray-tracing program");
     m_programs.emplace(defines, program);
     return program;
 }
