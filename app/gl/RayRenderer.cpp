@@ -125,7 +125,7 @@ void RayRenderer::uploadImages()
     const GlFunctions &gl = *m_gl;
     // Textures live in storage buffers and are filtered by glsl.frag itself, with the
     // weights the CPU reference uses (docs/tracing-conventions.md).
-    const PackedScene packed = packScene(m_scene, glm::dvec3(0.0));
+    const PackedTextures packed = packTextures(m_scene);
     uploadBlock(gl, m_buffers[Textures], Textures, packed.textures, gpuCapacity::textures);
     uploadTexels(gl, m_buffers[Texels], m_texelTexture, packed.texels);
 

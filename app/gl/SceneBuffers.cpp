@@ -41,6 +41,12 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
         packed.lights.push_back({relative(l.position, origin, static_cast<float>(l.radius)),
             glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});
     }
+    return packed;
+}
+
+PackedTextures packTextures(const Scene &scene)
+{
+    PackedTextures packed;
     for (const Image &texture : scene.textures) {
         packed.textures.push_back(
             {glm::ivec4(static_cast<int>(packed.texels.size()), texture.width, texture.height, 0)});

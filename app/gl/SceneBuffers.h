@@ -53,12 +53,18 @@ struct PackedScene {
     std::vector<GpuPlane> planes;
     std::vector<GpuBox> boxes;
     std::vector<GpuLight> lights;
+};
+
+// Geometry and lights relative to cameraPosition, materials as they are: re-packed
+// whenever the camera moves.
+PackedScene packScene(const Scene &scene, const glm::dvec3 &cameraPosition);
+
+// The textures, packed once per scene (they do not move with the camera).
+struct PackedTextures {
     std::vector<GpuTexture> textures;
     std::vector<glm::vec4> texels; // all textures' RGB texels, top row first
 };
-
-// Geometry and lights relative to cameraPosition; textures and materials as they are.
-PackedScene packScene(const Scene &scene, const glm::dvec3 &cameraPosition);
+PackedTextures packTextures(const Scene &scene);
 
 // The contract's pinhole camera for an image of aspect W/H, as the shader uses it:
 // direction = normalize(x * right + y * up + forward) for x, y in [-1, 1], with right
