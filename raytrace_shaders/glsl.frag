@@ -24,12 +24,13 @@
 #include "geometry.glsl"
 #include "optics.glsl"
 
-// llvmpipe (and SIMD GPUs) run both sides of an `if` under a lane mask, so a block that
-// no lane of a SIMD group needs still costs its full time; a loop, though, is left as
-// soon as no lane is active. BRANCH_IF is an `if` written as a loop of at most one trip
-// (its start is not a constant, so the compiler cannot turn it back into an `if`): the
-// block is skipped when no lane wants it. Used where a block is large and often unneeded.
-#define BRANCH_IF(condition) for (int branch_once = (condition) ? 0 : 1; branch_once < 1; ++branch_once)
+// How this shader is written for llvmpipe (Mesa 22.3, measured in docs/performance.md):
+// a SIMD group of 8 pixels runs every statement under a lane mask. Both sides of every
+// `if` run, and a loop's body runs at least once even when no lane enters it: the
+// "any lane active" test is only at the loop's end. So the cost of a group is its longest
+// pixel's number of queue trips times the cost of one whole trip, every branch included:
+// what a scene does not use is compiled out (app/shader/ShaderFeatures) rather than
+// branched around.
 
 // --- Scene buffers (layout written by app/gl/SceneBuffers.cpp) ---------------------
 // The scene lives in uniform blocks (std140; every member a vec4, so std140 and the
@@ -187,13 +188,19 @@ vec3 slab_inverse(in vec3 direction)
 #endif
 
 #ifdef FEATURE_TEXTURES
+// Wrap-around (repeat) addressing: x mod size, non-negative. Through floats, because
+// an integer % on a SIMD vector is a scalar division per lane (x86 has no vector integer
+// divide); the quotient is exact, as |x / size - k| >= 1 / size (sides <= 4096) is far
+// above a float's rounding.
+int wrap_texel(int x, int size)
+{
+    return x - size * int(floor(float(x) / float(size)));
+}
+
 vec3 texel(in GpuTexture t, int x, int y)
 {
-    // Wrap-around (repeat) addressing on both axes.
     int w = t.offset_size.y, h = t.offset_size.z;
-    x = ((x % w) + w) % w;
-    y = ((y % h) + h) % h;
-    return texelFetch(texels, t.offset_size.x + y * w + x).rgb;
+    return texelFetch(texels, t.offset_size.x + wrap_texel(y, h) * w + wrap_texel(x, w)).rgb;
 }
 
 // Bilinear, texel centres at (x + 0.5)/W, v = 1 the image's top row (conventions doc).
@@ -267,7 +274,6 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         return false;
     }
     vec3 hit = origin + nearest * direction;
-    vec2 uv = vec2(0.0);
     if (hit_sphere >= 0) {
         sphere s = sphere_at(max(hit_sphere, 0));
         normal = normalize(hit - s.center);
@@ -275,31 +281,31 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         // centre and radius, not of the (possibly long) ray.
         hit = s.center + s.radius * normal;
         mat = material_at(s.mat);
-#ifdef FEATURE_TEXTURES
-        uv = sphere_uv(normal);
-#endif
     }
 #ifdef FEATURE_BOXES
     if (hit_box >= 0) {
-        GpuBox box = boxes[max(hit_box, 0)];
         normal = box_face_normal(hit_face);
-        mat = material_at(int(box.min_material.w));
-#ifdef FEATURE_TEXTURES
-        uv = box_face_uv(box, hit_face, hit);
-#endif
+        mat = material_at(int(boxes[max(hit_box, 0)].min_material.w));
     }
 #endif
     if (hit_plane >= 0) {
         plane p = plane_at(max(hit_plane, 0));
         normal = p.normal;
         mat = material_at(p.mat);
-#ifdef FEATURE_TEXTURES
-        uv = plane_uv(p, hit);
-#endif
     }
 #ifdef FEATURE_TEXTURES
-    BRANCH_IF(mat.texture >= 0)
-    {
+    // Texture coordinates only where a texture is read: sphere_uv's atan and asin are
+    // long polynomials on llvmpipe.
+    if (mat.texture >= 0) {
+        vec2 uv;
+        if (hit_sphere >= 0)
+            uv = sphere_uv(normal);
+#ifdef FEATURE_BOXES
+        else if (hit_box >= 0)
+            uv = box_face_uv(boxes[max(hit_box, 0)], hit_face, hit);
+#endif
+        else
+            uv = plane_uv(plane_at(max(hit_plane, 0)), hit);
         mat.diffuse = texture_color(mat.texture, uv);
     }
 #endif
@@ -406,7 +412,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 vec3 sky_color(in vec3 direction)
 {
 #ifdef FEATURE_SKYBOX
-    return texture(skybox, direction).rgb;
+    return textureLod(skybox, direction, 0.0).rgb;
 #else
     return vec3(0.0);
 #endif
@@ -428,14 +434,6 @@ int queue_count;
 // slot is a register, and an access is a few selects. A plain queue[i] with an index
 // that differs between the SIMD lanes llvmpipe runs together costs a scatter or gather
 // per lane, which made the queue the largest cost of the whole shader.
-void queue_store(int index, in ray r)
-{
-    for (int k = 0; k < QMAX; ++k) {
-        if (k == index)
-            queue[k] = r;
-    }
-}
-
 ray queue_load(int index)
 {
     ray r = queue[0];
@@ -446,13 +444,23 @@ ray queue_load(int index)
     return r;
 }
 
-// Drops what the contract drops: too deep, too weak, or no room left.
-void enqueue(in ray r)
+// Queues `first`, then `second` if has_second, each dropped where the contract drops it:
+// too deep, too weak, or no room left. Both in one pass over the slots: an `if` around a
+// second pass would not save it (llvmpipe runs both sides of an if).
+void enqueue_pair(in ray first, in bool has_second, in ray second)
 {
-    if (r.depth > max_depth || r.power < min_power || queue_count >= QMAX)
-        return;
-    queue_store((queue_head + queue_count) % QMAX, r);
-    ++queue_count;
+    bool keep_first = first.depth <= max_depth && first.power >= min_power && queue_count < QMAX;
+    int first_slot = (queue_head + queue_count) % QMAX;
+    int count_after_first = queue_count + (keep_first ? 1 : 0);
+    bool keep_second = has_second && second.depth <= max_depth && second.power >= min_power && count_after_first < QMAX;
+    int second_slot = (queue_head + count_after_first) % QMAX;
+    for (int k = 0; k < QMAX; ++k) {
+        if (keep_first && k == first_slot)
+            queue[k] = first;
+        else if (keep_second && k == second_slot)
+            queue[k] = second;
+    }
+    queue_count = count_after_first + (keep_second ? 1 : 0);
 }
 #endif
 
@@ -466,32 +474,27 @@ vec3 shade_ray(in ray r)
     material mat;
     bool hit_surface = next_intersection(hit, r.direction, normal, mat);
     vec3 color = vec3(0.0);
-    BRANCH_IF(!hit_surface)
-    {
+    if (!hit_surface) {
         color = r.power * sky_color(r.direction);
     }
-    BRANCH_IF(hit_surface)
-    {
+    if (hit_surface) {
         // The outward normal says whether the ray enters or leaves; shading uses n,
         // turned against the ray, for both sides of a surface.
         bool arrives_from_outside = dot(r.direction, normal) < 0.0;
         vec3 n = arrives_from_outside ? normal : -normal;
 #ifdef FEATURE_LOCAL
-        BRANCH_IF(mat.phong_factor > 0.0)
-        {
+        if (mat.phong_factor > 0.0) {
             color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
         }
 #endif
 #ifdef FEATURE_TRANSPORT
-        BRANCH_IF(mat.phong_factor < 1.0)
-        {
+        if (mat.phong_factor < 1.0) {
             float q = r.power * (1.0 - mat.phong_factor);
             ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
             ray refracted = ray(0.0, hit, r.direction, r.depth + 1);
             bool has_refracted = false;
 #ifdef FEATURE_REFRACTION
-            BRANCH_IF(mat.eta > 0.0)
-            {
+            if (mat.eta > 0.0) {
                 float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
                 vec3 t;
                 float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
@@ -501,14 +504,8 @@ vec3 shade_ray(in ray r)
             }
 #endif
             // Strongest first, the reflected ray first on a tie.
-            if (has_refracted && refracted.power > reflected.power) {
-                enqueue(refracted);
-                enqueue(reflected);
-            } else {
-                enqueue(reflected);
-                if (has_refracted)
-                    enqueue(refracted);
-            }
+            bool refracted_first = has_refracted && refracted.power > reflected.power;
+            enqueue_pair(refracted_first ? refracted : reflected, has_refracted, refracted_first ? reflected : refracted);
         }
 #endif
     }
@@ -537,8 +534,8 @@ vec3 trace(in vec3 primary)
 #elif defined(FEATURE_TRANSPORT)
     queue_head = 0;
     queue_count = 0;
-    enqueue(ray(1.0, vec3(0.0), primary, 0));
     vec3 color = vec3(0.0);
+    color = shade_ray(ray(1.0, vec3(0.0), primary, 0));
     while (queue_count > 0) {
         ray r = queue_load(queue_head);
         queue_head = (queue_head + 1) % QMAX;
