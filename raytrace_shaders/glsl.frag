@@ -230,82 +230,96 @@ vec2 sphere_uv(in vec3 n)
 // its material (with the texture already applied to diffuse).
 bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat)
 {
+    // The nearest surface's data are copied as the loops find it, at indices known at
+    // compile time (one scalar read each, then a select); read after the loops at the
+    // hit's index, which differs per lane, each would be a gather.
     float nearest = 1.0 / 0.0;
-    int hit_sphere = -1;
-    int hit_plane = -1;
+    int hit_kind = 0; // 0 nothing, 1 sphere, 2 plane, 3 box
+    int material_index = 0;
     float dist;
 #ifdef FEATURE_SPHERES
+    sphere hit_sphere = sphere_at(0);
     for (int i = 0; i < SPHERE_COUNT; ++i) {
-        if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < nearest) {
+        sphere s = sphere_at(i);
+        if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
             nearest = dist;
-            hit_sphere = i;
+            hit_kind = 1;
+            hit_sphere = s;
         }
     }
 #endif
 #ifdef FEATURE_PLANES
+    plane hit_plane = plane_at(0);
     for (int i = 0; i < PLANE_COUNT; ++i) {
-        if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < nearest) {
+        plane p = plane_at(i);
+        if (line_plane_intersection(origin, direction, p, dist) && dist < nearest) {
             nearest = dist;
-            hit_plane = i;
-            hit_sphere = -1;
+            hit_kind = 2;
+            hit_plane = p;
         }
     }
 #endif
 #ifdef FEATURE_BOXES
-    int hit_box = -1;
+    GpuBox hit_box = boxes[0];
     int hit_face = 0;
     vec3 inv_direction = slab_inverse(direction);
     for (int b = 0; b < BOX_COUNT; ++b) {
         int face;
         if (line_box_intersection(origin, inv_direction, boxes[b], dist, face) && dist < nearest) {
             nearest = dist;
-            hit_box = b;
+            hit_kind = 3;
+            hit_box = boxes[b];
             hit_face = face;
-            hit_sphere = -1;
-            hit_plane = -1;
         }
     }
-#else
-    const int hit_box = -1;
 #endif
-    if (hit_sphere < 0 && hit_plane < 0 && hit_box < 0) {
+    if (hit_kind == 0) {
         normal = vec3(0.0);
         mat = material_at(0);
         return false;
     }
     vec3 hit = origin + nearest * direction;
-    if (hit_sphere >= 0) {
-        sphere s = sphere_at(max(hit_sphere, 0));
-        normal = normalize(hit - s.center);
+#ifdef FEATURE_SPHERES
+    if (hit_kind == 1) {
+        normal = normalize(hit - hit_sphere.center);
         // Re-project onto the surface: the hit point's rounding error is then that of the
         // centre and radius, not of the (possibly long) ray.
-        hit = s.center + s.radius * normal;
-        mat = material_at(s.mat);
-    }
-#ifdef FEATURE_BOXES
-    if (hit_box >= 0) {
-        normal = box_face_normal(hit_face);
-        mat = material_at(int(boxes[max(hit_box, 0)].min_material.w));
+        hit = hit_sphere.center + hit_sphere.radius * normal;
+        material_index = hit_sphere.mat;
     }
 #endif
-    if (hit_plane >= 0) {
-        plane p = plane_at(max(hit_plane, 0));
-        normal = p.normal;
-        mat = material_at(p.mat);
+#ifdef FEATURE_PLANES
+    if (hit_kind == 2) {
+        normal = hit_plane.normal;
+        material_index = hit_plane.mat;
     }
+#endif
+#ifdef FEATURE_BOXES
+    if (hit_kind == 3) {
+        normal = box_face_normal(hit_face);
+        material_index = int(hit_box.min_material.w);
+    }
+#endif
+    // One material read for whichever surface was hit: every branch runs (see the top
+    // of the file), and this read, at an index that differs per lane, is a gather.
+    mat = material_at(material_index);
 #ifdef FEATURE_TEXTURES
     // Texture coordinates only where a texture is read: sphere_uv's atan and asin are
     // long polynomials on llvmpipe.
     if (mat.texture >= 0) {
-        vec2 uv;
-        if (hit_sphere >= 0)
+        vec2 uv = vec2(0.0);
+#ifdef FEATURE_SPHERES
+        if (hit_kind == 1)
             uv = sphere_uv(normal);
-#ifdef FEATURE_BOXES
-        else if (hit_box >= 0)
-            uv = box_face_uv(boxes[max(hit_box, 0)], hit_face, hit);
 #endif
-        else
-            uv = plane_uv(plane_at(max(hit_plane, 0)), hit);
+#ifdef FEATURE_PLANES
+        if (hit_kind == 2)
+            uv = plane_uv(hit_plane, hit);
+#endif
+#ifdef FEATURE_BOXES
+        if (hit_kind == 3)
+            uv = box_face_uv(hit_box, hit_face, hit);
+#endif
         mat.diffuse = texture_color(mat.texture, uv);
     }
 #endif
