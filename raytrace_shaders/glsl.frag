@@ -75,7 +75,9 @@ layout(std140, binding = 5) uniform Textures { GpuTexture textures[TEXTURE_CAPAC
 // path, where a storage-buffer read at an index that differs per lane is a scalar loop.
 uniform samplerBuffer texels;
 
-uniform samplerCube skybox;
+// The skybox's six faces in texels (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i order, each
+// side x side, top row first): x the first texel of face 0, y the side.
+uniform ivec2 sky_faces;
 
 uniform vec2 image_size;       // the image in pixels (the camera's W x H)
 uniform vec3 camera_right;     // R, U, F of the contract's pinhole camera, scaled:
@@ -423,14 +425,55 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 }
 #endif
 
+#ifdef FEATURE_SKYBOX
+// The cube map's lookup (GL 4.5 section 8.13, table 8.19), done here rather than by a
+// samplerCube: llvmpipe's cube sampler cost more than this face choice and four texel
+// fetches. The rules are the CPU reference's (app/reference/SkyboxLookup.cpp): major
+// axis with ties to the earlier axis of the table, bilinear within the face, clamped at
+// its edges, t = 0 the face image's top row.
+vec3 sky_texel(int face_start, int side, ivec2 at)
+{
+    at = clamp(at, ivec2(0), ivec2(side - 1));
+    return texelFetch(texels, face_start + at.y * side + at.x).rgb;
+}
+
+vec3 sky_color(in vec3 d)
+{
+    vec3 a = abs(d);
+    int face;
+    float sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x >= 0.0 ? 0 : 1;
+        sc = d.x >= 0.0 ? -d.z : d.z;
+        tc = -d.y;
+        ma = a.x;
+    } else if (a.y >= a.z) {
+        face = d.y >= 0.0 ? 2 : 3;
+        sc = d.x;
+        tc = d.y >= 0.0 ? d.z : -d.z;
+        ma = a.y;
+    } else {
+        face = d.z >= 0.0 ? 4 : 5;
+        sc = d.z >= 0.0 ? d.x : -d.x;
+        tc = -d.y;
+        ma = a.z;
+    }
+    int side = sky_faces.y;
+    int face_start = sky_faces.x + face * side * side;
+    vec2 pos = vec2(sc / ma + 1.0, tc / ma + 1.0) * 0.5 * float(side) - 0.5;
+    vec2 base = floor(pos);
+    vec2 w = pos - base;
+    ivec2 c = ivec2(base);
+    vec3 top = mix(sky_texel(face_start, side, c), sky_texel(face_start, side, c + ivec2(1, 0)), w.x);
+    vec3 bottom = mix(sky_texel(face_start, side, c + ivec2(0, 1)), sky_texel(face_start, side, c + ivec2(1, 1)), w.x);
+    return mix(top, bottom, w.y);
+}
+#else
 vec3 sky_color(in vec3 direction)
 {
-#ifdef FEATURE_SKYBOX
-    return textureLod(skybox, direction, 0.0).rgb;
-#else
     return vec3(0.0);
-#endif
 }
+#endif
 
 // The primary ray of pixel (i, j) (j = 0 the top row) through sub-pixel offset o.
 vec3 primary_direction(vec2 pixel, vec2 o)

@@ -45,7 +45,6 @@ RayRenderer::RayRenderer(const GlProcResolver &resolver)
 {
     m_gl->GenVertexArrays(1, &m_vertexArray);
     m_gl->GenBuffers(BufferCount, m_buffers);
-    m_gl->GenTextures(1, &m_skybox);
     m_gl->GenTextures(1, &m_texelTexture);
     m_gl->check("creating the renderer's GL objects");
 }
@@ -55,7 +54,6 @@ RayRenderer::~RayRenderer()
     for (const auto &entry : m_programs)
         m_gl->DeleteProgram(entry.second);
     m_gl->DeleteBuffers(BufferCount, m_buffers);
-    m_gl->DeleteTextures(1, &m_skybox);
     m_gl->DeleteTextures(1, &m_texelTexture);
     m_gl->DeleteVertexArrays(1, &m_vertexArray);
     for (unsigned framebuffer : {m_targetFramebuffer, m_accumulationFramebuffer})
@@ -123,34 +121,15 @@ void RayRenderer::uploadGeometry()
 void RayRenderer::uploadImages()
 {
     const GlFunctions &gl = *m_gl;
-    // Textures live in storage buffers and are filtered by glsl.frag itself, with the
-    // weights the CPU reference uses (docs/tracing-conventions.md).
+    // Textures and the skybox's faces live in one buffer texture and are filtered by
+    // glsl.frag itself, with the weights and the face rule the CPU reference uses
+    // (docs/tracing-conventions.md); llvmpipe's cube-map sampler cost more than the
+    // four fetches (docs/performance.md).
     const PackedTextures packed = packTextures(m_scene);
     uploadBlock(gl, m_buffers[Textures], Textures, packed.textures, gpuCapacity::textures);
     uploadTexels(gl, m_buffers[Texels], m_texelTexture, packed.texels);
-
-    // The skybox as a float cube map: GL_LINEAR within a face, clamped at its edges, no
-    // mipmaps, seamless filtering off (the conventions). No skybox: one black texel.
-    // Float rows are always 4-byte aligned, so the default pixel-store alignment (4) is
-    // kept: a renderer sharing the context with QPainter must not change it.
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
-    for (int face = 0; face < 6; ++face) {
-        const float black[3] = {0.0f, 0.0f, 0.0f};
-        const Image *image = m_scene.skybox ? &m_scene.skybox->faces[static_cast<std::size_t>(face)] : nullptr;
-        gl.TexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGB32F,
-            image ? image->width : 1, image ? image->height : 1, 0, GL_RGB, GL_FLOAT,
-            image ? image->pixels.data() : black);
-    }
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, 0);
-    gl.Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    // Checked here, right after the uploads: a failed face upload would otherwise show
-    // only as a black sky.
-    gl.check("uploading the skybox");
+    m_skyFaces = packed.skyFaces;
+    gl.check("uploading the textures and the skybox");
 }
 
 void RayRenderer::draw(unsigned framebuffer, int width, int height)
@@ -180,9 +159,7 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.Uniform1f(location("min_power"), static_cast<float>(m_scene.render.minPower));
     gl.Uniform1i(location("samples_per_pixel"), m_scene.render.samplesPerPixel);
     gl.Uniform1i(location("pass_index"), pass);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, m_skybox);
-    gl.Uniform1i(location("skybox"), 0);
+    gl.Uniform2i(location("sky_faces"), m_skyFaces.x, m_skyFaces.y);
     for (GLuint binding = 0; binding < Texels; ++binding)
         gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, m_buffers[binding]);
     gl.ActiveTexture(GL_TEXTURE1);

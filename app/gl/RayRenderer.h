@@ -1,4 +1,4 @@
-// The one GL renderer of the ray tracer: shader program, scene buffers, cube map,
+// The one GL renderer of the ray tracer: shader program, scene buffers, texel buffer,
 // full-screen pass and readback. Every context provider uses it unchanged: the
 // RayWindow (Qt), and the headless EGL and OSMesa contexts of the command line.
 //
@@ -10,6 +10,8 @@
 #include "image/Image.h"
 #include "scene/Scene.h"
 #include "shader/ShaderFeatures.h"
+
+#include <glm/vec2.hpp>
 
 #include <map>
 #include <memory>
@@ -75,8 +77,8 @@ private:
     unsigned m_program = 0;
     unsigned m_vertexArray = 0;
     unsigned m_buffers[7] = {}; // materials spheres planes boxes lights textures texels
-    unsigned m_skybox = 0;
     unsigned m_texelTexture = 0; // buffer texture over the texel buffer
+    glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
     int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;

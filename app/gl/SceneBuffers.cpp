@@ -19,6 +19,12 @@ GpuPlane packPlane(const Plane &plane, const glm::dvec3 &origin)
         glm::vec4(glm::vec3(plane.height), 0.0f), glm::vec4(glm::vec3(normal), 0.0f)};
 }
 
+void appendTexels(std::vector<glm::vec4> &texels, const Image &image)
+{
+    for (std::size_t i = 0; i < image.pixels.size(); i += 3)
+        texels.emplace_back(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 1.0f);
+}
+
 } // namespace
 
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
@@ -50,8 +56,12 @@ PackedTextures packTextures(const Scene &scene)
     for (const Image &texture : scene.textures) {
         packed.textures.push_back(
             {glm::ivec4(static_cast<int>(packed.texels.size()), texture.width, texture.height, 0)});
-        for (std::size_t i = 0; i < texture.pixels.size(); i += 3)
-            packed.texels.emplace_back(texture.pixels[i], texture.pixels[i + 1], texture.pixels[i + 2], 1.0f);
+        appendTexels(packed.texels, texture);
+    }
+    if (scene.skybox) {
+        packed.skyFaces = glm::ivec2(static_cast<int>(packed.texels.size()), scene.skybox->size());
+        for (const Image &face : scene.skybox->faces)
+            appendTexels(packed.texels, face);
     }
     return packed;
 }

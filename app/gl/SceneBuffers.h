@@ -9,6 +9,7 @@
 #include "scene/Scene.h"
 #include "shader/ShaderCapacities.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -59,10 +60,13 @@ struct PackedScene {
 // whenever the camera moves.
 PackedScene packScene(const Scene &scene, const glm::dvec3 &cameraPosition);
 
-// The textures, packed once per scene (they do not move with the camera).
+// The textures and the skybox, packed once per scene (they do not move with the camera).
 struct PackedTextures {
     std::vector<GpuTexture> textures;
-    std::vector<glm::vec4> texels; // all textures' RGB texels, top row first
+    std::vector<glm::vec4> texels; // all textures' RGB texels, top row first, then the skybox's
+    // The skybox's six faces in texels, in GL_TEXTURE_CUBE_MAP_POSITIVE_X + i order, each
+    // side x side, top row first: x the first texel of face 0, y the side (0: no skybox).
+    glm::ivec2 skyFaces {0, 0};
 };
 PackedTextures packTextures(const Scene &scene);
 
