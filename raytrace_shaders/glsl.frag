@@ -483,9 +483,18 @@ vec3 primary_direction(vec2 pixel, vec2 o)
 }
 
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
+// The queue holds QMAX rays, the entries compiled in, which may be fewer than the
+// scene's queue_size (the contract's capacity): the specialised shader starts small and
+// the host grows QMAX whenever some pixel wanted more (app/gl/RayRenderer), because the
+// queue's cost grows with its entries. A pixel whose queue never held more than QMAX rays
+// is traced exactly as with queue_size entries; any other pixel counts in
+// queue_overflows, and the frame is traced again with more entries.
+uniform int queue_size;
+layout(binding = 0, offset = 0) uniform atomic_uint queue_overflows;
 ray queue[QMAX];
 int queue_head;
 int queue_count;
+bool queue_overflowed;
 
 // Queue slots are read and written through loops over constant indices: unrolled, each
 // slot is a register, and an access is a few selects. A plain queue[i] with an index
@@ -502,14 +511,18 @@ ray queue_load(int index)
 }
 
 // Queues `first`, then `second` if has_second, each dropped where the contract drops it:
-// too deep, too weak, or no room left. Both in one pass over the slots: an `if` around a
-// second pass would not save it (llvmpipe runs both sides of an if).
+// too deep, too weak, or no room left among queue_size entries. Both in one pass over
+// the slots: an `if` around a second pass would not save it (llvmpipe runs both sides
+// of an if).
 void enqueue_pair(in ray first, in bool has_second, in ray second)
 {
-    bool keep_first = first.depth <= max_depth && first.power >= min_power && queue_count < QMAX;
+    bool wants_first = first.depth <= max_depth && first.power >= min_power && queue_count < queue_size;
+    bool keep_first = wants_first && queue_count < QMAX;
     int first_slot = (queue_head + queue_count) % QMAX;
     int count_after_first = queue_count + (keep_first ? 1 : 0);
-    bool keep_second = has_second && second.depth <= max_depth && second.power >= min_power && count_after_first < QMAX;
+    bool wants_second = has_second && second.depth <= max_depth && second.power >= min_power
+        && count_after_first < queue_size;
+    bool keep_second = wants_second && count_after_first < QMAX;
     int second_slot = (queue_head + count_after_first) % QMAX;
     for (int k = 0; k < QMAX; ++k) {
         if (keep_first && k == first_slot)
@@ -518,6 +531,7 @@ void enqueue_pair(in ray first, in bool has_second, in ray second)
             queue[k] = second;
     }
     queue_count = count_after_first + (keep_second ? 1 : 0);
+    queue_overflowed = queue_overflowed || (wants_first && !keep_first) || (wants_second && !keep_second);
 }
 #endif
 
@@ -607,6 +621,9 @@ vec3 trace(in vec3 primary)
 
 void main()
 {
+#if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
+    queue_overflowed = false;
+#endif
     // Pixel (i, j) with j = 0 the top row; GL's rows count from the bottom.
     vec2 pixel = vec2(floor(gl_FragCoord.x), image_size.y - 1.0 - floor(gl_FragCoord.y));
 #ifdef FEATURE_SUPERSAMPLING
@@ -619,5 +636,9 @@ void main()
     frag_color = vec4(sum / float(samples_per_pixel), 1.0);
 #else
     frag_color = vec4(trace(primary_direction(pixel, fract(vec2(0.5) + pass_shift()))), 1.0);
+#endif
+#if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
+    if (queue_overflowed)
+        atomicCounterIncrement(queue_overflows);
 #endif
 }

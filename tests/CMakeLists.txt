@@ -29,7 +29,7 @@ rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)
 
 # --- the GL renderer (app/gl), analytic checks
-rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context)
+rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene)
 rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)
 
 # --- the command line (app/cli), run as a separate process

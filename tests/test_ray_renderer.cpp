@@ -4,6 +4,7 @@
 #include "gl/RayRenderer.h"
 #include "gl/SceneBuffers.h"
 #include "image/ImageCompare.h"
+#include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
 #include <QtTest>
@@ -183,6 +184,33 @@ private slots:
         QCOMPARE(m_renderer->cachedProgramCount(), before);
         m_renderer->setScene(scene, false);
         QCOMPARE(m_renderer->cachedProgramCount(), before + 1);
+    }
+
+    // The specialised shader starts with a few queue entries and grows them while some
+    // pixel wants more; the image must then be that of the scene's whole queue. The
+    // lenses scene fills all 16 entries of its queue_size.
+    void queueEntriesGrowUntilNoPixelWantsMore()
+    {
+        const Scene scene = loadSceneFile((test::scenesDir() + QStringLiteral("/lenses.json")).toStdString());
+        QCOMPARE(scene.render.queueSize, 16);
+        m_renderer->setScene(scene, false);
+        const Image wholeQueue = m_renderer->renderImage(160, 120);
+        QCOMPARE(m_renderer->features().queueSize, 16);
+
+        m_renderer->setScene(scene);
+        QCOMPARE(m_renderer->features().queueSize, initialQueueEntries);
+        const Image grown = m_renderer->renderImage(160, 120);
+        QCOMPARE(m_renderer->features().queueSize, 16);
+        const ImageDifference d = compareImages(grown, wholeQueue, 1e-5);
+        QVERIFY2(d.maxAbs <= 1e-5, d.summary().c_str());
+
+        // And the growth was needed: a queue of initialQueueEntries drops rays here.
+        Scene small = scene;
+        small.render.queueSize = initialQueueEntries;
+        m_renderer->setScene(small);
+        const Image dropped = m_renderer->renderImage(160, 120);
+        QCOMPARE(m_renderer->features().queueSize, initialQueueEntries);
+        QVERIFY(compareImages(dropped, wholeQueue, 1e-3).fractionOver > 0.001);
     }
 
     void cameraFrameFollowsTheContract()

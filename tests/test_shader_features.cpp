@@ -63,15 +63,17 @@ private slots:
         QCOMPARE(f.queueSize, 1);
     }
 
-    void glassNeedsTheSceneQueue()
+    void glassStartsWithAFewQueueEntriesUpToTheScenesQueue()
     {
         Scene scene;
         scene.materials = {dielectric(1.5)};
         scene.render.queueSize = 12;
         const ShaderFeatures f = featuresFor(scene);
         QVERIFY(f.transport && f.refraction);
-        QCOMPARE(f.queueSize, 12);
+        QCOMPARE(f.queueSize, initialQueueEntries); // the renderer grows it on overflow
         QVERIFY(!f.local && !f.shadows);
+        scene.render.queueSize = 3;
+        QCOMPARE(featuresFor(scene).queueSize, 3);
     }
 
     void softShadowsOnlyForAnAreaLightWithSeveralSamples()
@@ -112,11 +114,11 @@ private slots:
     {
         Scene scene;
         scene.materials = {dielectric(1.5)};
-        scene.render.queueSize = 7;
+        scene.render.queueSize = 3;
         const std::string source = assembleShader("glsl.frag", featuresFor(scene).defines());
         QVERIFY(source.rfind("#version 450 core\n", 0) == 0);
         QVERIFY(source.find("#define FEATURE_REFRACTION\n") != std::string::npos);
-        QVERIFY(source.find("#define QMAX 7\n") != std::string::npos);
+        QVERIFY(source.find("#define QMAX 3\n") != std::string::npos);
         QVERIFY(source.find("#define FEATURE_LOCAL\n") == std::string::npos);
         // The include lines are replaced by the functions of the design document.
         QVERIFY(!QString::fromStdString(source).contains(

@@ -12,7 +12,7 @@ namespace rt {
 
 namespace {
 
-enum BufferBinding { Materials, Spheres, Planes, Boxes, Lights, Textures, Texels, BufferCount };
+enum BufferBinding { Materials, Spheres, Planes, Boxes, Lights, Textures, Texels, QueueOverflows, BufferCount };
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
@@ -134,10 +134,24 @@ void RayRenderer::uploadImages()
 
 void RayRenderer::draw(unsigned framebuffer, int width, int height)
 {
-    drawPass(framebuffer, width, height, 0);
+    while (drawPass(framebuffer, width, height, 0))
+        growQueue();
 }
 
-void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
+bool RayRenderer::queueCanGrow() const
+{
+    return m_features.transport && !m_features.phongShading && m_features.queueSize < m_scene.render.queueSize;
+}
+
+void RayRenderer::growQueue()
+{
+    ShaderFeatures grown = m_features;
+    grown.queueSize = std::min(2 * m_features.queueSize, m_scene.render.queueSize);
+    m_program = programFor(grown);
+    m_features = grown;
+}
+
+bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
 {
     const GlFunctions &gl = *m_gl;
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -159,6 +173,11 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.Uniform1f(location("min_power"), static_cast<float>(m_scene.render.minPower));
     gl.Uniform1i(location("samples_per_pixel"), m_scene.render.samplesPerPixel);
     gl.Uniform1i(location("pass_index"), pass);
+    gl.Uniform1i(location("queue_size"), m_scene.render.queueSize);
+    const GLuint noOverflows = 0;
+    gl.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_buffers[QueueOverflows]);
+    gl.BufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noOverflows, &noOverflows, GL_DYNAMIC_READ);
+    gl.BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_buffers[QueueOverflows]);
     gl.Uniform2i(location("sky_faces"), m_skyFaces.x, m_skyFaces.y);
     for (GLuint binding = 0; binding < Texels; ++binding)
         gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, m_buffers[binding]);
@@ -169,6 +188,14 @@ void RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.BindVertexArray(m_vertexArray);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");
+    if (!queueCanGrow())
+        return false; // the queue has all the scene's entries: nothing can overflow
+    GLuint overflows = 0;
+    gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_buffers[QueueOverflows]);
+    gl.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof overflows, &overflows);
+    gl.check("reading the queue's overflow count");
+    return overflows > 0;
 }
 
 void RayRenderer::ensureFloatTarget(FloatTarget target, int width, int height)
@@ -225,7 +252,12 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     gl.Enable(GL_BLEND);
     gl.BlendColor(0.0f, 0.0f, 0.0f, weight);
     gl.BlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    drawPass(m_accumulationFramebuffer, renderWidth, renderHeight, m_passes);
+    while (drawPass(m_accumulationFramebuffer, renderWidth, renderHeight, m_passes)) {
+        // The pass is already blended in: start the mean again with the larger queue.
+        growQueue();
+        m_passes = 0;
+        gl.BlendColor(0.0f, 0.0f, 0.0f, 1.0f);
+    }
     gl.Disable(GL_BLEND);
     ++m_passes;
     // Show it, scaled (bilinear) when the internal resolution is below the window's.

@@ -70,13 +70,18 @@ private:
         int &height;
     };
     void ensureFloatTarget(FloatTarget target, int width, int height);
-    void drawPass(unsigned framebuffer, int width, int height, int pass);
+    // One full-screen pass; true when some pixel wanted more queue entries than the
+    // program has (the pass is then not the contract's image and must be traced again).
+    bool drawPass(unsigned framebuffer, int width, int height, int pass);
+    bool queueCanGrow() const;
+    // Doubles the compiled queue entries, up to the scene's queue_size (glsl.frag's QMAX).
+    void growQueue();
 
     std::unique_ptr<GlFunctions> m_gl;
     std::map<std::string, unsigned> m_programs; // by the feature defines they were built with
     unsigned m_program = 0;
     unsigned m_vertexArray = 0;
-    unsigned m_buffers[7] = {}; // materials spheres planes boxes lights textures texels
+    unsigned m_buffers[8] = {}; // materials spheres planes boxes lights textures texels queue-overflow counter
     unsigned m_texelTexture = 0; // buffer texture over the texel buffer
     glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;

@@ -108,8 +108,9 @@ ShaderFeatures featuresFor(const Scene &scene)
     f.skybox = scene.skybox.has_value();
     f.supersampling = scene.render.samplesPerPixel > 1;
     // Without refraction every hit spawns at most one ray, which is taken before the
-    // next is spawned: one entry is all the queue can ever hold.
-    f.queueSize = !f.transport ? 1 : (f.refraction ? scene.render.queueSize : 1);
+    // next is spawned: one entry is all the queue can ever hold. With refraction, start
+    // small: the renderer grows the entries when a pixel wants more.
+    f.queueSize = f.refraction ? std::min(scene.render.queueSize, initialQueueEntries) : 1;
     f.sphereCount = static_cast<int>(scene.spheres.size());
     f.planeCount = static_cast<int>(scene.planes.size());
     f.boxCount = static_cast<int>(scene.boxes.size());

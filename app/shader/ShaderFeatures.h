@@ -12,6 +12,10 @@
 
 namespace rt {
 
+// Queue entries a specialised shader starts with (see ShaderFeatures::queueSize): the
+// sample scenes' views fill 4 to 16 (docs/shader-features.md).
+constexpr int initialQueueEntries = 4;
+
 struct ShaderFeatures {
     bool spheres = false;
     bool planes = false; // free planes
@@ -25,7 +29,11 @@ struct ShaderFeatures {
     bool skybox = false;
     bool supersampling = false; // samples_per_pixel > 1
     bool phongShading = false; // render.shading "phong"
-    int queueSize = 1; // QMAX: entries the queue needs
+    // QMAX, the queue entries compiled in. The scene's queue_size is the contract's
+    // capacity; the specialised shader starts with at most initialQueueEntries, and the
+    // renderer doubles them while some pixel wants more (the queue's cost grows with its
+    // entries, and most views fill far fewer than queue_size).
+    int queueSize = 1;
     // Object counts compiled in as constants (loops unroll, scene reads become scalar);
     // -1: read from a uniform at run time (the full shader).
     int sphereCount = -1, planeCount = -1, boxCount = -1, lightCount = -1;
