@@ -50,15 +50,17 @@ bool line_sphere_intersection(in vec3 origin, in vec3 direction, in sphere s, ou
 {
     vec3 f = origin - s.center;
     float half_b = dot(direction, f);
-    // Discriminant/4 = R^2 - |f - (f.D)D|^2, the squared distance of the centre from the
-    // line, as a product: the textbook b^2 - 4ac subtracts two nearly equal large numbers
-    // when |f| >> R and loses every digit (pbrt-v4, Ray Tracing Gems ch. 7).
-    float miss_distance = length(f - half_b * direction);
-    float discriminant = (s.radius - miss_distance) * (s.radius + miss_distance);
+    // Discriminant/4 = R^2 - |f - (f.D)D|^2, with the squared distance of the centre from
+    // the line: the textbook b^2 - 4ac subtracts two nearly equal large numbers when
+    // |f| >> R and loses every digit (pbrt-v4, Ray Tracing Gems ch. 7). (As a product
+    // (R - m)(R + m) it cost a square root more, for no row of the numerics tables.)
+    vec3 miss = f - half_b * direction;
+    float discriminant = s.radius * s.radius - dot(miss, miss);
     dist = 0.0;
     if (discriminant < 0.0)
         return false;
-    // c = |f|^2 - R^2, as a product for the same reason.
+    // c = |f|^2 - R^2 as a product: exact where |f| is (an axis-aligned view of a ground
+    // sphere of radius 1e4 straight down is 4x off its bound as dot(f, f) - R^2).
     float center_distance = length(f);
     float c = (center_distance - s.radius) * (center_distance + s.radius);
     // q = -(b/2 + sign(b) sqrt(disc)); the roots are q and c/q (a = 1): no cancellation.
