@@ -96,8 +96,10 @@ bool line_plane_intersection(in vec3 origin, in vec3 direction, in plane p, out 
     // the terms of their triple products over det): two faces that share an edge, a box's,
     // could otherwise both reject a ray through it, a crack (tests/test_shader_numerics.cpp).
     // An edge moves outward by ~1e-6 of its distance from the ray's origin: far below a pixel.
+    // |D x h| <= |h| (|D| = 1): the bound uses |h|, the same for every lane, for one square
+    // root less per test.
     float e_length = length(e);
-    float u_slack = EDGE_SLACK * e_length * length(d_cross_h) * abs(inv_det);
+    float u_slack = EDGE_SLACK * e_length * length(p.height) * abs(inv_det);
     float u = dot(e, d_cross_h) * inv_det;
     if (u < -u_slack || u > 1.0 + u_slack)
         return false;

@@ -16,7 +16,8 @@
 //   FEATURE_SOFT_SHADOWS   some light has a radius > 0
 //   FEATURE_TRANSPORT      some material has phong_factor < 1: the ray queue
 //   FEATURE_REFRACTION     some such material has eta > 0
-//   FEATURE_TEXTURES       some material has a texture
+//   FEATURE_TEXTURES       some object's material has a texture; FEATURE_SPHERE_TEXTURES,
+//                          FEATURE_PLANE_TEXTURES, FEATURE_BOX_TEXTURES: on which kind
 //   FEATURE_SKYBOX         a skybox, else black
 //   FEATURE_SUPERSAMPLING  samples_per_pixel > 1
 //   SHADING_PHONG          render.shading "phong": local term of the first hit only
@@ -306,19 +307,20 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     // of the file), and this read, at an index that differs per lane, is a gather.
     mat = material_at(material_index);
 #ifdef FEATURE_TEXTURES
-    // Texture coordinates only where a texture is read: sphere_uv's atan and asin are
-    // long polynomials on llvmpipe.
+    // Texture coordinates only for the kinds of object that carry a texture (each block
+    // runs whenever it is compiled in): sphere_uv's atan and asin are long polynomials on
+    // llvmpipe.
     if (mat.texture >= 0) {
         vec2 uv = vec2(0.0);
-#ifdef FEATURE_SPHERES
+#ifdef FEATURE_SPHERE_TEXTURES
         if (hit_kind == 1)
             uv = sphere_uv(normal);
 #endif
-#ifdef FEATURE_PLANES
+#ifdef FEATURE_PLANE_TEXTURES
         if (hit_kind == 2)
             uv = plane_uv(hit_plane, hit);
 #endif
-#ifdef FEATURE_BOXES
+#ifdef FEATURE_BOX_TEXTURES
         if (hit_kind == 3)
             uv = box_face_uv(hit_box, hit_face, hit);
 #endif

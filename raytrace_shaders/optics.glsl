@@ -36,7 +36,8 @@ float refraction(in vec3 v, in vec3 n, in float cosi, out vec3 t, in float eta)
     // eta < 1 grouped as the tangential part (I + cos(theta_i) N)/eta minus cos(theta_t) N:
     // the document's order cancels terms of size 1/eta in the normal part (to 0, and a NaN
     // from normalize, at normal incidence for eta below ~1e-7).
-    t = eta >= 1.0 ? normalize(v / eta + (cosi / eta - cost) * n) : normalize((v + cosi * n) / eta - cost * n);
+    // (One normalize of the chosen sum: both sides of a ?: are computed on SIMD hardware.)
+    t = normalize(eta >= 1.0 ? v / eta + (cosi / eta - cost) * n : (v + cosi * n) / eta - cost * n);
     float rs = (cosi - eta * cost) / (cosi + eta * cost);
     float rp = (eta * cosi - cost) / (eta * cosi + cost);
     return 0.5 * (rs * rs + rp * rp);

@@ -99,13 +99,35 @@ private slots:
         QVERIFY(!f.transport && !f.refraction && !f.shadows);
     }
 
+    void textureCoordinatesOnlyForTheKindsOfObjectThatCarryATexture()
+    {
+        Scene scene;
+        Material textured = phong();
+        textured.texture = 0;
+        scene.materials = {phong(), textured};
+        scene.spheres = {{{0, 0, 0}, 1, 0}};
+        scene.planes = {{{0, 0, 0}, {1, 0, 0}, {0, 0, -1}, 1}};
+        scene.boxes = {{{0, 0, 0}, {1, 1, 1}, 0}};
+        ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.textures && f.planeTextures);
+        QVERIFY(!f.sphereTextures && !f.boxTextures);
+        QVERIFY(f.defines().find("#define FEATURE_PLANE_TEXTURES\n") != std::string::npos);
+        QVERIFY(f.defines().find("FEATURE_SPHERE_TEXTURES") == std::string::npos);
+
+        // A textured material that no object uses reads no texture.
+        scene.planes[0].material = 0;
+        f = featuresFor(scene);
+        QVERIFY(!f.textures && !f.planeTextures);
+    }
+
     void baselineHasEveryEffect()
     {
         Scene scene;
         scene.render.queueSize = 5;
         const ShaderFeatures all = allFeatures(scene);
         for (const char *name : {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection",
-                 "refraction", "textures", "skybox", "supersampling"})
+                 "refraction", "textures", "sphere_textures", "plane_textures", "box_textures", "skybox",
+                 "supersampling"})
             QVERIFY2(has(all, name), name);
         QCOMPARE(all.queueSize, 5);
     }

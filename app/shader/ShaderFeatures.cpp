@@ -12,7 +12,8 @@ namespace {
 auto asTuple(const ShaderFeatures &f)
 {
     return std::tie(f.spheres, f.planes, f.boxes, f.local, f.shadows, f.softShadows, f.transport, f.refraction,
-        f.textures, f.skybox, f.supersampling, f.phongShading, f.queueSize);
+        f.textures, f.sphereTextures, f.planeTextures, f.boxTextures, f.skybox, f.supersampling, f.phongShading,
+        f.queueSize);
 }
 
 } // namespace
@@ -34,6 +35,9 @@ std::vector<std::string> ShaderFeatures::names() const
         {transport, "reflection"},
         {refraction, "refraction"},
         {textures, "textures"},
+        {sphereTextures, "sphere_textures"},
+        {planeTextures, "plane_textures"},
+        {boxTextures, "box_textures"},
         {skybox, "skybox"},
         {supersampling, "supersampling"},
         {phongShading, "phong_only"},
@@ -58,6 +62,9 @@ std::string ShaderFeatures::defines() const
         {transport, "FEATURE_TRANSPORT"},
         {refraction, "FEATURE_REFRACTION"},
         {textures, "FEATURE_TEXTURES"},
+        {sphereTextures, "FEATURE_SPHERE_TEXTURES"},
+        {planeTextures, "FEATURE_PLANE_TEXTURES"},
+        {boxTextures, "FEATURE_BOX_TEXTURES"},
         {skybox, "FEATURE_SKYBOX"},
         {supersampling, "FEATURE_SUPERSAMPLING"},
         {phongShading, "SHADING_PHONG"},
@@ -103,8 +110,20 @@ ShaderFeatures featuresFor(const Scene &scene)
     f.refraction = f.transport && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
         return m.phongFactor < 1.0 && m.eta > 0.0;
     });
-    f.textures
-        = std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) { return m.texture >= 0; });
+    // Texture coordinates are compiled in only for the kinds of object that carry a
+    // texture: every line of the shader runs for every pixel on llvmpipe (glsl.frag), and
+    // a sphere's (atan, asin) is long.
+    const auto textured = [&scene](const auto &objects) {
+        return std::any_of(objects.begin(), objects.end(),
+            [&scene](const auto &object) {
+                const auto index = static_cast<std::size_t>(object.material);
+                return index < scene.materials.size() && scene.materials[index].texture >= 0;
+            });
+    };
+    f.sphereTextures = textured(scene.spheres);
+    f.planeTextures = textured(scene.planes);
+    f.boxTextures = textured(scene.boxes);
+    f.textures = f.sphereTextures || f.planeTextures || f.boxTextures;
     f.skybox = scene.skybox.has_value();
     f.supersampling = scene.render.samplesPerPixel > 1;
     // Without refraction every hit spawns at most one ray, which is taken before the
@@ -125,7 +144,8 @@ ShaderFeatures allFeatures(const Scene &scene)
     f.spheres = f.planes = f.boxes = true;
     f.local = f.shadows = f.softShadows = true;
     f.transport = f.refraction = true;
-    f.textures = f.skybox = f.supersampling = true;
+    f.textures = f.sphereTextures = f.planeTextures = f.boxTextures = true;
+    f.skybox = f.supersampling = true;
     f.queueSize = scene.render.queueSize;
     return f;
 }

@@ -25,7 +25,8 @@ struct ShaderFeatures {
     bool softShadows = false; // some light with radius > 0 and samples > 1
     bool transport = false; // some material has phong_factor < 1: the ray queue
     bool refraction = false; // ... with eta > 0
-    bool textures = false;
+    bool textures = false; // some object's material has a texture; by kind of object:
+    bool sphereTextures = false, planeTextures = false, boxTextures = false;
     bool skybox = false;
     bool supersampling = false; // samples_per_pixel > 1
     bool phongShading = false; // render.shading "phong"
