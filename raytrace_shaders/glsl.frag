@@ -191,32 +191,29 @@ vec3 slab_inverse(in vec3 direction)
 #endif
 
 #ifdef FEATURE_TEXTURES
-// Wrap-around (repeat) addressing: x mod size, non-negative. Through floats, because
-// an integer % on a SIMD vector is a scalar division per lane (x86 has no vector integer
-// divide); the quotient is exact, as |x / size - k| >= 1 / size (sides <= 4096) is far
-// above a float's rounding.
-int wrap_texel(int x, int size)
+vec3 texel(in GpuTexture t, ivec2 at)
 {
-    return x - size * int(floor(float(x) / float(size)));
+    return texelFetch(texels, t.offset_size.x + at.y * t.offset_size.y + at.x).rgb;
 }
 
-vec3 texel(in GpuTexture t, int x, int y)
-{
-    int w = t.offset_size.y, h = t.offset_size.z;
-    return texelFetch(texels, t.offset_size.x + wrap_texel(y, h) * w + wrap_texel(x, w)).rgb;
-}
-
-// Bilinear, texel centres at (x + 0.5)/W, v = 1 the image's top row (conventions doc).
+// Bilinear with wrap-around (repeat) addressing, texel centres at (x + 0.5)/W, v = 1 the
+// image's top row (conventions doc). The coordinates are first brought into [0, 1) by
+// fract, so the footprint's first texel is in [-1, size - 1] and its second in
+// [0, size]: each wraps with one select. (An integer % would be a scalar division per
+// lane, x86 having no vector integer divide; a float modulo, a division per texel.)
 vec3 texture_color(int index, vec2 uv)
 {
     GpuTexture t = textures[index];
-    vec2 size = vec2(t.offset_size.yz);
-    vec2 pos = vec2(uv.x * size.x - 0.5, (1.0 - uv.y) * size.y - 0.5);
+    ivec2 size = t.offset_size.yz;
+    vec2 pos = fract(vec2(uv.x, 1.0 - uv.y)) * vec2(size) - 0.5;
     vec2 base = floor(pos);
     vec2 frac = pos - base;
-    int x = int(base.x), y = int(base.y);
-    vec3 top = mix(texel(t, x, y), texel(t, x + 1, y), frac.x);
-    vec3 bottom = mix(texel(t, x, y + 1), texel(t, x + 1, y + 1), frac.x);
+    ivec2 first = ivec2(base);
+    ivec2 second = first + 1;
+    first = mix(first, first + size, lessThan(first, ivec2(0)));
+    second = mix(second, second - size, greaterThanEqual(second, size));
+    vec3 top = mix(texel(t, first), texel(t, ivec2(second.x, first.y)), frac.x);
+    vec3 bottom = mix(texel(t, ivec2(first.x, second.y)), texel(t, second), frac.x);
     return mix(top, bottom, frac.y);
 }
 
