@@ -190,31 +190,48 @@ vec3 slab_inverse(in vec3 direction)
 }
 #endif
 
-#ifdef FEATURE_TEXTURES
-vec3 texel(in GpuTexture t, ivec2 at)
-{
-    return texelFetch(texels, t.offset_size.x + at.y * t.offset_size.y + at.x).rgb;
-}
+// A bilinear lookup in the texel buffer: a texture's or a skybox face's texels from
+// `start`, `size` wide and high, top row first, at texel position `pos` (texel centres at
+// half-integers), with repeat or clamp-to-edge addressing.
+struct texel_lookup {
+    int start;
+    ivec2 size;
+    vec2 pos;
+    bool repeat;
+};
 
-// Bilinear with wrap-around (repeat) addressing, texel centres at (x + 0.5)/W, v = 1 the
-// image's top row (conventions doc). The coordinates are first brought into [0, 1) by
-// fract, so the footprint's first texel is in [-1, size - 1] and its second in
-// [0, size]: each wraps with one select. (An integer % would be a scalar division per
-// lane, x86 having no vector integer divide; a float modulo, a division per texel.)
-vec3 texture_color(int index, vec2 uv)
+vec3 bilinear_texels(in texel_lookup q)
 {
-    GpuTexture t = textures[index];
-    ivec2 size = t.offset_size.yz;
-    vec2 pos = fract(vec2(uv.x, 1.0 - uv.y)) * vec2(size) - 0.5;
-    vec2 base = floor(pos);
-    vec2 frac = pos - base;
+    vec2 base = floor(q.pos);
+    vec2 w = q.pos - base;
     ivec2 first = ivec2(base);
     ivec2 second = first + 1;
-    first = mix(first, first + size, lessThan(first, ivec2(0)));
-    second = mix(second, second - size, greaterThanEqual(second, size));
-    vec3 top = mix(texel(t, first), texel(t, ivec2(second.x, first.y)), frac.x);
-    vec3 bottom = mix(texel(t, ivec2(first.x, second.y)), texel(t, second), frac.x);
-    return mix(top, bottom, frac.y);
+    if (q.repeat) {
+        first = mix(first, first + q.size, lessThan(first, ivec2(0)));
+        second = mix(second, second - q.size, greaterThanEqual(second, q.size));
+    } else {
+        first = clamp(first, ivec2(0), q.size - 1);
+        second = clamp(second, ivec2(0), q.size - 1);
+    }
+    vec3 top = mix(texelFetch(texels, q.start + first.y * q.size.x + first.x).rgb,
+        texelFetch(texels, q.start + first.y * q.size.x + second.x).rgb, w.x);
+    vec3 bottom = mix(texelFetch(texels, q.start + second.y * q.size.x + first.x).rgb,
+        texelFetch(texels, q.start + second.y * q.size.x + second.x).rgb, w.x);
+    return mix(top, bottom, w.y);
+}
+
+#ifdef FEATURE_TEXTURES
+// Bilinear, texel centres at (x + 0.5)/W, with wrap-around (repeat) addressing, v = 1 the
+// image's top row (conventions doc). The coordinates are first brought into [0, 1) by
+// fract, so the footprint's first texel is in [-1, size - 1] and its second in
+// [0, size]: each wraps with one select (bilinear_texels). (An integer % would be a
+// scalar division per lane, x86 having no vector integer divide; a float modulo, a
+// division per texel.)
+texel_lookup texture_lookup(int index, vec2 uv)
+{
+    GpuTexture t = textures[max(index, 0)];
+    ivec2 size = t.offset_size.yz;
+    return texel_lookup(t.offset_size.x, size, fract(vec2(uv.x, 1.0 - uv.y)) * vec2(size) - 0.5, true);
 }
 
 const float PI = 3.14159265358979;
@@ -226,9 +243,10 @@ vec2 sphere_uv(in vec3 n)
 #endif
 
 // The design document's next_intersection: the nearest surface along the ray. On a hit,
-// origin becomes the hit point, normal the surface's outward geometric normal, mat
-// its material (with the texture already applied to diffuse).
-bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat)
+// origin becomes the hit point, normal the surface's outward geometric normal, mat its
+// material and uv the texture coordinates where mat has a texture (the caller fetches
+// it: see surface_or_sky_texels).
+bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
 {
     // The nearest surface's data are copied as the loops find it, at indices known at
     // compile time (one scalar read each, then a select); read after the loops at the
@@ -237,6 +255,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     int hit_kind = 0; // 0 nothing, 1 sphere, 2 plane, 3 box
     int material_index = 0;
     float dist;
+    uv = vec2(0.0);
 #ifdef FEATURE_SPHERES
     sphere hit_sphere = sphere_at(0);
     for (int i = 0; i < SPHERE_COUNT; ++i) {
@@ -308,7 +327,6 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     // runs whenever it is compiled in): sphere_uv's atan and asin are long polynomials on
     // llvmpipe.
     if (mat.texture >= 0) {
-        vec2 uv = vec2(0.0);
 #ifdef FEATURE_SPHERE_TEXTURES
         if (hit_kind == 1)
             uv = sphere_uv(normal);
@@ -321,7 +339,6 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         if (hit_kind == 3)
             uv = box_face_uv(hit_box, hit_face, hit);
 #endif
-        mat.diffuse = texture_color(mat.texture, uv);
     }
 #endif
     origin = hit;
@@ -430,13 +447,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 // fetches. The rules are the CPU reference's (app/reference/SkyboxLookup.cpp): major
 // axis with ties to the earlier axis of the table, bilinear within the face, clamped at
 // its edges, t = 0 the face image's top row.
-vec3 sky_texel(int face_start, int side, ivec2 at)
-{
-    at = clamp(at, ivec2(0), ivec2(side - 1));
-    return texelFetch(texels, face_start + at.y * side + at.x).rgb;
-}
-
-vec3 sky_color(in vec3 d)
+texel_lookup sky_lookup(in vec3 d)
 {
     vec3 a = abs(d);
     int face;
@@ -458,21 +469,26 @@ vec3 sky_color(in vec3 d)
         ma = a.z;
     }
     int side = sky_faces.y;
-    int face_start = sky_faces.x + face * side * side;
     vec2 pos = vec2(sc / ma + 1.0, tc / ma + 1.0) * 0.5 * float(side) - 0.5;
-    vec2 base = floor(pos);
-    vec2 w = pos - base;
-    ivec2 c = ivec2(base);
-    vec3 top = mix(sky_texel(face_start, side, c), sky_texel(face_start, side, c + ivec2(1, 0)), w.x);
-    vec3 bottom = mix(sky_texel(face_start, side, c + ivec2(0, 1)), sky_texel(face_start, side, c + ivec2(1, 1)), w.x);
-    return mix(top, bottom, w.y);
-}
-#else
-vec3 sky_color(in vec3 direction)
-{
-    return vec3(0.0);
+    return texel_lookup(sky_faces.x + face * side * side, ivec2(side), pos, false);
 }
 #endif
+
+// The texels a ray brings back: its surface's texture where it hits a textured surface,
+// the sky where it meets nothing. A ray needs one or neither, never both, so one
+// bilinear fetch serves both (two would both run: see the top of the file).
+vec3 surface_or_sky_texels(bool hit_surface, in material mat, in vec2 uv, in vec3 direction)
+{
+#if defined(FEATURE_TEXTURES) && defined(FEATURE_SKYBOX)
+    return bilinear_texels(hit_surface && mat.texture >= 0 ? texture_lookup(mat.texture, uv) : sky_lookup(direction));
+#elif defined(FEATURE_TEXTURES)
+    return bilinear_texels(texture_lookup(mat.texture, uv));
+#elif defined(FEATURE_SKYBOX)
+    return bilinear_texels(sky_lookup(direction));
+#else
+    return vec3(0.0);
+#endif
+}
 
 // The primary ray of pixel (i, j) (j = 0 the top row) through sub-pixel offset o.
 vec3 primary_direction(vec2 pixel, vec2 o)
@@ -542,12 +558,18 @@ vec3 shade_ray(in ray r)
     vec3 hit = r.origin;
     vec3 normal;
     material mat;
-    bool hit_surface = next_intersection(hit, r.direction, normal, mat);
+    vec2 uv;
+    bool hit_surface = next_intersection(hit, r.direction, normal, mat, uv);
+    vec3 texels_seen = surface_or_sky_texels(hit_surface, mat, uv, r.direction);
     vec3 color = vec3(0.0);
     if (!hit_surface) {
-        color = r.power * sky_color(r.direction);
+        color = r.power * texels_seen;
     }
     if (hit_surface) {
+#ifdef FEATURE_TEXTURES
+        if (mat.texture >= 0)
+            mat.diffuse = texels_seen;
+#endif
         // The outward normal says whether the ray enters or leaves; shading uses n,
         // turned against the ray, for both sides of a surface.
         bool arrives_from_outside = dot(r.direction, normal) < 0.0;
@@ -592,8 +614,15 @@ vec3 trace(in vec3 primary)
     vec3 origin = vec3(0.0);
     vec3 normal;
     material mat;
-    if (!next_intersection(origin, primary, normal, mat))
-        return sky_color(primary);
+    vec2 uv;
+    bool hit_surface = next_intersection(origin, primary, normal, mat, uv);
+    vec3 texels_seen = surface_or_sky_texels(hit_surface, mat, uv, primary);
+    if (!hit_surface)
+        return texels_seen;
+#ifdef FEATURE_TEXTURES
+    if (mat.texture >= 0)
+        mat.diffuse = texels_seen;
+#endif
     vec3 color = vec3(0.0);
 #ifdef FEATURE_LOCAL
     vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
