@@ -108,6 +108,24 @@ private slots:
                     qPrintable(QStringLiteral("pixel %1,%2").arg(x).arg(y)));
     }
 
+    // setScene skips the texel upload when the images are those already uploaded; a
+    // skybox of the same size with other texels must still show.
+    void aChangedSkyboxOfTheSameSizeIsShown()
+    {
+        Scene scene;
+        scene.skybox = flatCubeMap(8);
+        scene.camera.position = {0, 0, 0};
+        scene.camera.target = {0, 0, -1};
+        scene.camera.fovYDegrees = 30;
+        m_renderer->setScene(scene);
+        QVERIFY(glm::length(m_renderer->renderImage(9, 7).at(4, 3) - scene.skybox->faces[5].at(0, 0)) < 1e-5f);
+        for (Image &face : scene.skybox->faces)
+            for (float &channel : face.pixels)
+                channel = 0.25f;
+        m_renderer->setScene(scene);
+        QVERIFY(glm::length(m_renderer->renderImage(9, 7).at(4, 3) - glm::vec3(0.25f)) < 1e-5f);
+    }
+
     void litPlaneMatchesThePhongFormula()
     {
         // Centre pixel of an odd-sized image looks straight down -Z at the plane's centre:

@@ -38,6 +38,29 @@ void uploadTexels(const GlFunctions &gl, GLuint buffer, GLuint texture, const st
     gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer);
 }
 
+bool sameImage(const Image &a, const Image &b)
+{
+    return a.width == b.width && a.height == b.height && a.pixels == b.pixels;
+}
+
+// Whether two scenes have the same textures and skybox, texel for texel.
+bool sameImages(const Scene &a, const Scene &b)
+{
+    if (a.textures.size() != b.textures.size() || a.skybox.has_value() != b.skybox.has_value())
+        return false;
+    for (std::size_t i = 0; i < a.textures.size(); ++i) {
+        if (!sameImage(a.textures[i], b.textures[i]))
+            return false;
+    }
+    if (a.skybox) {
+        for (std::size_t f = 0; f < a.skybox->faces.size(); ++f) {
+            if (!sameImage(a.skybox->faces[f], b.skybox->faces[f]))
+                return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 RayRenderer::RayRenderer(const GlProcResolver &resolver)
@@ -89,12 +112,24 @@ unsigned RayRenderer::programFor(const ShaderFeatures &features)
 
 void RayRenderer::setScene(const Scene &scene, bool specialize)
 {
-    const ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
+    ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
+    // A feature set whose queue grew before starts where it grew to (the bench and a
+    // reloaded scene set the same scene again and again); still no more than this
+    // scene's queue_size.
+    const std::string startingDefines = features.defines();
+    if (const auto grown = m_grownQueueEntries.find(startingDefines); grown != m_grownQueueEntries.end())
+        features.queueSize = std::max(features.queueSize, std::min(grown->second, scene.render.queueSize));
     const unsigned program = programFor(features); // may throw: keep the old scene then
+    // Packing and copying the texels (megabytes for a skybox) is skipped when they are
+    // the ones already uploaded: the bench sets one scene's variants over and over.
+    const bool imagesChanged = !m_imagesUploaded || !sameImages(scene, m_scene);
     m_scene = scene;
     m_features = features;
+    m_startingDefines = startingDefines;
     m_program = program;
-    uploadImages();
+    if (imagesChanged)
+        uploadImages();
+    m_imagesUploaded = true;
     uploadGeometry();
     restartAccumulation();
 }
@@ -149,6 +184,7 @@ void RayRenderer::growQueue()
     grown.queueSize = std::min(2 * m_features.queueSize, m_scene.render.queueSize);
     m_program = programFor(grown);
     m_features = grown;
+    m_grownQueueEntries[m_startingDefines] = grown.queueSize;
 }
 
 bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)

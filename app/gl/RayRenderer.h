@@ -79,11 +79,15 @@ private:
 
     std::unique_ptr<GlFunctions> m_gl;
     std::map<std::string, unsigned> m_programs; // by the feature defines they were built with
+    // Queue entries a feature set grew to, by the defines setScene started it with.
+    std::map<std::string, int> m_grownQueueEntries;
+    std::string m_startingDefines;
     unsigned m_program = 0;
     unsigned m_vertexArray = 0;
     unsigned m_buffers[8] = {}; // materials spheres planes boxes lights textures texels queue-overflow counter
     unsigned m_texelTexture = 0; // buffer texture over the texel buffer
     glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces
+    bool m_imagesUploaded = false;
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
     int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;
