@@ -126,6 +126,18 @@ private slots:
         QVERIFY(glm::length(m_renderer->renderImage(9, 7).at(4, 3) - glm::vec3(0.25f)) < 1e-5f);
     }
 
+    void texelCountIsWhatTheTexturesAndTheSkyboxPack()
+    {
+        Scene scene;
+        scene.textures = {Image(3, 2), Image(5, 1)};
+        scene.skybox = flatCubeMap(4);
+        const PackedTextures packed = packTextures(scene);
+        QCOMPARE(packedTexelCount(scene), packed.texels.size());
+        QCOMPARE(packed.texels.size(), std::size_t(3 * 2 + 5 + 6 * 4 * 4));
+        QCOMPARE(packed.skyFaces.x, 3 * 2 + 5);
+        QCOMPARE(packed.skyFaces.y, 4);
+    }
+
     void litPlaneMatchesThePhongFormula()
     {
         // Centre pixel of an odd-sized image looks straight down -Z at the plane's centre:

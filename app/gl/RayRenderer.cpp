@@ -69,6 +69,9 @@ RayRenderer::RayRenderer(const GlProcResolver &resolver)
     m_gl->GenVertexArrays(1, &m_vertexArray);
     m_gl->GenBuffers(BufferCount, m_buffers);
     m_gl->GenTextures(1, &m_texelTexture);
+    GLint maxTexels = 0;
+    m_gl->GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    m_maxTexels = static_cast<std::size_t>(std::max(maxTexels, 0));
     m_gl->check("creating the renderer's GL objects");
 }
 
@@ -119,6 +122,11 @@ void RayRenderer::setScene(const Scene &scene, bool specialize)
     const std::string startingDefines = features.defines();
     if (const auto grown = m_grownQueueEntries.find(startingDefines); grown != m_grownQueueEntries.end())
         features.queueSize = std::max(features.queueSize, std::min(grown->second, scene.render.queueSize));
+    // One buffer texture holds every texture and the skybox: past the GL's limit its
+    // fetches would read zeros, a silently black sky.
+    if (const std::size_t texels = packedTexelCount(scene); texels > m_maxTexels)
+        throw GlError("the scene's textures and skybox have " + std::to_string(texels)
+            + " texels; this GL's buffer textures hold at most " + std::to_string(m_maxTexels));
     const unsigned program = programFor(features); // may throw: keep the old scene then
     // Packing and copying the texels (megabytes for a skybox) is skipped when they are
     // the ones already uploaded: the bench sets one scene's variants over and over.

@@ -88,6 +88,7 @@ private:
     unsigned m_texelTexture = 0; // buffer texture over the texel buffer
     glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces
     bool m_imagesUploaded = false;
+    std::size_t m_maxTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
     unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
     int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;

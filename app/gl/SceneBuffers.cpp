@@ -50,6 +50,18 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
     return packed;
 }
 
+std::size_t packedTexelCount(const Scene &scene)
+{
+    std::size_t count = 0;
+    for (const Image &texture : scene.textures)
+        count += texture.pixels.size() / 3;
+    if (scene.skybox) {
+        for (const Image &face : scene.skybox->faces)
+            count += face.pixels.size() / 3;
+    }
+    return count;
+}
+
 PackedTextures packTextures(const Scene &scene)
 {
     PackedTextures packed;

@@ -69,6 +69,8 @@ struct PackedTextures {
     glm::ivec2 skyFaces {0, 0};
 };
 PackedTextures packTextures(const Scene &scene);
+// How many texels packTextures packs for the scene.
+std::size_t packedTexelCount(const Scene &scene);
 
 // The contract's pinhole camera for an image of aspect W/H, as the shader uses it:
 // direction = normalize(x * right + y * up + forward) for x, y in [-1, 1], with right
