@@ -245,7 +245,7 @@ vec2 sphere_uv(in vec3 n)
 // The design document's next_intersection: the nearest surface along the ray. On a hit,
 // origin becomes the hit point, normal the surface's outward geometric normal, mat its
 // material and uv the texture coordinates where mat has a texture (the caller fetches
-// it: see surface_or_sky_texels).
+// it: see next_surface).
 bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
 {
     // The nearest surface's data are copied as the loops find it, at indices known at
@@ -490,6 +490,20 @@ vec3 surface_or_sky_texels(bool hit_surface, in material mat, in vec2 uv, in vec
 #endif
 }
 
+// next_intersection with its texels fetched: on a hit mat.diffuse carries the surface's
+// texture, on a miss `sky` is what the ray sees of the sky (black without a skybox).
+bool next_surface(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky)
+{
+    vec2 uv;
+    bool hit_surface = next_intersection(origin, direction, normal, mat, uv);
+    sky = surface_or_sky_texels(hit_surface, mat, uv, direction);
+#ifdef FEATURE_TEXTURES
+    if (hit_surface && mat.texture >= 0)
+        mat.diffuse = sky;
+#endif
+    return hit_surface;
+}
+
 // The primary ray of pixel (i, j) (j = 0 the top row) through sub-pixel offset o.
 vec3 primary_direction(vec2 pixel, vec2 o)
 {
@@ -558,18 +572,13 @@ vec3 shade_ray(in ray r)
     vec3 hit = r.origin;
     vec3 normal;
     material mat;
-    vec2 uv;
-    bool hit_surface = next_intersection(hit, r.direction, normal, mat, uv);
-    vec3 texels_seen = surface_or_sky_texels(hit_surface, mat, uv, r.direction);
+    vec3 sky;
+    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky);
     vec3 color = vec3(0.0);
     if (!hit_surface) {
-        color = r.power * texels_seen;
+        color = r.power * sky;
     }
     if (hit_surface) {
-#ifdef FEATURE_TEXTURES
-        if (mat.texture >= 0)
-            mat.diffuse = texels_seen;
-#endif
         // The outward normal says whether the ray enters or leaves; shading uses n,
         // turned against the ray, for both sides of a surface.
         bool arrives_from_outside = dot(r.direction, normal) < 0.0;
@@ -614,15 +623,9 @@ vec3 trace(in vec3 primary)
     vec3 origin = vec3(0.0);
     vec3 normal;
     material mat;
-    vec2 uv;
-    bool hit_surface = next_intersection(origin, primary, normal, mat, uv);
-    vec3 texels_seen = surface_or_sky_texels(hit_surface, mat, uv, primary);
-    if (!hit_surface)
-        return texels_seen;
-#ifdef FEATURE_TEXTURES
-    if (mat.texture >= 0)
-        mat.diffuse = texels_seen;
-#endif
+    vec3 sky;
+    if (!next_surface(origin, primary, normal, mat, sky))
+        return sky;
     vec3 color = vec3(0.0);
 #ifdef FEATURE_LOCAL
     vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
