@@ -20,6 +20,7 @@ function(rt_add_test name)
 endfunction()
 
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
+rt_add_test(test_image_file SOURCES test_image_file.cpp)
 
 # --- shader features and source assembly (app/shader)
 rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader)
@@ -53,6 +54,7 @@ rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_refe
 rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
 rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS rt_window)
 rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
+rt_add_test(test_background_scene_loader SOURCES test_background_scene_loader.cpp LIBS rt_window)
 
 # --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
 rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)

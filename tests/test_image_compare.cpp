@@ -1,6 +1,5 @@
-// Tests for app/image: the metrics every render comparison relies on, and file round trips.
+// Tests for app/image/ImageCompare: the metrics every render comparison relies on.
 #include "image/ImageCompare.h"
-#include "image/ImageFile.h"
 #include "support/TestSupport.h"
 
 #include <QtTest>
@@ -53,41 +52,6 @@ private slots:
         const ImageDifference d = compareImages(a, b, 1.0);
         QCOMPARE(d.nonFinite, 1LL);
         QVERIFY(d.fractionOver > 0.0);
-    }
-
-    void exrRoundTripKeepsFloatsAndTopRowFirst()
-    {
-        Image a(3, 2);
-        a.set(0, 0, {2.5f, -1.0f, 0.125f});  // top-left, out of [0,1] on purpose
-        a.set(2, 1, {0.0f, 0.75f, 1.0f});
-        const std::string path = (test::outputDir() + QStringLiteral("/roundtrip.exr")).toStdString();
-        writeImage(path, a);
-        const Image b = readImage(path, 64);
-        QCOMPARE(b.width, 3);
-        QCOMPARE(b.height, 2);
-        QCOMPARE(compareImages(a, b, 0.0).maxAbs, 0.0);
-    }
-
-    void pngIsClampedAndQuantisedTo8Bits()
-    {
-        Image a(2, 1);
-        a.set(0, 0, {2.0f, -1.0f, 0.5f});
-        const std::string path = (test::outputDir() + QStringLiteral("/clamped.png")).toStdString();
-        writeImage(path, a);
-        const Image b = readImage(path, 64);
-        QCOMPARE(b.at(0, 0).r, 1.0f);
-        QCOMPARE(b.at(0, 0).g, 0.0f);
-        QVERIFY(std::abs(b.at(0, 0).b - 128.0f / 255.0f) < 1e-6f);
-    }
-
-    void unreadableFileThrowsWithItsName()
-    {
-        try {
-            readImage("/nonexistent/face.png", 64);
-            QFAIL("no exception");
-        } catch (const ImageError &e) {
-            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("/nonexistent/face.png")));
-        }
     }
 };
 

@@ -332,14 +332,15 @@ private slots:
 
         const QStringList scenes
             = QDir(test::scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+        // Scenes load in the background: each step is shown once it is read.
         QTest::keyClick(m_window.get(), Qt::Key_N);
-        QCOMPARE(m_window->sceneName(), scenes.first());
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->sceneName(), scenes.first(), frameTimeoutMs);
         QTest::keyClick(m_window.get(), Qt::Key_N);
-        QCOMPARE(m_window->sceneName(), scenes.at(1));
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->sceneName(), scenes.at(1), frameTimeoutMs);
         QTest::keyClick(m_window.get(), Qt::Key_N, Qt::ShiftModifier);
-        QCOMPARE(m_window->sceneName(), scenes.first());
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->sceneName(), scenes.first(), frameTimeoutMs);
         QTest::keyClick(m_window.get(), Qt::Key_N, Qt::ShiftModifier);
-        QCOMPARE(m_window->sceneName(), scenes.last());
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->sceneName(), scenes.last(), frameTimeoutMs);
         QVERIFY2(m_window->errorText().isEmpty(), qPrintable(m_window->errorText()));
         // Every switch compiled and drew.
         const int frames = m_window->framesPainted();
@@ -483,6 +484,19 @@ private slots:
         writeFile(path, QByteArray(json).replace("\"radius\": 0.6", "\"radius\": -1"));
         QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 5000);
         QVERIFY2(m_window->errorText().contains(QLatin1String("spheres[0].radius")), qPrintable(m_window->errorText()));
+
+        // A save that names a damaged image (the 368-byte PNG whose text chunk claims
+        // 1.7 GB): refused from the image's header, the last good scene stays.
+        refused.clear();
+        const QString damaged = test::testDataDir()
+            + QStringLiteral("/fuzz_regressions/image_loading/png-text-chunk-claims-1.7-GB.png");
+        writeFile(path,
+            QByteArray(json).replace("\"shininess\": 32 }", "\"shininess\": 32, \"texture\": \"" + damaged.toUtf8() + "\" }"));
+        QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 5000);
+        qInfo("shown for a save naming a damaged image: %s", qPrintable(m_window->errorText()));
+        QVERIFY2(m_window->errorText().contains(QLatin1String("materials.red.texture")), qPrintable(m_window->errorText()));
+        QVERIFY2(m_window->errorText().contains(QLatin1String("damaged PNG")), qPrintable(m_window->errorText()));
+        QCOMPARE(m_window->scene().spheres[0].radius, 0.6);
 
         // Deleted and recreated (and saved by rename, as vim does): still watched.
         QVERIFY(QFile::remove(path));

@@ -1,9 +1,14 @@
 #include "image/ImageFile.h"
 
+#include "image/ImageDecoder.h"
+#include "image/ImageHeader.h"
+#include "image/MetadataStripping.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 namespace rt {
@@ -22,32 +27,68 @@ std::string lowerExtension(const std::string &path)
 
 } // namespace
 
+namespace {
+
+// The whole file, charged to the budget by its size before a byte is read. A file that
+// grew since its size was taken reads one byte too many and is refused.
+std::string readFileBytes(const std::string &path, ImageBudget &budget)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw ImageError("cannot read image " + path + ": not a regular file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw ImageError("cannot read image " + path + ": " + ec.message());
+    budget.chargeFileBytes(path, static_cast<long long>(size));
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        throw ImageError("cannot read image " + path + ": cannot open it");
+    std::string bytes(size + 1, '\0');
+    file.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (static_cast<std::uintmax_t>(file.gcount()) != size)
+        throw ImageError("cannot read image " + path + ": it changed while it was read");
+    bytes.resize(size);
+    return bytes;
+}
+
+// TIFF and OpenEXR readers (libtiff, OpenEXR) follow offsets, directories and parts far
+// beyond what the header parser checks, and formats without a parser of the project's
+// own are unknown ground: those decode in a child process with bounded memory and time.
+// PNG, JPEG, BMP, Radiance, PNM and Targa decoders read only what their checked header
+// sizes (and, for PNG and JPEG, the stripped bytes) allow: those decode in this process.
+bool decodesInChildProcess(ImageFormat format)
+{
+    return format == ImageFormat::Tiff || format == ImageFormat::OpenExr || format == ImageFormat::Other;
+}
+
+} // namespace
+
+Image readImage(const std::string &path, ImageBudget &budget)
+{
+    const std::chrono::milliseconds timeLeft = budget.timeLeft(path);
+    const std::string bytes = readFileBytes(path, budget);
+    const ImageHeader header = readImageHeader(path, bytes);
+    if (header.channels > maxImageChannels)
+        throw ImageError("image " + path + " has " + std::to_string(header.channels)
+            + " channels, more than the limit of " + std::to_string(maxImageChannels));
+    // The file's structure is checked (and its metadata dropped) before its size is
+    // charged, so that a damaged file is refused for what is wrong with it.
+    const std::string decoderBytes = stripMetadata(path, header.format, bytes);
+    if (header.width > 0)
+        budget.chargeTexels(path, header.width, header.height);
+    const DecodeLimits limits{budget.maxSide(), budget.texelsLeft() + static_cast<long long>(header.width) * header.height};
+    Image image = decodesInChildProcess(header.format)
+        ? decodeImageInChildProcess(path, decoderBytes, header, limits, timeLeft)
+        : decodeImage(path, decoderBytes, header, limits);
+    if (header.width == 0)
+        budget.chargeTexels(path, image.width, image.height);
+    return image;
+}
+
 Image readImage(const std::string &path, int maxSide)
 {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input)
-        throw ImageError("cannot read image " + path + ": " + OIIO::geterror());
-    const OIIO::ImageSpec &spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw ImageError("image " + path + " is empty");
-    if (spec.width > maxSide || spec.height > maxSide)
-        throw ImageError("image " + path + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
-            + ", larger than the limit of " + std::to_string(maxSide) + " pixels a side");
-    // Only the colour channels are read: a hostile file may claim hundreds of channels,
-    // and reading them all would allocate gigabytes for a picture of at most 4096².
-    const int channels = std::min(spec.nchannels, 3);
-    std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-        throw ImageError("cannot decode image " + path + ": " + input->geterror());
-    input->close();
-
-    Image image(spec.width, spec.height);
-    for (std::size_t p = 0, n = static_cast<std::size_t>(spec.width) * spec.height; p < n; ++p) {
-        const float *src = &raw[p * channels];
-        for (int c = 0; c < 3; ++c)
-            image.pixels[p * 3 + c] = channels >= 3 ? src[c] : src[0];
-    }
-    return image;
+    ImageBudget budget = ImageBudget::forOneImage(maxSide);
+    return readImage(path, budget);
 }
 
 bool canWriteImageFormat(const std::string &path)
@@ -59,6 +100,7 @@ void writeImage(const std::string &path, const Image &image)
 {
     if (image.empty())
         throw ImageError("refusing to write an empty image to " + path);
+    configureOpenImageIO();
     const std::string ext = lowerExtension(path);
     const bool keepFloat = ext == "exr" || ext == "hdr" || ext == "tif" || ext == "tiff";
     auto output = OIIO::ImageOutput::create(path);

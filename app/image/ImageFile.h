@@ -3,6 +3,7 @@
 #pragma once
 
 #include "image/Image.h"
+#include "image/ImageBudget.h"
 
 #include <stdexcept>
 #include <string>
@@ -17,8 +18,13 @@ public:
 
 // Reads any format OpenImageIO knows into linear float RGB, top row first, values as
 // stored (8-bit files map 0..255 to 0..1, no sRGB decoding). A grey image is
-// replicated to RGB; an alpha channel is dropped. Refuses images wider or taller than
-// maxSide. Throws ImageError.
+// replicated to RGB; an alpha channel is dropped. Before decoding: the format is found
+// from the file's magic bytes (a mismatch with the extension is refused), the header is
+// read and its size charged to budget, metadata is stripped; TIFF, OpenEXR and formats
+// without a header parser of the project's own decode in a bounded child process
+// (docs/image-loading.md). Throws ImageError naming the file.
+Image readImage(const std::string &path, ImageBudget &budget);
+// The same with a budget of its own: one image of at most maxSide pixels a side.
 Image readImage(const std::string &path, int maxSide);
 
 // Writes by the extension: .png 8-bit clamped to [0, 1], no gamma; .exr 32-bit float,

@@ -1,7 +1,7 @@
 // The validated scene: what every renderer (GLSL tracer, CPU reference, window) reads.
 //
-// A Scene is only ever produced by SceneLoader, which enforces
-// ../shared/spec/scene-format.md (see docs/scene-format.md). Renderers may assume
+// A Scene is only ever produced by SceneLoader, which enforces the scene format
+// (docs/scene-format.md). Renderers may assume
 // every invariant listed here: radii > 0, non-degenerate planes, min < max on
 // boxes, material indices in range, images loaded and square where required.
 // Coordinates are world units in double precision; the GPU path shifts them by
@@ -36,6 +36,13 @@ constexpr int maxQueueSize = 64;
 constexpr int maxImageSide = 4096;
 constexpr int maxJsonNesting = 16;
 constexpr long long maxSceneFileBytes = 4 * 1024 * 1024;
+// The budget all of a scene's images share, textures and skybox faces together
+// (docs/image-loading.md): 32 Mi texels is 384 MiB of decoded float RGB, room for a
+// 2048-pixel skybox and a few large textures; the bytes of all image files; and the wall
+// time to load them, so that a hostile or slow file cannot stall a load for long.
+constexpr long long maxSceneTexels = 32LL * 1024 * 1024;
+constexpr long long maxSceneImageFileBytes = 256LL * 1024 * 1024;
+constexpr int maxImageLoadMilliseconds = 10000;
 }  // namespace limits
 
 struct Camera {

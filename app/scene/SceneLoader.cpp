@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -311,6 +312,8 @@ public:
     SceneReader(std::string fileName, std::string baseDir)
         : m_file(std::move(fileName))
         , m_baseDir(std::move(baseDir))
+        , m_imageBudget({limits::maxImageSide, limits::maxSceneTexels, limits::maxSceneImageFileBytes,
+              std::chrono::milliseconds(limits::maxImageLoadMilliseconds)})
     {
     }
 
@@ -351,11 +354,13 @@ private:
     RenderSettings readRender(const QJsonValue &value, const std::string &path) const;
     void checkExtra(const QJsonValue &value, const std::string &path) const;
     std::optional<QString> readSkyboxName(const QJsonObject &root) const;
-    std::vector<Image> loadTextures(std::vector<Material> &materials) const;
-    CubeMap loadSkybox(const QString &name) const;
+    std::vector<Image> loadTextures(std::vector<Material> &materials);
+    CubeMap loadSkybox(const QString &name);
 
     std::string m_file;
     std::string m_baseDir;
+    // Shared by every texture and skybox face of the scene, timed from the start of the load.
+    ImageBudget m_imageBudget;
     std::map<QString, int> m_materialIndex;
     std::vector<QString> m_materialNames;
     std::vector<PendingTexture> m_textures;
@@ -669,7 +674,7 @@ RenderSettings SceneReader::readRender(const QJsonValue &value, const std::strin
     return r;
 }
 
-std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials) const
+std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials)
 {
     std::vector<Image> textures;
     std::map<QString, int> indexOfFile; // canonical path -> index: each file is read once
@@ -689,7 +694,7 @@ std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials) c
                     "more than " + std::to_string(limits::maxTextures)
                         + " distinct texture files (the program's limit)");
             try {
-                textures.push_back(readImage(info.filePath().toStdString(), limits::maxImageSide));
+                textures.push_back(readImage(info.filePath().toStdString(), m_imageBudget));
             } catch (const ImageError &e) {
                 fail(t.path, e.what());
             }
@@ -710,7 +715,7 @@ std::optional<QString> SceneReader::readSkyboxName(const QJsonObject &root) cons
     return value.toString();
 }
 
-CubeMap SceneReader::loadSkybox(const QString &name) const
+CubeMap SceneReader::loadSkybox(const QString &name)
 {
     const auto folder = findSkyboxFolder(name.toStdString(), m_baseDir);
     if (!folder) {
@@ -723,7 +728,7 @@ CubeMap SceneReader::loadSkybox(const QString &name) const
                 + (bundled.empty() ? std::string("none") : bundled) + ")");
     }
     try {
-        return loadCubeMap(*folder, limits::maxImageSide);
+        return loadCubeMap(*folder, m_imageBudget);
     } catch (const ImageError &e) {
         fail("skybox", e.what());
     }

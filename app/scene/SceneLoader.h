@@ -1,9 +1,9 @@
 // Reading a scene file into a validated Scene, through Qt's JSON parser.
 //
-// Implements ../shared/spec/scene-format.md (summarised in docs/scene-format.md):
-// a file that is not valid JSON, lacks a required key, has an unknown key (outside
+// Implements the scene format, docs/scene-format.md: a file that is not valid JSON, lacks a required key, has an unknown key (outside
 // "extra" objects), a value of the wrong type or out of range, an unknown material
-// or skybox, or a missing or bad image is refused with one SceneError. Nothing of a
+// or skybox, or a missing or bad image, or images over the scene's budget
+// (limits::maxSceneTexels and the rest) is refused with one SceneError. Nothing of a
 // refused scene is returned.
 #pragma once
 

@@ -71,7 +71,7 @@ std::optional<std::string> findSkyboxFolder(const std::string &value, const std:
     return std::nullopt;
 }
 
-CubeMap loadCubeMap(const std::string &folder, int maxSide)
+CubeMap loadCubeMap(const std::string &folder, ImageBudget &budget)
 {
     CubeMap cube;
     cube.folder = folder;
@@ -79,7 +79,7 @@ CubeMap loadCubeMap(const std::string &folder, int maxSide)
         const std::string file = findFaceFile(folder, cubeMapFaceNames[i]);
         if (file.empty())
             throw ImageError("skybox " + folder + " has no face image " + cubeMapFaceNames[i] + ".*");
-        Image face = readImage(file, maxSide);
+        Image face = readImage(file, budget);
         if (face.width != face.height)
             throw ImageError("skybox face " + file + " is " + std::to_string(face.width) + "x"
                 + std::to_string(face.height) + ", not square");
@@ -89,6 +89,17 @@ CubeMap loadCubeMap(const std::string &folder, int maxSide)
         cube.faces[i] = std::move(face);
     }
     return cube;
+}
+
+} // namespace rt
+
+namespace rt {
+
+CubeMap loadCubeMap(const std::string &folder, int maxSide)
+{
+    const long long faceTexels = static_cast<long long>(maxSide) * maxSide;
+    ImageBudget budget({maxSide, 6 * faceTexels, 6 * ImageBudget::defaultMaxFileBytes, ImageBudget::defaultMaxTime});
+    return loadCubeMap(folder, budget);
 }
 
 } // namespace rt

@@ -1,6 +1,7 @@
 // Finding and reading skyboxes: the one loader both the ray tracer and bounce_demo use.
 #pragma once
 
+#include "image/ImageBudget.h"
 #include "skybox/CubeMap.h"
 
 #include <optional>
@@ -19,9 +20,11 @@ std::vector<std::string> bundledSkyboxNames();
 // exists, else the name of a bundled skybox. Empty when neither exists.
 std::optional<std::string> findSkyboxFolder(const std::string &value, const std::string &baseDir);
 
-// Reads px nx py ny pz nz (any extension OpenImageIO reads) from folder. Throws
-// ImageError naming the missing or bad face: a face is missing, not square, not of
-// the others' size, or larger than maxSide.
+// Reads px nx py ny pz nz (any extension OpenImageIO reads) from folder, each face
+// charged to budget (readImage). Throws ImageError naming the missing or bad face: a
+// face is missing, not square, not of the others' size, or over the budget.
+CubeMap loadCubeMap(const std::string &folder, ImageBudget &budget);
+// The same with a budget of its own: six faces of at most maxSide pixels a side.
 CubeMap loadCubeMap(const std::string &folder, int maxSide);
 
 } // namespace rt

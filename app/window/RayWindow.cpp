@@ -164,6 +164,10 @@ RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
     setFormat(requiredFormat());
     m_watcher.watch(m_scenePath);
     connect(&m_watcher, &SceneWatcher::sceneChanged, this, &RayWindow::reloadScene);
+    connect(&m_loader, &BackgroundSceneLoader::loaded, this,
+        [this](const QString &path, const Scene &scene, const QString &context) { showScene(scene, path, context); });
+    connect(&m_loader, &BackgroundSceneLoader::refused, this,
+        [this](const QString &, const QString &message, const QString &context) { showError(context + message); });
     updateTitle();
 }
 
@@ -336,11 +340,7 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
 
 void RayWindow::loadScene(const QString &path, const QString &refusalContext)
 {
-    try {
-        showScene(loadSceneFile(path.toStdString()), path, refusalContext);
-    } catch (const std::exception &e) {
-        showError(refusalContext + QString::fromStdString(e.what()));
-    }
+    m_loader.load(path, refusalContext);
 }
 
 void RayWindow::reloadScene(const QString &path)

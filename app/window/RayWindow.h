@@ -20,6 +20,7 @@
 #pragma once
 
 #include "scene/Scene.h"
+#include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
 #include "window/SceneWatcher.h"
@@ -69,6 +70,8 @@ public:
     QString scenePath() const { return m_scenePath; }
     QString sceneName() const;
     QString errorText() const { return m_error; }
+    // Whether a scene file is being read in the background right now.
+    bool isLoadingScene() const { return m_loader.isLoading(); }
     int framesPainted() const { return m_framesPainted; }
     int accumulatedPasses() const;
     double renderScale() const { return m_renderScale; }
@@ -113,6 +116,7 @@ private:
     // Makes scene the one shown (compiling its program); on failure keeps the old one,
     // shows why and returns false.
     bool showScene(const Scene &scene, const QString &path, const QString &refusalContext);
+    // Starts loading path on the loader's thread; the result is shown when it is read.
     void loadScene(const QString &path, const QString &refusalContext);
     void reloadScene(const QString &path);
     void stepScene(int direction);
@@ -143,6 +147,7 @@ private:
     OrbitCamera m_camera;
     bool m_sceneChanged = true, m_cameraChanged = true;
     SceneWatcher m_watcher;
+    BackgroundSceneLoader m_loader; // hot reloads and scene browsing, off the UI thread
     ResolutionGovernor m_governor;
 
     bool m_tracking = false;

@@ -25,6 +25,10 @@ add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/scene/Scene.cpp
   ${RT_ROOT}/app/scene/SceneLoader.cpp
   ${RT_ROOT}/app/image/ImageFile.cpp
+  ${RT_ROOT}/app/image/ImageHeader.cpp
+  ${RT_ROOT}/app/image/MetadataStripping.cpp
+  ${RT_ROOT}/app/image/ImageBudget.cpp
+  ${RT_ROOT}/app/image/ImageDecoder.cpp
   ${RT_ROOT}/app/skybox/SkyboxLoader.cpp
   FuzzInputs.cpp
 )

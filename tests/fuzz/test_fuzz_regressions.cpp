@@ -7,6 +7,7 @@
 #include "support/TestSupport.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -40,11 +41,15 @@ class FuzzRegressionsTest : public QObject {
                 QFile file(path);
                 QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(path));
                 const QByteArray bytes = file.readAll();
+                QElapsedTimer clock;
+                clock.start();
                 try {
                     input(reinterpret_cast<const std::uint8_t *>(bytes.constData()), std::size_t(bytes.size()));
                 } catch (const std::exception &e) {
                     QFAIL(qPrintable(path + QStringLiteral(": escaped the loader: ") + QString::fromUtf8(e.what())));
                 }
+                // Reported, not asserted: a timed test would flake on a busy machine.
+                qInfo("%s: %.2f ms", qPrintable(QFileInfo(path).fileName()), double(clock.nsecsElapsed()) / 1e6);
                 ++count;
             }
         qInfo("%d inputs replayed", count);

@@ -1,0 +1,241 @@
+// Tests for app/image's files (ImageFile, and what readImage does before decoding:
+// ImageHeader, MetadataStripping, ImageBudget, ImageDecoder): round trips, and hostile
+// or damaged files refused from their headers, before a pixel or metadata chunk is
+// decoded, with one message that names the file.
+#include "image/ImageCompare.h"
+#include "image/ImageFile.h"
+#include "image/ImageHeader.h"
+#include "image/MetadataStripping.h"
+#include "support/TestSupport.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+using namespace rt;
+
+namespace {
+
+std::string fileBytes(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    const QByteArray bytes = file.readAll();
+    return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+}
+
+void writeBytes(const QString &path, const std::string &bytes)
+{
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    QVERIFY(file.write(bytes.data(), static_cast<qint64>(bytes.size())) == static_cast<qint64>(bytes.size()));
+}
+
+// The message readImage refuses path with under budget; empty if it reads.
+QString refusal(const QString &path, ImageBudget &budget)
+{
+    try {
+        readImage(path.toStdString(), budget);
+    } catch (const ImageError &e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+QString refusal(const QString &path)
+{
+    ImageBudget budget = ImageBudget::forOneImage(4096);
+    return refusal(path, budget);
+}
+
+Image gradient(int width, int height)
+{
+    Image image(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            image.set(x, y, {float(x) / float(width), float(y) / float(height), 0.25f});
+    return image;
+}
+
+// A PNG chunk: length, type, data and a CRC (zero: the chunks these tests add are dropped
+// before any decoder could check it).
+std::string pngChunk(const std::string &type, const std::string &data)
+{
+    std::string chunk;
+    for (int shift = 24; shift >= 0; shift -= 8)
+        chunk.push_back(static_cast<char>((data.size() >> shift) & 0xff));
+    return chunk + type + data + std::string(4, '\0');
+}
+
+QString regressionFile(const char *name)
+{
+    return test::testDataDir() + QStringLiteral("/fuzz_regressions/image_loading/") + QLatin1String(name);
+}
+
+} // namespace
+
+class ImageFileTest : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_scratch;
+    QString scratch(const char *name) const { return m_scratch.filePath(QLatin1String(name)); }
+
+private slots:
+    void exrRoundTripKeepsFloatsAndTopRowFirst()
+    {
+        Image a(3, 2);
+        a.set(0, 0, {2.5f, -1.0f, 0.125f}); // top-left, out of [0,1] on purpose
+        a.set(2, 1, {0.0f, 0.75f, 1.0f});
+        const std::string path = scratch("roundtrip.exr").toStdString();
+        writeImage(path, a);
+        const Image b = readImage(path, 64);
+        QCOMPARE(b.width, 3);
+        QCOMPARE(b.height, 2);
+        QCOMPARE(compareImages(a, b, 0.0).maxAbs, 0.0);
+    }
+
+    void pngIsClampedAndQuantisedTo8Bits()
+    {
+        Image a(2, 1);
+        a.set(0, 0, {2.0f, -1.0f, 0.5f});
+        const std::string path = scratch("clamped.png").toStdString();
+        writeImage(path, a);
+        const Image b = readImage(path, 64);
+        QCOMPARE(b.at(0, 0).r, 1.0f);
+        QCOMPARE(b.at(0, 0).g, 0.0f);
+        QVERIFY(std::abs(b.at(0, 0).b - 128.0f / 255.0f) < 1e-6f);
+    }
+
+    void unreadableFileThrowsWithItsName()
+    {
+        const QString message = refusal(QStringLiteral("/nonexistent/face.png"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("/nonexistent/face.png")));
+    }
+
+    // Every seed format: the header parser's size is the decoder's (readImage refuses a
+    // disagreement), and TIFF and OpenEXR, decoded in a child process, arrive whole.
+    void headerOfEveryFormatAgreesWithItsDecoder()
+    {
+        const QDir seeds(test::sourceDir() + QStringLiteral("/tests/fuzz/seeds/images"));
+        int formats = 0;
+        for (const QFileInfo &info : seeds.entryInfoList(QDir::Files, QDir::Name)) {
+            const std::string bytes = fileBytes(info.filePath());
+            const ImageHeader header = readImageHeader(info.filePath().toStdString(), bytes);
+            const Image image = readImage(info.filePath().toStdString(), 64);
+            qInfo("%s: %s %dx%d, %d channels", qPrintable(info.fileName()), formatName(header.format), header.width,
+                header.height, header.channels);
+            QVERIFY(header.format != ImageFormat::Other);
+            QCOMPARE(image.width, header.width);
+            QCOMPARE(image.height, header.height);
+            ++formats;
+        }
+        QVERIFY(formats >= 9);
+    }
+
+    void tiffAndExrFromAChildProcessEqualTheWrittenPixels()
+    {
+        const Image written = gradient(17, 9);
+        for (const char *name : {"gradient.tif", "gradient.exr"}) {
+            writeImage(scratch(name).toStdString(), written);
+            const ImageDifference d = compareImages(readImage(scratch(name).toStdString(), 64), written, 0.0);
+            qInfo("%s: %s", name, d.summary().c_str());
+            QCOMPARE(d.maxAbs, 0.0);
+        }
+    }
+
+    // The 368-byte PNG that took OpenImageIO 5 s and 1.9 GB: its tEXt chunk claims 1.7 GB.
+    void pngChunkPastTheEndOfTheFileIsRefusedBeforeDecoding()
+    {
+        const QString message = refusal(regressionFile("png-text-chunk-claims-1.7-GB.png"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("png-text-chunk-claims-1.7-GB.png")));
+        QVERIFY(message.contains(QStringLiteral("damaged PNG")));
+        QVERIFY(message.contains(QStringLiteral("past the end")));
+    }
+
+    // The 150-byte TIFF that claims 4096² pixels of 400 channels.
+    void tiffClaimingHundredsOfChannelsIsRefusedFromItsHeader()
+    {
+        const QString message = refusal(regressionFile("tiff-4096x4096-400-channels.tif"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("400 channels")));
+    }
+
+    void formatOtherThanTheExtensionSaysIsRefused()
+    {
+        writeImage(scratch("really.png").toStdString(), gradient(4, 4));
+        QVERIFY(QFile::copy(scratch("really.png"), scratch("named.jpg")));
+        const QString message = refusal(scratch("named.jpg"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("is a PNG file, but its name says JPEG")));
+    }
+
+    void truncatedHeaderIsRefused()
+    {
+        const std::string png = fileBytes(regressionFile("png-text-chunk-claims-1.7-GB.png"));
+        writeBytes(scratch("short.png"), png.substr(0, 20));
+        const QString message = refusal(scratch("short.png"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("truncated")));
+    }
+
+    // Text, EXIF and other ancillary chunks never reach the decoder: a PNG with a large
+    // text chunk reads the same pixels as without, and the stripped bytes hold no text.
+    void metadataChunksAreDroppedBeforeDecoding()
+    {
+        const Image written = gradient(8, 8);
+        writeImage(scratch("plain.png").toStdString(), written);
+        const std::string plain = fileBytes(scratch("plain.png"));
+        const std::string text = pngChunk("tEXt", "Comment" + std::string(1, '\0') + std::string(1 << 20, 'x'));
+        const std::string withText = plain.substr(0, 33) + text + plain.substr(33); // after IHDR
+        writeBytes(scratch("with-text.png"), withText);
+
+        const std::string stripped = stripMetadata("with-text.png", ImageFormat::Png, withText);
+        QVERIFY(stripped.find("tEXt") == std::string::npos);
+        QCOMPARE(stripped.size(), stripMetadata("plain.png", ImageFormat::Png, plain).size());
+        const ImageDifference d = compareImages(readImage(scratch("with-text.png").toStdString(), 64),
+            readImage(scratch("plain.png").toStdString(), 64), 0.0);
+        QCOMPARE(d.maxAbs, 0.0);
+    }
+
+    void texelsOverTheBudgetOfAllImagesAreRefusedFromTheHeader()
+    {
+        writeImage(scratch("a.png").toStdString(), gradient(8, 8));
+        writeImage(scratch("b.png").toStdString(), gradient(8, 8));
+        ImageBudget budget({4096, 100, 1 << 20, std::chrono::milliseconds(10000)});
+        QVERIFY(refusal(scratch("a.png"), budget).isEmpty());
+        const QString message = refusal(scratch("b.png"), budget);
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("b.png")));
+        QVERIFY(message.contains(QStringLiteral("with the 64 texels decoded before it")));
+        QVERIFY(message.contains(QStringLiteral("budget of 100 texels")));
+    }
+
+    void fileBytesOverTheBudgetAreRefusedBeforeReading()
+    {
+        writeImage(scratch("c.png").toStdString(), gradient(8, 8));
+        ImageBudget budget({4096, 1 << 20, 10, std::chrono::milliseconds(10000)});
+        const QString message = refusal(scratch("c.png"), budget);
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("over the budget of 10 bytes of image files")));
+    }
+
+    void spentTimeBudgetRefusesTheNextImage()
+    {
+        writeImage(scratch("d.png").toStdString(), gradient(8, 8));
+        ImageBudget budget({4096, 1 << 20, 1 << 20, std::chrono::milliseconds(0)});
+        const QString message = refusal(scratch("d.png"), budget);
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("took longer than the budget of 0 ms")));
+    }
+};
+
+QTEST_GUILESS_MAIN(ImageFileTest)
+#include "test_image_file.moc"
