@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <chrono>
 
 using namespace rt;
 
@@ -129,6 +130,31 @@ private slots:
         const QString message = refusal(fixturesDir() + QStringLiteral("/mismatched_sizes"));
         qInfo("%s", qPrintable(message));
         QVERIFY2(message.contains(QStringLiteral("/pz.png")), qPrintable(message));
+    }
+
+    // bounce_demo's SkyBox and the ray tracer load faces through loadCubeMap alike: a
+    // face that is the 368-byte PNG whose text chunk claims 1.7 GB is refused by name.
+    void damagedFaceIsRefusedBeforeDecoding()
+    {
+        const QString message = refusal(test::testDataDir() + QStringLiteral("/bad_scenes/skybox_damaged_face"));
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("skybox_damaged_face/")));
+        QVERIFY(message.contains(QStringLiteral("damaged PNG")));
+    }
+
+    // Six faces of a cube map share one budget: six faces over it are refused at the
+    // face that crosses it, before that face is decoded.
+    void facesOverTheirSharedBudgetAreRefused()
+    {
+        const QString folder = test::sourceDir() + QStringLiteral("/skyboxes/lake");
+        ImageBudget budget({4096, 5 * 512 * 512, 1 << 30, std::chrono::milliseconds(10000)});
+        try {
+            loadCubeMap(folder.toStdString(), budget);
+            QFAIL("six 512-pixel faces loaded under a budget of five");
+        } catch (const ImageError &e) {
+            qInfo("%s", e.what());
+            QVERIFY(QString::fromUtf8(e.what()).contains(QStringLiteral("over the budget of 1310720 texels")));
+        }
     }
 };
 
