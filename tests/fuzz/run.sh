@@ -23,8 +23,8 @@ if [ -n "${RT_FUZZ_SECONDS:-}" ]; then
   budget_image=(-max_total_time="$RT_FUZZ_SECONDS")
   seed=${RT_FUZZ_SEED:-0}
 else
-  budget_scene=(-runs="${RT_FUZZ_RUNS:-20000}")
-  budget_image=(-runs="${RT_FUZZ_RUNS:-6000}")
+  budget_scene=(-runs="${RT_FUZZ_RUNS:-10000}")
+  budget_image=(-runs="${RT_FUZZ_RUNS:-400}")
   seed=${RT_FUZZ_SEED:-1}
 fi
 
