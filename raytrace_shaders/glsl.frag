@@ -24,6 +24,7 @@
 
 #include "geometry.glsl"
 #include "optics.glsl"
+#include "texels.glsl"
 
 // How this shader is written for llvmpipe (Mesa 22.3, measured in docs/performance.md):
 // a SIMD group of 8 pixels runs every statement under a lane mask. Both sides of every
@@ -72,10 +73,6 @@ layout(std140, binding = 2) uniform Planes { GpuPlane planes[PLANE_CAPACITY]; };
 layout(std140, binding = 3) uniform Boxes { GpuBox boxes[BOX_CAPACITY]; };
 layout(std140, binding = 4) uniform Lights { GpuLight lights[LIGHT_CAPACITY]; };
 layout(std140, binding = 5) uniform Textures { GpuTexture textures[TEXTURE_CAPACITY]; };
-// Texels are many: a buffer texture. texelFetch goes through llvmpipe's SIMD texture
-// path, where a storage-buffer read at an index that differs per lane is a scalar loop.
-uniform samplerBuffer texels;
-
 // The skybox's six faces in texels (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i order, each
 // side x side, top row first): x the first texel of face 0, y the side.
 uniform ivec2 sky_faces;
@@ -138,31 +135,6 @@ plane plane_at(int index)
 }
 
 #ifdef FEATURE_BOXES
-// A box is its six bounded faces (the scene format). A ray meets them where it enters
-// the slab intersection of the box (from outside) or leaves it (from inside), so the
-// slab test finds the same hit as the six plane tests at a fraction of the cost. Faces
-// are numbered as app/scene's boxFaces lists them: 0 -X, 1 +X, 2 -Y, 3 +Y, 4 -Z, 5 +Z.
-bool line_box_intersection(in vec3 origin, in vec3 inv_direction, in GpuBox b, out float dist, out int face)
-{
-    vec3 t0 = (b.min_material.xyz - origin) * inv_direction;
-    vec3 t1 = (b.max.xyz - origin) * inv_direction;
-    vec3 lo = min(t0, t1), hi = max(t0, t1);
-    float enter = max(max(lo.x, lo.y), lo.z);
-    float leave = min(min(hi.x, hi.y), hi.z);
-    dist = 0.0;
-    face = 0;
-    if (leave < enter || leave <= 0.0)
-        return false;
-    bool from_outside = enter > 0.0;
-    dist = from_outside ? enter : leave;
-    vec3 t_axis = from_outside ? lo : hi;
-    int axis = t_axis.x == dist ? 0 : (t_axis.y == dist ? 1 : 2);
-    // Entering through a face means travelling against its outward normal; leaving, along it.
-    bool positive_face = from_outside ? inv_direction[axis] < 0.0 : inv_direction[axis] > 0.0;
-    face = 2 * axis + (positive_face ? 1 : 0);
-    return true;
-}
-
 vec3 box_face_normal(int face)
 {
     vec3 n = vec3(0.0);
@@ -181,57 +153,13 @@ vec2 box_face_uv(in GpuBox b, int face, in vec3 hit)
     if (face == 4) return rel.yx;
     return rel.xy;
 }
-
-// 1/direction for the slab test, with zero components replaced by a tiny number so that
-// 0 * infinity never makes a NaN for a ray that starts on a face plane.
-vec3 slab_inverse(in vec3 direction)
-{
-    return 1.0 / mix(direction, vec3(1e-30), equal(direction, vec3(0.0)));
-}
 #endif
 
-// A bilinear lookup in the texel buffer: a texture's or a skybox face's texels from
-// `start`, `size` wide and high, top row first, at texel position `pos` (texel centres at
-// half-integers), with repeat or clamp-to-edge addressing.
-struct texel_lookup {
-    int start;
-    ivec2 size;
-    vec2 pos;
-    bool repeat;
-};
-
-vec3 bilinear_texels(in texel_lookup q)
-{
-    vec2 base = floor(q.pos);
-    vec2 w = q.pos - base;
-    ivec2 first = ivec2(base);
-    ivec2 second = first + 1;
-    if (q.repeat) {
-        first = mix(first, first + q.size, lessThan(first, ivec2(0)));
-        second = mix(second, second - q.size, greaterThanEqual(second, q.size));
-    } else {
-        first = clamp(first, ivec2(0), q.size - 1);
-        second = clamp(second, ivec2(0), q.size - 1);
-    }
-    vec3 top = mix(texelFetch(texels, q.start + first.y * q.size.x + first.x).rgb,
-        texelFetch(texels, q.start + first.y * q.size.x + second.x).rgb, w.x);
-    vec3 bottom = mix(texelFetch(texels, q.start + second.y * q.size.x + first.x).rgb,
-        texelFetch(texels, q.start + second.y * q.size.x + second.x).rgb, w.x);
-    return mix(top, bottom, w.y);
-}
-
 #ifdef FEATURE_TEXTURES
-// Bilinear, texel centres at (x + 0.5)/W, with wrap-around (repeat) addressing, v = 1 the
-// image's top row (conventions doc). The coordinates are first brought into [0, 1) by
-// fract, so the footprint's first texel is in [-1, size - 1] and its second in
-// [0, size]: each wraps with one select (bilinear_texels). (An integer % would be a
-// scalar division per lane, x86 having no vector integer divide; a float modulo, a
-// division per texel.)
+// Texture `index` of the scene's table at (u, v) (texels.glsl); a miss reports -1.
 texel_lookup texture_lookup(int index, vec2 uv)
 {
-    GpuTexture t = textures[max(index, 0)];
-    ivec2 size = t.offset_size.yz;
-    return texel_lookup(t.offset_size.x, size, fract(vec2(uv.x, 1.0 - uv.y)) * vec2(size) - 0.5, true);
+    return texture_texels(textures[max(index, 0)].offset_size, uv);
 }
 
 const float PI = 3.14159265358979;
@@ -284,7 +212,8 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     vec3 inv_direction = slab_inverse(direction);
     for (int b = 0; b < BOX_COUNT; ++b) {
         int face;
-        if (line_box_intersection(origin, inv_direction, boxes[b], dist, face) && dist < nearest) {
+        if (line_box_intersection(origin, inv_direction, boxes[b].min_material.xyz, boxes[b].max.xyz, dist, face)
+            && dist < nearest) {
             nearest = dist;
             hit_kind = 3;
             hit_box = boxes[b];
@@ -367,7 +296,8 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
     vec3 inv_direction = slab_inverse(direction);
     for (int b = 0; b < BOX_COUNT; ++b) {
         int face;
-        if (line_box_intersection(origin, inv_direction, boxes[b], dist, face) && dist < light_distance)
+        if (line_box_intersection(origin, inv_direction, boxes[b].min_material.xyz, boxes[b].max.xyz, dist, face)
+            && dist < light_distance)
             return true;
     }
 #endif
@@ -375,15 +305,21 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
 }
 
 // V: the fraction of the light that the point sees (conventions doc: Vogel disc of
-// `samples` points facing the point, Duff et al.'s orthonormal basis).
-float light_visibility(in vec3 shadow_origin, in GpuLight light)
+// `samples` points facing the shading point hit, Duff et al.'s orthonormal basis). Each
+// shadow ray starts on the side of the surface (n facing the arriving ray) it travels
+// into: for a sample behind the surface's plane (a light sphere that pierces it) that is
+// the back side; shadow_origin is the front side's start, all a point light ever needs.
+float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLight light)
 {
     vec3 center = light.position_radius.xyz;
     float radius = light.position_radius.w;
 #ifdef FEATURE_SOFT_SHADOWS
+    // Any light of radius > 0 is sampled on its disc, one sample included (at the Vogel
+    // point k = 0, m = 1, as the conventions doc says): over the window's progressive
+    // passes the shifted samples then converge to its soft shadow.
     int samples = int(light.color_samples.w);
-    if (radius > 0.0 && samples > 1) {
-        vec3 w = normalize(center - shadow_origin);
+    if (radius > 0.0) {
+        vec3 w = normalize(center - hit);
         float sign_z = w.z >= 0.0 ? 1.0 : -1.0;
         float a = -1.0 / (sign_z + w.z);
         float b = w.x * w.y * a;
@@ -391,14 +327,16 @@ float light_visibility(in vec3 shadow_origin, in GpuLight light)
         vec3 t = vec3(b, sign_z + w.y * w.y * a, -w.y);
         const float GOLDEN_ANGLE = 2.399963229728653;
         vec2 shift = pass_shift();
+        vec3 back_origin = offset_from_surface(hit, -n);
         int unblocked = 0;
         for (int k = 0; k < samples; ++k) {
             float r = radius * sqrt(fract((float(k) + 0.5) / float(samples) + shift.x));
             float phi = float(k) * GOLDEN_ANGLE + 6.283185307179586 * shift.y;
             vec3 target = center + r * (cos(phi) * s + sin(phi) * t);
-            vec3 to_target = target - shadow_origin;
+            vec3 origin = dot(target - hit, n) >= 0.0 ? shadow_origin : back_origin;
+            vec3 to_target = target - origin;
             float distance = length(to_target);
-            if (!light_intersection(shadow_origin, to_target / distance, distance))
+            if (!light_intersection(origin, to_target / distance, distance))
                 ++unblocked;
         }
         return float(unblocked) / float(samples);
@@ -427,7 +365,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
         float visibility = 1.0;
 #ifdef FEATURE_SHADOWS
         if (test_shadows)
-            visibility = light_visibility(shadow_origin, light);
+            visibility = light_visibility(hit, n, shadow_origin, light);
 #endif
         if (visibility == 0.0)
             continue;
@@ -442,35 +380,10 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 #endif
 
 #ifdef FEATURE_SKYBOX
-// The cube map's lookup (GL 4.5 section 8.13, table 8.19), done here rather than by a
-// samplerCube: llvmpipe's cube sampler cost more than this face choice and four texel
-// fetches. The rules are the CPU reference's (app/reference/SkyboxLookup.cpp): major
-// axis with ties to the earlier axis of the table, bilinear within the face, clamped at
-// its edges, t = 0 the face image's top row.
+// The scene's skybox along d (texels.glsl).
 texel_lookup sky_lookup(in vec3 d)
 {
-    vec3 a = abs(d);
-    int face;
-    float sc, tc, ma;
-    if (a.x >= a.y && a.x >= a.z) {
-        face = d.x >= 0.0 ? 0 : 1;
-        sc = d.x >= 0.0 ? -d.z : d.z;
-        tc = -d.y;
-        ma = a.x;
-    } else if (a.y >= a.z) {
-        face = d.y >= 0.0 ? 2 : 3;
-        sc = d.x;
-        tc = d.y >= 0.0 ? d.z : -d.z;
-        ma = a.y;
-    } else {
-        face = d.z >= 0.0 ? 4 : 5;
-        sc = d.z >= 0.0 ? d.x : -d.x;
-        tc = -d.y;
-        ma = a.z;
-    }
-    int side = sky_faces.y;
-    vec2 pos = vec2(sc / ma + 1.0, tc / ma + 1.0) * 0.5 * float(side) - 0.5;
-    return texel_lookup(sky_faces.x + face * side * side, ivec2(side), pos, false);
+    return sky_texels(d, sky_faces);
 }
 #endif
 
@@ -482,7 +395,10 @@ vec3 surface_or_sky_texels(bool hit_surface, in material mat, in vec2 uv, in vec
 #if defined(FEATURE_TEXTURES) && defined(FEATURE_SKYBOX)
     return bilinear_texels(hit_surface && mat.texture >= 0 ? texture_lookup(mat.texture, uv) : sky_lookup(direction));
 #elif defined(FEATURE_TEXTURES)
-    return bilinear_texels(texture_lookup(mat.texture, uv));
+    // No sky: a ray that escapes sees black (the scene format), not the texels its lookup
+    // fetched for the material a miss reports.
+    vec3 surface = bilinear_texels(texture_lookup(mat.texture, uv));
+    return hit_surface ? surface : vec3(0.0);
 #elif defined(FEATURE_SKYBOX)
     return bilinear_texels(sky_lookup(direction));
 #else

@@ -76,12 +76,14 @@ private slots:
         QCOMPARE(featuresFor(scene).queueSize, 3);
     }
 
-    void softShadowsOnlyForAnAreaLightWithSeveralSamples()
+    void softShadowsForEveryAreaLightEvenWithOneSample()
     {
+        // One sample of an area light aims at the Vogel point k = 0 of m = 1, not at the
+        // centre (docs/tracing-conventions.md): the disc sampling is needed for it too.
         Scene scene;
         scene.materials = {phong()};
         scene.lights = {{{0, 5, 0}, {1, 1, 1}, 0.5, 1}};
-        QVERIFY(!featuresFor(scene).softShadows);
+        QVERIFY(featuresFor(scene).softShadows);
         scene.lights[0].samples = 8;
         QVERIFY(featuresFor(scene).softShadows);
         scene.lights[0].radius = 0.0;

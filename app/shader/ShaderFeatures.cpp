@@ -101,8 +101,10 @@ ShaderFeatures featuresFor(const Scene &scene)
     f.local = std::any_of(
         scene.materials.begin(), scene.materials.end(), [](const Material &m) { return m.phongFactor > 0.0; });
     f.shadows = f.local && !phong && !scene.lights.empty();
+    // Any light of radius > 0 is sampled on its disc, one sample too (at the Vogel point
+    // k = 0 of m = 1, not at the centre: docs/tracing-conventions.md).
     f.softShadows = f.shadows && std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light &l) {
-        return l.radius > 0.0 && l.samples > 1;
+        return l.radius > 0.0;
     });
     f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
         return m.phongFactor < 1.0;

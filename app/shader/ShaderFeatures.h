@@ -22,7 +22,7 @@ struct ShaderFeatures {
     bool boxes = false;
     bool local = false; // some material has phong_factor > 0
     bool shadows = false; // local shading with lights and ray-traced shading
-    bool softShadows = false; // some light with radius > 0 and samples > 1
+    bool softShadows = false; // some light with radius > 0 (sampled on its disc, even once)
     bool transport = false; // some material has phong_factor < 1: the ray queue
     bool refraction = false; // ... with eta > 0
     bool textures = false; // some object's material has a texture; by kind of object:
