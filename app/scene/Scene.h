@@ -43,35 +43,35 @@ constexpr long long maxSceneFileBytes = 4 * 1024 * 1024;
 constexpr long long maxSceneTexels = 32LL * 1024 * 1024;
 constexpr long long maxSceneImageFileBytes = 256LL * 1024 * 1024;
 constexpr int maxImageLoadMilliseconds = 10000;
-}  // namespace limits
+} // namespace limits
 
 struct Camera {
-    glm::dvec3 position{0.0};
-    glm::dvec3 target{0.0, 0.0, -1.0};
-    glm::dvec3 up{0.0, 1.0, 0.0};
-    double fovYDegrees = 45.0;  // full vertical field of view
+    glm::dvec3 position {0.0};
+    glm::dvec3 target {0.0, 0.0, -1.0};
+    glm::dvec3 up {0.0, 1.0, 0.0};
+    double fovYDegrees = 45.0; // full vertical field of view
 };
 
 struct Light {
-    glm::dvec3 position{0.0};
-    glm::dvec3 color{1.0};
-    double radius = 0.0;  // 0: point light (hard shadows); > 0: spherical area light
-    int samples = 1;      // shadow rays per shading point when radius > 0
+    glm::dvec3 position {0.0};
+    glm::dvec3 color {1.0};
+    double radius = 0.0; // 0: point light (hard shadows); > 0: spherical area light
+    int samples = 1; // shadow rays per shading point when radius > 0
 };
 
 struct Material {
     std::string name;
-    double phongFactor = 0.0;  // share of the local (Phong) term, in [0, 1]
-    double eta = 0.0;          // 0: perfect mirror; > 0: dielectric of relative index eta
-    glm::dvec3 ambient{0.0};
-    glm::dvec3 diffuse{0.0};
-    glm::dvec3 specular{0.0};
+    double phongFactor = 0.0; // share of the local (Phong) term, in [0, 1]
+    double eta = 0.0; // 0: perfect mirror; > 0: dielectric of relative index eta
+    glm::dvec3 ambient {0.0};
+    glm::dvec3 diffuse {0.0};
+    glm::dvec3 specular {0.0};
     double shininess = 1.0;
-    int texture = -1;  // index into Scene::textures, or -1; the texture replaces diffuse
+    int texture = -1; // index into Scene::textures, or -1; the texture replaces diffuse
 };
 
 struct Sphere {
-    glm::dvec3 center{0.0};
+    glm::dvec3 center {0.0};
     double radius = 1.0;
     int material = 0;
 };
@@ -79,16 +79,16 @@ struct Sphere {
 // A bounded parallelogram from point spanned by width and height. Its outward
 // normal is normalize(width x height); both sides are surfaces.
 struct Plane {
-    glm::dvec3 point{0.0};
-    glm::dvec3 width{1.0, 0.0, 0.0};
-    glm::dvec3 height{0.0, 1.0, 0.0};
+    glm::dvec3 point {0.0};
+    glm::dvec3 width {1.0, 0.0, 0.0};
+    glm::dvec3 height {0.0, 1.0, 0.0};
     int material = 0;
 };
 
 // Axis-aligned box: the six bounded planes of its faces, normals outward.
 struct Box {
-    glm::dvec3 min{0.0};
-    glm::dvec3 max{1.0};
+    glm::dvec3 min {0.0};
+    glm::dvec3 max {1.0};
     int material = 0;
 };
 
@@ -107,10 +107,10 @@ struct RenderSettings {
 };
 
 struct Scene {
-    std::string fileName;  // as given by the user, for messages
+    std::string fileName; // as given by the user, for messages
     Camera camera;
-    std::optional<CubeMap> skybox;  // empty: black background
-    glm::dvec3 ambient{0.0};
+    std::optional<CubeMap> skybox; // empty: black background
+    glm::dvec3 ambient {0.0};
     std::vector<Light> lights;
     std::vector<Material> materials;
     std::vector<Image> textures;
@@ -120,4 +120,4 @@ struct Scene {
     RenderSettings render;
 };
 
-}  // namespace rt
+} // namespace rt
