@@ -78,6 +78,13 @@ set_tests_properties(test_bounce_window PROPERTIES TIMEOUT 300
 # --- raytrace --bench (app/bench): a tiny sweep, its CSV, Pareto flags and plot
 rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 
+# --- install rules and data found beside the prefix (packaging/, app/program)
+rt_add_test(test_install SOURCES test_install.cpp)
+add_dependencies(test_install raytrace bounce_demo)
+target_compile_definitions(test_install PRIVATE RT_CMAKE_COMMAND="${CMAKE_COMMAND}" RT_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  RT_PROJECT_VERSION="${PROJECT_VERSION}" RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>"
+  RT_BOUNCE_DEMO_BINARY="$<TARGET_FILE:bounce_demo>")
+
 # --- the RayWindow in a real window (app/window), under Xvfb; the test starts openbox
 # itself (fullscreen needs a window manager). Run twice: at scale 1, and at a device
 # pixel ratio of 2 (logical pixels to the camera, device pixels to the shader). Each run
@@ -96,6 +103,18 @@ endforeach()
 
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
-rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_gl rt_context rt_reference rt_shader)
+rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_glcore rt_context rt_reference rt_shader)
 rt_add_test(test_scene_invariants SOURCES test_scene_invariants.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
 rt_add_test(test_fuzz_regressions SOURCES fuzz/test_fuzz_regressions.cpp fuzz/FuzzInputs.cpp LIBS rt_scene)
+
+# --- differential testing: random scenes, both tracers, shrunk findings (docs/differential-testing.md)
+add_library(rt_differential STATIC differential/SceneGenerator.cpp differential/SceneShrinker.cpp
+  differential/DifferentialRun.cpp)
+target_include_directories(rt_differential PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rt_differential PUBLIC rt_gl rt_context rt_reference rt_scene rt_image Qt5::Core
+  PRIVATE rt_warnings)
+add_executable(differential_tester differential/differential_tester.cpp)
+target_link_libraries(differential_tester PRIVATE rt_differential rt_warnings)
+target_compile_definitions(differential_tester PRIVATE
+  RT_DIFFERENTIAL_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/data/differential")
+rt_add_test(test_differential SOURCES test_differential.cpp LIBS rt_differential TIMEOUT 600)

@@ -1,0 +1,154 @@
+#include "differential/DifferentialRun.h"
+
+#include "context/HeadlessContext.h"
+#include "gl/RayRenderer.h"
+#include "image/ImageFile.h"
+#include "reference/ReferenceTracer.h"
+#include "scene/SceneLoader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace rt::differential {
+
+namespace {
+
+bool pixelOver(const Image &a, const Image &b, int x, int y, double threshold)
+{
+    const std::size_t i = a.index(x, y);
+    for (int c = 0; c < 3; ++c) {
+        if (!(std::abs(double(a.pixels[i + c]) - double(b.pixels[i + c])) <= threshold)) // NaN is over
+            return true;
+    }
+    return false;
+}
+
+// The camera moved and turned by `shift` of the viewing distance, its position and its
+// target each toward a corner of a tetrahedron (a different one): no direction rounding
+// could take is far from one of them. Turning matters where a ray meets a surface at a
+// grazing angle, where the shader's errors along the surface grow as 1/cos of incidence
+// (the edge slack of line_plane_intersection among them), as a turned ray's hit does.
+std::array<Scene, 4> shiftedCameras(const Scene &scene, double shift)
+{
+    const double distance = glm::length(scene.camera.target - scene.camera.position);
+    const std::array<glm::dvec3, 4> corners {
+        glm::dvec3(1, 1, 1), glm::dvec3(1, -1, -1), glm::dvec3(-1, 1, -1), glm::dvec3(-1, -1, 1)};
+    std::array<Scene, 4> shifted;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+        shifted[k] = scene;
+        shifted[k].camera.position += shift * distance * glm::normalize(corners[k]);
+        shifted[k].camera.target += shift * distance * glm::normalize(corners[(k + 1) % corners.size()]);
+    }
+    return shifted;
+}
+
+} // namespace
+
+QString Verdict::summary() const
+{
+    return QStringLiteral("%1: %2 pixels over, %3 unexplained; %4")
+        .arg(agrees ? QStringLiteral("agrees") : QStringLiteral("DISAGREES"))
+        .arg(pixelsOver)
+        .arg(unexplained)
+        .arg(QString::fromStdString(difference.summary()));
+}
+
+DifferentialRunner::DifferentialRunner(QString assetsDir, Tolerance tolerance)
+    : m_assetsDir(std::move(assetsDir))
+    , m_tolerance(tolerance)
+    , m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
+    , m_renderer(std::make_unique<RayRenderer>(m_context->resolver()))
+{
+}
+
+DifferentialRunner::~DifferentialRunner()
+{
+    m_context->makeCurrent();
+    m_renderer.reset();
+    m_context->doneCurrent();
+}
+
+std::size_t DifferentialRunner::programsCompiled() const
+{
+    return m_renderer->cachedProgramCount();
+}
+
+Scene DifferentialRunner::load(const QJsonObject &json, const QString &name) const
+{
+    return parseScene(
+        QJsonDocument(json).toJson(QJsonDocument::Compact), name.toStdString(), m_assetsDir.toStdString());
+}
+
+Verdict DifferentialRunner::compare(const QJsonObject &json, int width, int height)
+{
+    return compare(load(json, QStringLiteral("generated.json")), width, height);
+}
+
+Verdict DifferentialRunner::compare(const Scene &scene, int width, int height)
+{
+    Verdict verdict;
+    m_context->makeCurrent();
+    m_renderer->setScene(scene);
+    verdict.glsl = m_renderer->renderImage(width, height);
+    verdict.reference = renderReference(scene, width, height);
+    verdict.difference = compareImages(verdict.glsl, verdict.reference, m_tolerance.channel);
+    std::vector<std::pair<int, int>> over;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (pixelOver(verdict.glsl, verdict.reference, x, y, m_tolerance.channel))
+                over.emplace_back(x, y);
+    verdict.pixelsOver = static_cast<long long>(over.size());
+    if (!over.empty() && verdict.difference.nonFinite == 0) {
+        std::vector<bool> explained(over.size(), false);
+        for (const Scene &shifted : shiftedCameras(scene, m_tolerance.cameraShift)) {
+            const Image moved = renderReference(shifted, width, height);
+            for (std::size_t k = 0; k < over.size(); ++k)
+                explained[k] = explained[k]
+                    || !pixelOver(verdict.glsl, moved, over[k].first, over[k].second, m_tolerance.channel);
+        }
+        verdict.unexplained = std::count(explained.begin(), explained.end(), false);
+    } else {
+        verdict.unexplained = verdict.pixelsOver; // NaN or Inf is never explained
+    }
+    verdict.agrees = verdict.unexplained == 0 && verdict.difference.nonFinite == 0;
+    m_context->doneCurrent();
+    return verdict;
+}
+
+QJsonObject withSize(QJsonObject scene, int width, int height)
+{
+    QJsonObject extra = scene.value("extra").toObject();
+    extra["differential"] = QJsonObject {{"width", width}, {"height", height}};
+    scene["extra"] = extra;
+    return scene;
+}
+
+bool sizeOf(const QJsonObject &scene, int &width, int &height)
+{
+    const QJsonObject size = scene.value("extra").toObject().value("differential").toObject();
+    width = size.value("width").toInt();
+    height = size.value("height").toInt();
+    return width > 0 && height > 0;
+}
+
+void writeFinding(const QString &dir, const QJsonObject &scene, int width, int height, const Verdict &verdict)
+{
+    QDir().mkpath(dir);
+    QFile file(dir + QStringLiteral("/scene.json"));
+    if (file.open(QIODevice::WriteOnly))
+        file.write(QJsonDocument(withSize(scene, width, height)).toJson(QJsonDocument::Indented));
+    writeImage((dir + QStringLiteral("/glsl.exr")).toStdString(), verdict.glsl);
+    writeImage((dir + QStringLiteral("/reference.exr")).toStdString(), verdict.reference);
+    writeImage((dir + QStringLiteral("/difference.png")).toStdString(),
+        differenceImage(verdict.glsl, verdict.reference, 10.0f));
+}
+
+} // namespace rt::differential
