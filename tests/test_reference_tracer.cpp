@@ -1,5 +1,5 @@
 // Tests for app/reference/ReferenceTracer: whole images of small scenes built in C++, each
-// against what the contract (shared/spec/scene-format.md) and the conventions
+// against what the contract (docs/scene-format.md) and the conventions
 // (docs/tracing-conventions.md) say it must show, worked out here by hand.
 #include "image/ImageCompare.h"
 #include "reference/ReferenceTracer.h"

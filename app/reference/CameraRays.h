@@ -1,6 +1,6 @@
 // Primary rays: the contract's pinhole camera and the conventions' sub-pixel samples.
 //
-// shared/spec/scene-format.md, "Camera": pixel (i, j), j = 0 the top row, looks along
+// docs/scene-format.md, "Camera": pixel (i, j), j = 0 the top row, looks along
 // normalize(x R + y U + F). docs/tracing-conventions.md, "Pixels and samples": sample k
 // of n sits at (i + ox, j + oy) with a golden-ratio rank-1 lattice, the pixel centre for n = 1.
 #pragma once

@@ -1,5 +1,5 @@
-// The local (Phong) term of a hit (shared/spec/scene-format.md, "Materials and light
-// transport"; design document §5.6).
+// The local (Phong) term of a hit (docs/scene-format.md, "Materials";
+// docs/tracing-conventions.md, "Light transport"; design document §5.6).
 //
 //   ambient (.) scene.ambient + sum over lights of
 //       V color (.) (diffuse max(0, N.L) + specular max(0, N.H)^shininess)

@@ -1,10 +1,11 @@
 // Light transport of one pixel: the contract's ray queue, local term and skybox.
 //
-// shared/spec/scene-format.md, "Materials and light transport": every ray carries a power
-// (the primary ray 1); a hit adds the local term where phong_factor > 0 and hands
-// q = p (1 - phong_factor) on to a mirror ray (eta 0) or to a reflected and a refracted ray
-// (eta > 0, Fresnel kr); a ray that meets nothing adds p skybox(direction). Rays are traced
-// breadth-first through a queue of queue_size entries (design document §5.7).
+// docs/scene-format.md, "Materials", and docs/tracing-conventions.md, "Light transport":
+// every ray carries a power (the primary ray 1); a hit adds the local term where
+// phong_factor > 0 and hands q = p (1 - phong_factor) on to a mirror ray (eta 0) or to a
+// reflected and a refracted ray (eta > 0, Fresnel kr); a ray that meets nothing adds
+// p skybox(direction). Rays are traced breadth-first through a queue of queue_size
+// entries (design document §5.7).
 #pragma once
 
 #include "reference/CameraRays.h"

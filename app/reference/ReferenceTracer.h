@@ -1,6 +1,6 @@
 // The CPU reference tracer: the expected image of every render test.
 //
-// Written from shared/spec/scene-format.md and docs/tracing-conventions.md alone, in double
+// Written from docs/scene-format.md and docs/tracing-conventions.md alone, in double
 // precision, so that it checks the GLSL tracer rather than repeating it. Each pixel is
 // traced on its own through the breadth-first ray queue of the design document §5.7.
 #pragma once

@@ -1,6 +1,6 @@
 // The colour a ray that leaves the scene takes from the cube map (OpenGL 4.6 §8.13).
 //
-// shared/spec/scene-format.md, "Skybox", and docs/tracing-conventions.md, "Skybox": the
+// docs/scene-format.md, "Skybox", and docs/tracing-conventions.md, "Skybox": the
 // major axis of the direction picks the face (ties to X, then Y, then Z), table 8.19 gives
 // (sc, tc, ma), s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 with t = 0 the image's top row;
 // bilinear within the face, clamped to its edge, no filtering across faces.
