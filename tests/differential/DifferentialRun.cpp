@@ -21,6 +21,8 @@ namespace rt::differential {
 
 namespace {
 
+constexpr std::size_t maxCachedPrograms = 64;
+
 bool pixelOver(const Image &a, const Image &b, int x, int y, double threshold)
 {
     const std::size_t i = a.index(x, y);
@@ -78,7 +80,7 @@ DifferentialRunner::~DifferentialRunner()
 
 std::size_t DifferentialRunner::programsCompiled() const
 {
-    return m_renderer->cachedProgramCount();
+    return m_retiredPrograms + m_renderer->cachedProgramCount();
 }
 
 Scene DifferentialRunner::load(const QJsonObject &json, const QString &name) const
@@ -96,6 +98,12 @@ Verdict DifferentialRunner::compare(const Scene &scene, int width, int height)
 {
     Verdict verdict;
     m_context->makeCurrent();
+    // The renderer keeps every program it compiled (llvmpipe's take some 12 MB each): a
+    // fresh one every so often keeps a hunt of thousands of structures in bounded memory.
+    if (m_renderer->cachedProgramCount() >= maxCachedPrograms) {
+        m_retiredPrograms += m_renderer->cachedProgramCount();
+        m_renderer = std::make_unique<RayRenderer>(m_context->resolver());
+    }
     m_renderer->setScene(scene);
     verdict.glsl = m_renderer->renderImage(width, height);
     verdict.reference = renderReference(scene, width, height);

@@ -57,6 +57,7 @@ public:
     // Loads and compares; a scene the loader refuses throws.
     Verdict compare(const QJsonObject &json, int width, int height);
 
+    // Programs compiled so far (each a new feature set: 1-2 s of llvmpipe's time).
     std::size_t programsCompiled() const;
 
 private:
@@ -64,6 +65,7 @@ private:
     Tolerance m_tolerance;
     std::unique_ptr<HeadlessContext> m_context;
     std::unique_ptr<RayRenderer> m_renderer;
+    std::size_t m_retiredPrograms = 0; // compiled by renderers replaced since
 };
 
 // Writes DIR/scene.json (with its size in "extra"), glsl.exr, reference.exr and
