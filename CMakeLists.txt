@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(raytrace LANGUAGES CXX VERSION 1.0)
+project(raytrace LANGUAGES CXX VERSION 1.0.0)
 
 # One build layout for every program: the CLI contract says build/bin/.
 set(CMAKE_CXX_STANDARD 17)
@@ -34,10 +34,12 @@ endif()
 # Where the programs find bundled data (skyboxes, scenes) when run from the build tree.
 set(RT_SOURCE_DATA_DIR ${CMAKE_SOURCE_DIR})
 
+include(GNUInstallDirs)
 add_subdirectory(raytrace_shaders)
 add_subdirectory(skyboxes)
 add_subdirectory(app)
 add_subdirectory(bounce_demo)
+add_subdirectory(packaging)
 
 enable_testing()
 add_subdirectory(tests)

@@ -6,6 +6,7 @@
 #include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
 #include "cli/RenderCommands.h"
+#include "program/Version.h"
 #include "window/WindowMain.h"
 
 #include <QCoreApplication>
@@ -56,6 +57,9 @@ int main(int argc, char **argv)
     switch (options.mode) {
     case rt::CliOptions::Mode::Help:
         std::cout << rt::usageText();
+        return 0;
+    case rt::CliOptions::Mode::Version:
+        std::cout << "raytrace " << rt::versionText() << std::endl;
         return 0;
     case rt::CliOptions::Mode::Render:
         return rt::runRender(options);

@@ -18,4 +18,5 @@ target_include_directories(rt_bounce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rt_bounce PUBLIC rt_context rt_skybox rt_image Qt5::Gui glm::glm PRIVATE rt_warnings)
 
 add_executable(bounce_demo main.cpp)
-target_link_libraries(bounce_demo PRIVATE rt_bounce rt_warnings)
+target_link_libraries(bounce_demo PRIVATE rt_bounce rt_program rt_warnings)
+install(TARGETS bounce_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,7 @@
 #include "Materials.h"
 
 #include "image/ImageFile.h"
+#include "program/Version.h"
 #include "skybox/SkyboxLoader.h"
 
 #include <QCommandLineParser>
@@ -115,6 +116,7 @@ Arguments parseArguments(QCommandLineParser &parser, const QStringList &argv)
                        "skybox.\nKeys: space pause, 1-5 material, left/right light, s skybox, e endless "
                        "bounce, r restart, Esc quit."));
     parser.addHelpOption();
+    parser.addOption(QCommandLineOption(QStringLiteral("version"), QStringLiteral("Show the program's version.")));
     parser.addOptions({render, size, time, material, lightAngle, skybox, backend, screenshot, frames});
     if (!parser.parse(argv))
         throw BadArguments(parser.errorText().toStdString());
@@ -217,6 +219,10 @@ int main(int argc, char **argv)
     } catch (const std::exception &e) {
         std::fprintf(stderr, "bounce_demo: %s\n", e.what());
         return exitFailure;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        std::printf("bounce_demo %s\n", rt::versionText().c_str());
+        return 0;
     }
     if (parser.isSet(QStringLiteral("help"))) {
         // helpText() names the program through the application object.

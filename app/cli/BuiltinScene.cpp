@@ -1,5 +1,6 @@
 #include "cli/BuiltinScene.h"
 
+#include "program/DataDirectory.h"
 #include "scene/SceneLoader.h"
 
 #include <QFile>
@@ -17,7 +18,7 @@ std::string sampleSceneDir()
 {
     if (const char *overrideDir = std::getenv("RAYTRACE_SCENE_DIR"); overrideDir && *overrideDir)
         return overrideDir;
-    return RT_SOURCE_SCENE_DIR;
+    return dataDirectory() + "/scenes";
 }
 
 Scene loadBuiltinScene()

@@ -9,7 +9,8 @@ namespace rt {
 // Throws SceneError only if the built-in file itself is broken (a test guards that).
 Scene loadBuiltinScene();
 
-// The folder of sample scenes: $RAYTRACE_SCENE_DIR if set, else the project's scenes/.
+// The folder of sample scenes: $RAYTRACE_SCENE_DIR if set, else scenes/ in the data
+// directory (installed share/raytrace, or the source tree: program/DataDirectory.h).
 std::string sampleSceneDir();
 
 } // namespace rt

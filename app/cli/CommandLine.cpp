@@ -1,10 +1,13 @@
 #include "cli/CommandLine.h"
 
+#include "cli/BuiltinScene.h"
 #include "image/ImageFile.h"
 #include "scene/Scene.h"
+#include "skybox/SkyboxLoader.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
 #include <QRegularExpression>
 
 #include <memory>
@@ -34,6 +37,7 @@ struct Parser {
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
+    QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
     QCommandLineOption bench {QStringLiteral("bench"),
         QStringLiteral("Sweep the accuracy knobs of each SCENE against time per frame (docs/accuracy-costs.md).")};
@@ -48,7 +52,8 @@ struct Parser {
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
-        parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, help});
+        parser.addOptions(
+            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -132,7 +137,16 @@ std::string usageText()
     const bool needsApplication = QCoreApplication::instance() == nullptr;
     std::unique_ptr<QCoreApplication> application(needsApplication ? new QCoreApplication(argc, argv) : nullptr);
     Parser p;
-    return p.parser.helpText().toStdString();
+    // Where the bundled data was found, and the sample scenes there (the N key's list).
+    std::string text = p.parser.helpText().toStdString();
+    text += "\nSample scenes (" + sampleSceneDir() + "):\n";
+    const QDir scenes(QString::fromStdString(sampleSceneDir()));
+    for (const QString &name : scenes.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        text += "  " + name.toStdString() + "\n";
+    text += "Bundled skyboxes (" + bundledSkyboxRoot() + "):";
+    for (const std::string &name : bundledSkyboxNames())
+        text += " " + name;
+    return text + "\n";
 }
 
 CliOptions parseCommandLine(const QStringList &arguments)
@@ -143,6 +157,10 @@ CliOptions parseCommandLine(const QStringList &arguments)
     CliOptions options;
     if (p.parser.isSet(p.help)) {
         options.mode = CliOptions::Mode::Help;
+        return options;
+    }
+    if (p.parser.isSet(p.version)) {
+        options.mode = CliOptions::Mode::Version;
         return options;
     }
     if (p.parser.isSet(p.bench))

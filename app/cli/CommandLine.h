@@ -18,7 +18,7 @@ public:
 };
 
 struct CliOptions {
-    enum class Mode { Window, Render, Reference, Bench, Help };
+    enum class Mode { Window, Render, Reference, Bench, Help, Version };
     Mode mode = Mode::Window;
     std::string scenePath; // empty: the built-in scene
     std::string outputPath;

@@ -1,6 +1,7 @@
 #include "skybox/SkyboxLoader.h"
 
 #include "image/ImageFile.h"
+#include "program/DataDirectory.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -38,7 +39,7 @@ std::string bundledSkyboxRoot()
 {
     if (const char *overrideDir = std::getenv("RAYTRACE_SKYBOX_DIR"); overrideDir && *overrideDir)
         return overrideDir;
-    return RT_SOURCE_SKYBOX_DIR;
+    return dataDirectory() + "/skyboxes";
 }
 
 std::vector<std::string> bundledSkyboxNames()

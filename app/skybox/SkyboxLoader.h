@@ -10,7 +10,8 @@
 
 namespace rt {
 
-// The folder of bundled skyboxes: $RAYTRACE_SKYBOX_DIR if set, else the project's skyboxes/.
+// The folder of bundled skyboxes: $RAYTRACE_SKYBOX_DIR if set, else skyboxes/ in the
+// data directory (installed share/raytrace, or the source tree: program/DataDirectory.h).
 std::string bundledSkyboxRoot();
 
 // Names of the bundled skyboxes (sub-folders of bundledSkyboxRoot() holding faces), sorted.

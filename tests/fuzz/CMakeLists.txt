@@ -30,10 +30,11 @@ add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/image/ImageBudget.cpp
   ${RT_ROOT}/app/image/ImageDecoder.cpp
   ${RT_ROOT}/app/skybox/SkyboxLoader.cpp
+  ${RT_ROOT}/app/program/DataDirectory.cpp
   FuzzInputs.cpp
 )
 target_include_directories(rt_fuzz_loaders PUBLIC ${RT_ROOT}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_SKYBOX_DIR="${RT_ROOT}/skyboxes")
+target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_DATA_DIR="${RT_ROOT}")
 target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO)
 target_compile_options(rt_fuzz_loaders PUBLIC -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy
   -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
