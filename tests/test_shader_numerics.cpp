@@ -1,12 +1,14 @@
-// Shader unit harness: the GLSL tracer's own intersection and optics functions
-// (raytrace_shaders/geometry.glsl and optics.glsl, the very files glsl.frag includes,
-// assembled by app/shader/ShaderSource) compiled into a small compute shader, fed tables
-// of hard inputs through a buffer, and compared with expectations worked out here in
-// long double from the same float inputs the GPU saw. So the error measured is the
+// Shader unit harness: the GLSL tracer's own intersection, optics and texel functions
+// (raytrace_shaders/geometry.glsl, optics.glsl and texels.glsl, the very files glsl.frag
+// includes, assembled by app/shader/ShaderSource) compiled into a small compute shader,
+// fed tables of hard inputs through a buffer (and texels through a buffer texture, as
+// glsl.frag gets them), and compared with expectations worked out here in long double
+// from the same float inputs the GPU saw. So the error measured is the
 // shader's arithmetic alone, in single precision, on the driver that runs it.
 //
 // The CPU reference (app/reference) is run on the same tables against the same
-// expectations, with bounds for double precision.
+// expectations, with bounds for double precision; the texel lookups, which have no
+// closed form worth writing twice, are compared with the reference's.
 //
 // Every table is printed: case, quantity, exact value, shader error, reference error,
 // bound. docs/numerical-stability.md lists the hard cases and summarises the errors.
@@ -16,13 +18,16 @@
 #include "reference/Optics.h"
 #include "reference/PlaneIntersection.h"
 #include "reference/RayOffset.h"
+#include "reference/SkyboxLookup.h"
 #include "reference/SphereIntersection.h"
+#include "reference/TextureLookup.h"
 #include "scene/Scene.h"
 #include "shader/ShaderSource.h"
 
 #include <QtTest>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -69,7 +74,16 @@ glm::vec3 toFloat(const glm::dvec3 &v)
 // ---- the harness's compute shader ----------------------------------------------------------
 
 // One case and its result, as the shader's std430 buffers hold them.
-enum Kernel { SphereKernel, PlaneKernel, RefractionKernel, ReflectionKernel, OffsetKernel };
+enum Kernel {
+    SphereKernel,
+    PlaneKernel,
+    RefractionKernel,
+    ReflectionKernel,
+    OffsetKernel,
+    BoxKernel,
+    SkyKernel,
+    TextureKernel
+};
 
 struct GpuCase {
     glm::vec4 v[6] {};
@@ -117,6 +131,14 @@ void main()
         a = vec4(reflection(k.v[0].xyz, k.v[1].xyz), 0.0);
     } else if (k.kernel.x == 4) { // offset: surface point, side normal
         a = vec4(offset_from_surface(k.v[0].xyz, k.v[1].xyz), 0.0);
+    } else if (k.kernel.x == 5) { // box, the slab test: origin, direction, min, max
+        int face;
+        bool hit = line_box_intersection(k.v[0].xyz, slab_inverse(k.v[1].xyz), k.v[2].xyz, k.v[3].xyz, dist, face);
+        a = vec4(hit ? 1.0 : 0.0, dist, float(face), 0.0);
+    } else if (k.kernel.x == 6) { // skybox: direction, faces (first texel, side)
+        a = vec4(bilinear_texels(sky_texels(k.v[0].xyz, ivec2(k.v[1].xy))), 0.0);
+    } else if (k.kernel.x == 7) { // texture: (u, v), offset_size (first texel, width, height)
+        a = vec4(bilinear_texels(texture_texels(ivec4(k.v[1]), k.v[0].xy)), 0.0);
     }
     results[i] = NumericsResult(a, b);
 }
@@ -135,16 +157,35 @@ public:
         if (optics.rfind(version, 0) != 0)
             throw ShaderSourceError("assembleShader no longer starts with " + version);
         optics.erase(0, version.size());
-        const std::string source = assembleShader("geometry.glsl", "") + optics + harnessMain;
+        std::string texels = assembleShader("texels.glsl", "");
+        texels.erase(0, version.size());
+        const std::string source = assembleShader("geometry.glsl", "") + optics + texels + harnessMain;
         m_program = buildProgram(m_gl, {{GL_COMPUTE_SHADER, source, "the numerics harness"}}, "the numerics harness");
-        m_gl.GenBuffers(2, m_buffers);
+        m_gl.GenBuffers(3, m_buffers);
+        m_gl.GenTextures(1, &m_texelTexture);
+        setTexels({glm::vec4(0.0f)});
         m_gl.check("creating the harness");
     }
 
     ~ShaderHarness()
     {
-        m_gl.DeleteBuffers(2, m_buffers);
+        m_gl.DeleteTextures(1, &m_texelTexture);
+        m_gl.DeleteBuffers(3, m_buffers);
         m_gl.DeleteProgram(m_program);
+    }
+
+    // The texel buffer the lookup kernels read, as glsl.frag's (RGBA32F, texture unit 1).
+    void setTexels(const std::vector<glm::vec4> &texels)
+    {
+        m_gl.BindBuffer(GL_TEXTURE_BUFFER, m_buffers[2]);
+        m_gl.BufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(glm::vec4)), texels.data(),
+            GL_STATIC_DRAW);
+        m_gl.ActiveTexture(GL_TEXTURE1);
+        m_gl.BindTexture(GL_TEXTURE_BUFFER, m_texelTexture);
+        m_gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, m_buffers[2]);
+        m_gl.UseProgram(m_program);
+        m_gl.Uniform1i(m_gl.GetUniformLocation(m_program, "texels"), 1);
+        m_gl.check("uploading the harness's texels");
     }
 
     std::string renderer() const { return reinterpret_cast<const char *>(m_gl.GetString(GL_RENDERER)); }
@@ -173,7 +214,8 @@ private:
     std::unique_ptr<HeadlessContext> m_context;
     GlFunctions m_gl;
     GLuint m_program = 0;
-    GLuint m_buffers[2] = {};
+    GLuint m_buffers[3] = {}; // cases, results, texels
+    GLuint m_texelTexture = 0; // the buffer texture over the texels
 };
 
 // ---- the printed table ---------------------------------------------------------------------
@@ -589,6 +631,166 @@ bool isFinite(const glm::vec4 &v)
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
+// ---- box cases: the slab test -------------------------------------------------------------
+
+struct BoxCase {
+    QString name;
+    glm::vec3 origin;
+    glm::vec3 direction;
+    glm::vec3 lo, hi;
+    bool outcomeResolvable = true;
+};
+
+struct ExactBoxHit {
+    bool hit = false;
+    bool fromOutside = false;
+    Real t = 0;
+    Real cosine = 1;
+    Real chord = 0; // leave - enter: 0 for a ray that only touches the box
+    std::array<Real, 3> entry {}, exit {}; // where the ray enters and leaves each slab
+    std::array<bool, 3> moves {}; // the direction has a component along the axis
+};
+
+// The slab test in long double on the float inputs: the nearest t > 0 where the ray is in
+// all three closed slabs. A ray in a face's plane is inside that slab (faces include
+// their edges).
+ExactBoxHit exactBoxHit(const BoxCase &b)
+{
+    ExactBoxHit e;
+    Real enter = -INFINITY, leave = INFINITY;
+    int enterAxis = 0, leaveAxis = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const Real o = b.origin[axis], d = b.direction[axis], lo = b.lo[axis], hi = b.hi[axis];
+        e.moves[axis] = d != 0;
+        if (!e.moves[axis]) {
+            if (o < lo || o > hi)
+                return {};
+            continue;
+        }
+        e.entry[axis] = std::min((lo - o) / d, (hi - o) / d);
+        e.exit[axis] = std::max((lo - o) / d, (hi - o) / d);
+        if (e.entry[axis] > enter) {
+            enter = e.entry[axis];
+            enterAxis = axis;
+        }
+        if (e.exit[axis] < leave) {
+            leave = e.exit[axis];
+            leaveAxis = axis;
+        }
+    }
+    if (leave < enter || !(leave > 0))
+        return {};
+    e.hit = true;
+    e.fromOutside = enter > 0;
+    e.t = e.fromOutside ? enter : leave;
+    e.chord = leave - std::max(enter, Real(0));
+    const int axis = e.fromOutside ? enterAxis : leaveAxis;
+    e.cosine = std::abs(Real(b.direction[axis])) / glm::length(exact(b.direction));
+    return e;
+}
+
+// Whether the hit lies on face (numbered as rt::boxFaces: 0 -X, 1 +X, ... 5 +Z) to within
+// `bound` along the ray: at an edge or a corner, two or three faces do.
+bool hitIsOnFace(const BoxCase &b, const ExactBoxHit &e, int face, double bound)
+{
+    const int axis = face / 2;
+    if (face < 0 || face > 5 || !e.moves[axis])
+        return false;
+    const bool positive = e.fromOutside ? b.direction[axis] < 0 : b.direction[axis] > 0;
+    const Real t = e.fromOutside ? e.entry[axis] : e.exit[axis];
+    return positive == (face % 2 == 1) && std::abs(double(t - e.t)) <= bound;
+}
+
+double boxBound(const BoxCase &b, const ExactBoxHit &e, double eps)
+{
+    const glm::dvec3 o(b.origin), lo(b.lo), hi(b.hi);
+    const double scale
+        = std::max({glm::length(o - lo), glm::length(o - hi), glm::length(hi - lo), static_cast<double>(e.t)});
+    const glm::dvec3 hit = o + static_cast<double>(e.t) * glm::dvec3(b.direction);
+    return distanceBound(scale, hit, static_cast<double>(e.cosine), eps);
+}
+
+// The reference meets a box as its six faces (rt::boxFaces) through intersectPlane.
+std::optional<double> referenceBoxHit(const BoxCase &b)
+{
+    std::optional<double> nearest;
+    for (const Plane &face : boxFaces(Box {glm::dvec3(b.lo), glm::dvec3(b.hi), 0})) {
+        const std::optional<reference::PlaneHit> hit = reference::intersectPlane(
+            {glm::dvec3(b.origin), glm::dvec3(b.direction)}, face.point, face.width, face.height);
+        if (hit && (!nearest || hit->t < *nearest))
+            nearest = hit->t;
+    }
+    return nearest;
+}
+
+std::vector<BoxCase> boxCases()
+{
+    const glm::vec3 lo(-1.25f, -0.5f, -3.0f), hi(0.75f, 1.5f, -1.0f);
+    std::vector<BoxCase> cases = {
+        {"head-on +Z, two zero components", {-0.25f, 0.5f, 5}, {0, 0, -1}, lo, hi},
+        {"negative zero components", {-0.25f, 0.5f, 5}, {-0.0f, -0.0f, -1}, lo, hi},
+        {"oblique into -X", {-6, 0.7f, -1.7f}, unit({1, 0.1, -0.05}), lo, hi},
+        {"oblique into +X", {7, 0.2f, -2.5f}, unit({-1, 0.05, 0.04}), lo, hi},
+        {"oblique into -Y from below", {0, -7, -2}, unit({0.03, 1, -0.04}), lo, hi},
+        {"oblique into +Y from above", {0.1f, 6, -2.2f}, unit({-0.05, -1, 0.02}), lo, hi},
+        {"oblique into -Z from behind", {-0.3f, 0.4f, -9}, unit({0.02, -0.01, 1}), lo, hi},
+        {"from inside, out through +Y", {-0.25f, 0.5f, -2}, unit({0.1, 1, 0.2}), lo, hi},
+        {"from inside, out through -Z, axis-aligned", {-0.25f, 0.5f, -2}, {0, 0, -1}, lo, hi},
+        // A ray in a face's plane only touches the box (its surface, never its inside):
+        // hit or miss are both right, a hit must be at the right distance.
+        {"in the -X face's plane, along it", {-1.25f, 0.5f, 5}, {0, 0, -1}, lo, hi, false},
+        {"in the +Y face's plane, along it", {-0.25f, 1.5f, 5}, {0, 0, -1}, lo, hi, false},
+        {"parallel to +Y, 1 ulp inside its slab", {-0.25f, std::nextafter(1.5f, 0.0f), 5}, {0, 0, -1}, lo, hi},
+        {"parallel to +Y, 1 ulp outside (miss)", {-0.25f, std::nextafter(1.5f, 2.0f), 5}, {0, 0, -1}, lo, hi},
+        {"parallel, far outside (miss)", {-0.25f, 3, 5}, {0, 0, -1}, lo, hi},
+        {"on the +Z face, heading in", {-0.25f, 0.5f, -1}, {0, 0, -1}, lo, hi},
+        {"on the +Z face, heading out (miss)", {-0.25f, 0.5f, -1}, {0, 0, 1}, lo, hi},
+        {"box behind the ray (miss)", {-0.25f, 0.5f, 5}, {0, 0, 1}, lo, hi},
+        {"grazing +Y, slope 1e-2", {-0.25f, 1.57f, 5}, unit({0, -1e-2, -1}), lo, hi},
+        {"grazing +Y, slope 1e-4", {-0.25f, 1.5007f, 5}, unit({0, -1e-4, -1}), lo, hi},
+        {"at the corner (+X +Y +Z)", {3, 4, 2}, unit(glm::dvec3(hi) - glm::dvec3(3, 4, 2)), lo, hi},
+        {"at the edge of +X and +Z", {3, 0.7f, 2}, unit(glm::dvec3(0.75, 0.5, -1) - glm::dvec3(3, 0.7, 2)), lo, hi},
+        {"from 400 away", {300, 200, 200}, unit(glm::dvec3(-0.25, 0.5, -2) - glm::dvec3(300, 200, 200)), lo, hi},
+        {"box 1e-3 at 1e3", {0, 0.0004f, 0.0003f},
+            unit(glm::dvec3(1000.0005, 0.0005, 0.0005) - glm::dvec3(0, 0.0004, 0.0003)), {1000, 0, 0},
+            {1000.001f, 0.001f, 0.001f}},
+        {"ground box 1e4 wide, 30 deg down", {0, 0.5f, 0}, unit({0, -0.5, 0.866}), {-1e4f, -1e4f, -1e4f},
+            {1e4f, -1, 1e4f}},
+        {"inside a box 1e4 wide", {1, 2, 3}, unit({0.3, -0.2, 0.9}), {-1e4f, -1e4f, -1e4f}, {1e4f, 1e4f, 1e4f}},
+    };
+    return cases;
+}
+
+// ---- texel lookups: skybox and textures -------------------------------------------------
+
+// A texel value that tells texels apart: r by column, g by row, b by image.
+glm::vec3 texelValue(int column, int row, int width, int height, int image)
+{
+    return {(column + 0.5f) / width, (row + 0.5f) / height, (image + 1.0f) / 8.0f};
+}
+
+Image texelImage(int width, int height, int image)
+{
+    Image out(width, height);
+    for (int r = 0; r < height; ++r)
+        for (int c = 0; c < width; ++c)
+            out.set(c, r, texelValue(c, r, width, height, image));
+    return out;
+}
+
+void appendTexels(std::vector<glm::vec4> &texels, const Image &image)
+{
+    for (int r = 0; r < image.height; ++r)
+        for (int c = 0; c < image.width; ++c)
+            texels.emplace_back(image.at(c, r), 1.0f);
+}
+
+double maxChannelError(const glm::vec4 &shader, const glm::dvec3 &reference)
+{
+    return std::max(
+        {std::abs(shader.x - reference.x), std::abs(shader.y - reference.y), std::abs(shader.z - reference.z)});
+}
+
 } // namespace
 
 class ShaderNumericsTest : public QObject {
@@ -729,8 +931,13 @@ private slots:
     {
         // Rays at the edges and corners of a box, where two or three faces meet at u or v = 0
         // or 1: wherever exact arithmetic on the float ray hits one of the faces, the tracer
-        // hits one of them too (not necessarily the same: a hit on either side of an edge is
-        // as good). A crack would let a ray through a closed box.
+        // hits the box too (on either side of an edge is as good). A crack would let a ray
+        // through a closed box. The reference meets a box by its six faces as planes
+        // (intersectPlane), and must hit wherever exact arithmetic does, touching rays
+        // included. The shader meets it by the slab test (line_box_intersection): it must hit
+        // every ray that passes through the box's inside (a chord longer than rounding, 16
+        // eps of the distance); a ray that only touches an edge or a corner from outside has
+        // leave = enter exactly, one rounding from a miss either way, and lets nothing through.
         const Box box {{-1.25, -0.5, -3.0}, {0.75, 1.5, -1.0}, 0};
         const std::array<Plane, 6> faces = boxFaces(box);
         const glm::dvec3 lo = box.min, hi = box.max;
@@ -763,31 +970,199 @@ private slots:
                             toFloat(face.width), toFloat(face.height)});
                 }
         std::vector<GpuCase> gpu;
-        for (const PlaneCase &c : rays) {
-            const glm::vec3 normal = toFloat(glm::normalize(glm::cross(glm::dvec3(c.width), glm::dvec3(c.height))));
-            gpu.push_back(gpuCase(
-                PlaneKernel, {v4(c.origin), v4(c.direction), v4(c.point), v4(c.width), v4(c.height), v4(normal)}));
-        }
+        for (std::size_t r = 0; r < rays.size(); r += 6)
+            gpu.push_back(
+                gpuCase(BoxKernel, {v4(rays[r].origin), v4(rays[r].direction), v4(toFloat(lo)), v4(toFloat(hi))}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
-        int exactHits = 0, shaderCracks = 0, referenceCracks = 0;
+        int exactHits = 0, touching = 0, shaderCracks = 0, referenceCracks = 0;
         for (std::size_t r = 0; r < rays.size(); r += 6) {
-            bool exactHit = false, shaderHit = false, referenceHit = false;
+            bool exactHit = false, referenceHit = false;
+            const bool shaderHit = results[r / 6].a.x != 0.0f;
+            const ExactBoxHit slab
+                = exactBoxHit({QString(), rays[r].origin, rays[r].direction, toFloat(lo), toFloat(hi)});
+            const bool throughTheInside = slab.hit && double(slab.chord) > 16.0 * floatEps * double(slab.t);
             for (std::size_t f = r; f < r + 6; ++f) {
                 const PlaneCase &c = rays[f];
                 exactHit = exactHit || exactPlaneHit(c).hit;
-                shaderHit = shaderHit || results[f].a.x != 0.0f;
                 referenceHit = referenceHit
                     || reference::intersectPlane({glm::dvec3(c.origin), glm::dvec3(c.direction)}, glm::dvec3(c.point),
                         glm::dvec3(c.width), glm::dvec3(c.height));
             }
             exactHits += exactHit ? 1 : 0;
-            shaderCracks += exactHit && !shaderHit ? 1 : 0;
+            touching += exactHit && !throughTheInside ? 1 : 0;
+            shaderCracks += throughTheInside && !shaderHit ? 1 : 0;
             referenceCracks += exactHit && !referenceHit ? 1 : 0;
         }
-        qInfo("%zu rays at box edges and corners, %d hitting the box in exact arithmetic", rays.size() / 6, exactHits);
-        checkTable("line_plane_intersection over a box's six faces (shader) and intersectPlane (reference)",
+        qInfo("%zu rays at box edges and corners, %d hitting the box in exact arithmetic, %d of them only touching it",
+            rays.size() / 6, exactHits, touching);
+        checkTable(
+            "line_box_intersection, the slab test (shader), and intersectPlane over a box's six faces (reference)",
             {{QStringLiteral("rays through a crack between faces"), QStringLiteral("count"), 0.0, double(shaderCracks),
                 0.0, double(referenceCracks), 0.0, QString()}});
+    }
+
+    void boxSlabTestMatchesExactArithmetic()
+    {
+        // glsl.frag meets a box by the slab test (line_box_intersection in geometry.glsl,
+        // with slab_inverse for zero direction components), not by six plane tests: from
+        // outside and inside, along a face's plane, 1 ulp either side of a slab, from a
+        // face, at grazing angles, at an edge and a corner, tiny and huge boxes far away.
+        const std::vector<BoxCase> cases = boxCases();
+        std::vector<GpuCase> gpu;
+        for (const BoxCase &c : cases)
+            gpu.push_back(gpuCase(BoxKernel, {v4(c.origin), v4(c.direction), v4(c.lo), v4(c.hi)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const BoxCase &c = cases[i];
+            const ExactBoxHit e = exactBoxHit(c);
+            const bool shaderHit = results[i].a.x != 0.0f;
+            const std::optional<double> reference = referenceBoxHit(c);
+            QVERIFY2(isFinite(results[i].a), qPrintable(c.name));
+            rows.push_back({c.name, QStringLiteral("hit?"), e.hit ? 1.0 : 0.0,
+                shaderHit == e.hit || !c.outcomeResolvable ? 0.0 : wrongOutcome, 0.0,
+                reference.has_value() == e.hit || !c.outcomeResolvable ? 0.0 : wrongOutcome, 0.0, QString()});
+            if (!e.hit || !shaderHit)
+                continue;
+            const double bound = boxBound(c, e, floatEps);
+            rows.push_back({c.name, QStringLiteral("t"), double(e.t), std::abs(double(results[i].a.y - e.t)), bound,
+                reference ? std::abs(double(*reference - e.t)) : 0.0, boxBound(c, e, doubleEps),
+                QStringLiteral("abs")});
+            // The face the shader names (its normal and texture coordinates follow from it).
+            const int face = static_cast<int>(results[i].a.z);
+            rows.push_back({c.name, QStringLiteral("face"), double(face),
+                hitIsOnFace(c, e, face, bound) ? 0.0 : wrongOutcome, 0.0, 0.0, 0.0, QString()});
+        }
+        checkTable("line_box_intersection (shader, float, the slab test) and a box's six faces through "
+                   "intersectPlane (reference, double)",
+            rows);
+    }
+
+    void skyboxLookupMatchesTheReference()
+    {
+        // sky_texels and bilinear_texels (texels.glsl) against the reference's skyboxLookup
+        // on the same float directions and texels: every face's centre, ties between axes
+        // (table 8.19's order: X, then Y, then Z), 1 ulp off a tie, face edges and corners
+        // (clamped, not blended across faces), signed zeros, denormal and huge components,
+        // and random directions. Faces of 4 texels a side, placed after 3 other texels.
+        constexpr int side = 4, first = 3;
+        CubeMap cube;
+        std::vector<glm::vec4> texels(first, glm::vec4(9.0f));
+        for (int f = 0; f < 6; ++f) {
+            cube.faces[static_cast<std::size_t>(f)] = texelImage(side, side, f);
+            appendTexels(texels, cube.faces[static_cast<std::size_t>(f)]);
+        }
+        m_harness->setTexels(texels);
+        const float above1 = std::nextafter(1.0f, 2.0f);
+        std::vector<std::pair<QString, glm::vec3>> directions = {
+            {"+X", {1, 0, 0}},
+            {"-X", {-1, 0, 0}},
+            {"+Y", {0, 1, 0}},
+            {"-Y", {0, -1, 0}},
+            {"+Z", {0, 0, 1}},
+            {"-Z", {0, 0, -1}},
+            {"tie X = Y", {1, 1, 0}},
+            {"tie -X = Y", {-1, 1, 0}},
+            {"tie X = -Y", {1, -1, 0}},
+            {"tie Y = Z", {0, 1, 1}},
+            {"tie -Y = -Z", {0, -1, -1}},
+            {"tie X = Z", {1, 0, 1}},
+            {"tie X = -Z", {1, 0, -1}},
+            {"tie X = Y = Z", {1, 1, 1}},
+            {"tie -X = -Y = -Z", {-1, -1, -1}},
+            {"tie X = Y = -Z", {1, 1, -1}},
+            {"1 ulp past a tie, to Y", {1, above1, 0}},
+            {"1 ulp past a tie, to Z", {0, 1, above1}},
+            {"edge of +X toward +Y", {1, 0.999f, 0.3f}},
+            {"corner of +Z", {0.9999f, -0.9999f, 1}},
+            {"signed zeros, +Z", {-0.0f, -0.0f, 1}},
+            {"signed zeros, -Z", {0.0f, -0.0f, -1}},
+            {"signed zeros, +Y", {-0.0f, 1, -0.0f}},
+            {"denormal components", {1, 1e-40f, -1e-40f}},
+            {"huge components", {3e38f, 1e38f, -2e38f}},
+            {"tiny, not unit", {1e-30f, 2e-30f, -3e-30f}},
+        };
+        // Texel centres of +Z, where the filter is exact in both.
+        for (int k = 0; k < side; ++k) {
+            const float sc = 2.0f * (k + 0.5f) / side - 1.0f;
+            directions.push_back({QStringLiteral("+Z texel centre %1").arg(k), {sc, -sc, 1}});
+        }
+        std::mt19937 random(29); // fixed seed
+        std::normal_distribution<double> gauss;
+        for (int k = 0; k < 64; ++k)
+            directions.push_back(
+                {QStringLiteral("random %1").arg(k), unit({gauss(random), gauss(random), gauss(random)})});
+        std::vector<GpuCase> gpu;
+        for (const auto &[name, d] : directions)
+            gpu.push_back(gpuCase(SkyKernel, {v4(d), glm::vec4(first, side, 0, 0)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        // Bilinear weights from (sc / ma + 1) / 2 * side - 0.5: a few roundings at the scale
+        // of the side, times a texel step of at most 1 (b, the face, never blends).
+        const double bound = 16.0 * floatEps * side;
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < directions.size(); ++i) {
+            const glm::dvec3 expected = reference::skyboxLookup(cube, glm::dvec3(directions[i].second));
+            QVERIFY2(isFinite(results[i].a), qPrintable(directions[i].first));
+            rows.push_back({directions[i].first, QStringLiteral("colour"), expected.b,
+                maxChannelError(results[i].a, expected), bound, 0.0, 0.0, QStringLiteral("abs")});
+        }
+        checkTable("sky_texels + bilinear_texels (shader, float) against skyboxLookup (reference, double)", rows);
+    }
+
+    void textureFilterMatchesTheReference()
+    {
+        // texture_texels and bilinear_texels (texels.glsl) against the reference's
+        // textureLookup: texel centres, the image's edges and corners (repeat: the footprint
+        // wraps), coordinates 1 ulp either side of 0 and 1, negative, far outside [0, 1], on
+        // a 5 x 3 (not square), a 2 x 2 and a 1 x 1 texture, placed one after another.
+        const std::array<Image, 3> images {texelImage(5, 3, 0), texelImage(2, 2, 1), texelImage(1, 1, 2)};
+        std::vector<glm::vec4> texels;
+        std::vector<glm::vec4> offsetSizes;
+        for (const Image &image : images) {
+            offsetSizes.emplace_back(static_cast<float>(texels.size()), image.width, image.height, 0);
+            appendTexels(texels, image);
+        }
+        m_harness->setTexels(texels);
+        const float below1 = std::nextafter(1.0f, 0.0f), above0 = std::nextafter(0.0f, 1.0f);
+        std::vector<std::pair<QString, glm::vec2>> uvs = {
+            {"(0, 0)", {0, 0}},
+            {"(1, 1)", {1, 1}},
+            {"(0, 1)", {0, 1}},
+            {"(1, 0)", {1, 0}},
+            {"(0.5, 0.5)", {0.5f, 0.5f}},
+            {"u 1 ulp below 1", {below1, 0.5f}},
+            {"v 1 ulp below 1", {0.5f, below1}},
+            {"u 1 ulp above 0", {above0, 0.5f}},
+            {"u 1 ulp below 0", {-above0, 0.5f}},
+            {"v 1e-9 (1 - v rounds to 1)", {0.5f, 1e-9f}},
+            {"u -0.0", {-0.0f, 0.25f}},
+            {"negative (-0.25, -3.7)", {-0.25f, -3.7f}},
+            {"outside (1.75, 2.125)", {1.75f, 2.125f}},
+            {"far outside (1234.56, -987.65)", {1234.56f, -987.65f}},
+        };
+        for (int c = 0; c < 5; ++c)
+            uvs.push_back({QStringLiteral("5x3 texel centre %1").arg(c), {(c + 0.5f) / 5, (c % 3 + 0.5f) / 3}});
+        std::vector<GpuCase> gpu;
+        std::vector<std::pair<QString, std::size_t>> rowsOf; // name, image
+        for (std::size_t t = 0; t < images.size(); ++t)
+            for (const auto &[name, uv] : uvs) {
+                gpu.push_back(gpuCase(TextureKernel, {glm::vec4(uv, 0, 0), offsetSizes[t]}));
+                rowsOf.push_back({QStringLiteral("%1x%2 %3").arg(images[t].width).arg(images[t].height).arg(name), t});
+            }
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < gpu.size(); ++i) {
+            const Image &image = images[rowsOf[i].second];
+            const glm::vec2 uv(gpu[i].v[0]);
+            const glm::dvec3 expected = reference::textureLookup(image, {double(uv.x), double(uv.y)});
+            // fract(u) * size - 0.5: a few roundings at the scale of the size, times a texel
+            // step of at most 1.
+            const double bound = 16.0 * floatEps * std::max(image.width, image.height);
+            QVERIFY2(isFinite(results[i].a), qPrintable(rowsOf[i].first));
+            rows.push_back({rowsOf[i].first, QStringLiteral("colour"), expected.r,
+                maxChannelError(results[i].a, expected), bound, 0.0, 0.0, QStringLiteral("abs")});
+        }
+        checkTable("texture_texels + bilinear_texels (shader, float) against textureLookup (reference, double)", rows);
     }
 
     void reflectionIsUnitAndMirrored()
