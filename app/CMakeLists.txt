@@ -4,17 +4,16 @@
 #   skybox/    finds and reads the six cube-map faces (shared with bounce_demo)
 #   scene/     scene model and the JSON loader that validates it
 #   context/   headless GL context providers: EGL surfaceless and OSMesa
-#   gl/        the one GL renderer (shader program, scene buffers, FBO, readback)
+#   glcore/    the GL layer both programs share: function table, GlError, owned GL
+#              objects, programs, framebuffer, readback
+#   gl/        the one GL renderer (scene buffers, the ray-tracing pass, accumulation)
 #   shader/    scene features -> shader defines, glsl.frag source assembly
 #   reference/ CPU reference tracer in double precision
 #   cli/       the command-line contract (render, reference, stats)
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-# While the project is being assembled a folder joins the build once it has its CMakeLists.txt.
-foreach(module program image skybox scene context shader gl reference cli window bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+foreach(module program image skybox scene context glcore shader gl reference cli window bench)
+  add_subdirectory(${module})
 endforeach()
 
 add_executable(raytrace main.cpp)

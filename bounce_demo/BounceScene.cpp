@@ -357,7 +357,7 @@ void BounceScene::display(int width, int height)
     gl.glDisable(GL_POLYGON_OFFSET_FILL);
     gl.glDisable(GL_STENCIL_TEST);
     gl.glDisable(GL_BLEND);
-    gl.checkError("drawing the bounce scene");
+    gl.check("drawing the bounce scene");
 }
 
 } // namespace rt::bounce

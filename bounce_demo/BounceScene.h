@@ -42,7 +42,7 @@ public:
     BounceScene &operator=(const BounceScene &) = delete;
 
     // GL side, with the context current. init() loads the chosen skybox and keeps `gl`
-    // for the frames to come; it throws ImageError or GlFunctionError.
+    // for the frames to come; it throws ImageError or GlError.
     void init(const FixedFunctionGl &gl);
     void release();
     // Draws one frame into the bound framebuffer, which needs depth and 8 stencil bits.

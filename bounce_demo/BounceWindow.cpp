@@ -1,7 +1,8 @@
 #include "BounceWindow.h"
 
-#include "FrameReadback.h"
 #include "Materials.h"
+
+#include "glcore/Readback.h"
 
 #include <QCursor>
 #include <QFileInfo>
@@ -73,7 +74,7 @@ void BounceWindow::initializeGL()
         m_gl = std::make_unique<FixedFunctionGl>(
             [glContext](const char *name) { return reinterpret_cast<GlProc>(glContext->getProcAddress(name)); });
         if (glContext->format().stencilBufferSize() < 8)
-            throw GlFunctionError("the window has no 8-bit stencil buffer to clip the reflection with");
+            throw GlError("the window has no 8-bit stencil buffer to clip the reflection with");
         m_scene.init(*m_gl);
     } catch (const std::exception &e) {
         fail(QString::fromStdString(e.what()));

@@ -3,19 +3,18 @@
 #                    headless renderer, window (the tests link it)
 #   bounce_demo      the program (build/bin/bounce_demo)
 # No OpenGL::GL on the link line for calls: every GL function is resolved through the
-# drawing context (FixedFunctionGl), see FixedFunctionGl.h.
+# drawing context (rt_glcore's table and FixedFunctionGl on top of it), see FixedFunctionGl.h.
 add_library(rt_bounce STATIC
   BallPhysics.cpp
   BounceScene.cpp
   BounceWindow.cpp
   FixedFunctionGl.cpp
-  FrameReadback.cpp
   HeadlessRender.cpp
   Materials.cpp
   SkyBox.cpp
   SphereMesh.cpp)
 target_include_directories(rt_bounce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rt_bounce PUBLIC rt_context rt_skybox rt_image Qt5::Gui glm::glm PRIVATE rt_warnings)
+target_link_libraries(rt_bounce PUBLIC rt_glcore rt_context rt_skybox rt_image Qt5::Gui glm::glm PRIVATE rt_warnings)
 
 add_executable(bounce_demo main.cpp)
 target_link_libraries(bounce_demo PRIVATE rt_bounce rt_program rt_warnings)

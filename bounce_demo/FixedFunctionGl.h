@@ -1,22 +1,20 @@
-// The fixed-function OpenGL entry points the bounce demo calls, resolved through the
-// context that draws: EGL or OSMesa headless, or the Qt window's QOpenGLContext.
+// The fixed-function OpenGL entry points the bounce demo calls (glBegin, glMaterialfv,
+// glLightfv, the matrix stack, ...), on top of the project's GL function table
+// (glcore/GlFunctions.h) and in its style: resolved through the context that draws
+// (EGL or OSMesa headless, or the Qt window's QOpenGLContext), typed by GL/gl.h's
+// declarations, called as usual: gl.glBegin(GL_QUADS).
 //
-// Why a table and not the linked gl* symbols: with OSMesa the gl* symbols on the link
-// line belong to GLVND's libGL (Qt5::Gui brings it), whose stubs silently do nothing
-// without a GLX or EGL context. Calls read as usual: gl.glBegin(GL_QUADS).
+// Why a second table here and not in glcore: only the demo draws fixed-function GL, and
+// only a compatibility-profile context has these functions; the tracer's core contexts
+// resolve the shared table alone.
 #pragma once
 
-#include "context/GlProcResolver.h"
-
-#include <GL/gl.h>
-#include <GL/glext.h>
-
-#include <stdexcept>
+#include "glcore/GlFunctions.h"
 
 namespace rt::bounce {
 
-// OpenGL 1.x functions: GL/gl.h declares them, their types come from the declarations.
-#define BOUNCE_GL1_FUNCTIONS(X)                                                                                        \
+// OpenGL 1.x, removed from the core profile.
+#define BOUNCE_FIXED_FUNCTIONS(X)                                                                                      \
     X(glBegin)                                                                                                         \
     X(glEnd)                                                                                                           \
     X(glVertex3f)                                                                                                      \
@@ -32,71 +30,23 @@ namespace rt::bounce {
     X(glTranslatef)                                                                                                    \
     X(glRotatef)                                                                                                       \
     X(glScalef)                                                                                                        \
-    X(glEnable)                                                                                                        \
-    X(glDisable)                                                                                                       \
-    X(glBlendFunc)                                                                                                     \
-    X(glDepthMask)                                                                                                     \
-    X(glDepthFunc)                                                                                                     \
-    X(glColorMask)                                                                                                     \
-    X(glStencilFunc)                                                                                                   \
-    X(glStencilOp)                                                                                                     \
-    X(glClear)                                                                                                         \
-    X(glClearColor)                                                                                                    \
-    X(glClearStencil)                                                                                                  \
-    X(glClearDepth)                                                                                                    \
     X(glLightfv)                                                                                                       \
     X(glLightModelfv)                                                                                                  \
     X(glLightModeli)                                                                                                   \
     X(glMaterialfv)                                                                                                    \
-    X(glFrontFace)                                                                                                     \
     X(glShadeModel)                                                                                                    \
-    X(glViewport)                                                                                                      \
-    X(glPolygonOffset)                                                                                                 \
-    X(glGenTextures)                                                                                                   \
-    X(glDeleteTextures)                                                                                                \
-    X(glBindTexture)                                                                                                   \
-    X(glTexImage2D)                                                                                                    \
-    X(glTexParameteri)                                                                                                 \
-    X(glTexEnvi)                                                                                                       \
-    X(glPixelStorei)                                                                                                   \
-    X(glReadPixels)                                                                                                    \
-    X(glGetError)                                                                                                      \
-    X(glGetString)                                                                                                     \
-    X(glGetIntegerv)
+    X(glTexEnvi)
 
-// OpenGL 3.0 framebuffer objects, for the headless renderer: glext.h names their types.
-#define BOUNCE_GL3_FUNCTIONS(X)                                                                                        \
-    X(glGenFramebuffers, PFNGLGENFRAMEBUFFERSPROC)                                                                     \
-    X(glDeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)                                                               \
-    X(glBindFramebuffer, PFNGLBINDFRAMEBUFFERPROC)                                                                     \
-    X(glFramebufferRenderbuffer, PFNGLFRAMEBUFFERRENDERBUFFERPROC)                                                     \
-    X(glCheckFramebufferStatus, PFNGLCHECKFRAMEBUFFERSTATUSPROC)                                                       \
-    X(glGenRenderbuffers, PFNGLGENRENDERBUFFERSPROC)                                                                   \
-    X(glDeleteRenderbuffers, PFNGLDELETERENDERBUFFERSPROC)                                                             \
-    X(glBindRenderbuffer, PFNGLBINDRENDERBUFFERPROC)                                                                   \
-    X(glRenderbufferStorage, PFNGLRENDERBUFFERSTORAGEPROC)
-
-// The context lacks an entry point, or it is not the compatibility profile that
-// fixed-function GL needs; what() says which.
-class GlFunctionError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-struct FixedFunctionGl {
-    // Resolves every entry point through `resolve` with the context current, and checks
-    // that the context runs fixed-function GL. Throws GlFunctionError.
+struct FixedFunctionGl : GlFunctions {
+    // Resolves every entry point, the shared ones and these, with the context current,
+    // and checks that the context runs fixed-function GL. Throws GlError.
     explicit FixedFunctionGl(const GlProcResolver &resolve);
 
-    // Throws GlFunctionError naming `what` when glGetError reports an error.
-    void checkError(const char *what) const;
-
-#define BOUNCE_GL1_MEMBER(name) decltype(&::name) name = nullptr;
-#define BOUNCE_GL3_MEMBER(name, type) type name = nullptr;
-    BOUNCE_GL1_FUNCTIONS(BOUNCE_GL1_MEMBER)
-    BOUNCE_GL3_FUNCTIONS(BOUNCE_GL3_MEMBER)
-#undef BOUNCE_GL1_MEMBER
-#undef BOUNCE_GL3_MEMBER
+// NOLINTBEGIN(bugprone-macro-parentheses): the arguments are names to declare, not expressions
+#define BOUNCE_FIXED_MEMBER(name) decltype(&::name) name = nullptr;
+    BOUNCE_FIXED_FUNCTIONS(BOUNCE_FIXED_MEMBER)
+#undef BOUNCE_FIXED_MEMBER
+    // NOLINTEND(bugprone-macro-parentheses)
 };
 
 } // namespace rt::bounce

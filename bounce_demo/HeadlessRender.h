@@ -14,7 +14,7 @@ namespace rt::bounce {
 
 // Draws with `draw` into a width x height framebuffer object (RGBA8 colour, 24-bit
 // depth, 8-bit stencil) on the current context and reads it back, top row first.
-// Throws GlFunctionError when the FBO is incomplete or a GL call fails.
+// Throws GlError when the FBO is incomplete or a GL call fails.
 Image renderOffscreen(const FixedFunctionGl &gl, int width, int height, const std::function<void()> &draw);
 
 struct FrameRequest {
@@ -27,7 +27,7 @@ struct FrameRequest {
 
 // The scene's frame at request.time: a compatibility-profile context of the chosen
 // backend, the scene advanced in one step (the physics is exact for any step), one
-// display(). Throws GlContextError, GlFunctionError or ImageError.
+// display(). Throws GlContextError, GlError or ImageError.
 Image renderFrame(const FrameRequest &request);
 
 } // namespace rt::bounce

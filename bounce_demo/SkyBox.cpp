@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -52,17 +53,16 @@ void SkyBox::init(const FixedFunctionGl &gl, const std::string &folder)
         m_textures[slot] = createTexture2D(cube.faces[skyBoxFaceOrder[slot]]);
 }
 
-GLuint SkyBox::createTexture2D(const Image &face)
+GlTexture SkyBox::createTexture2D(const Image &face)
 {
     std::vector<unsigned char> bytes(face.pixels.size());
     for (std::size_t i = 0; i < bytes.size(); ++i) {
         const float v = face.pixels[i];
         const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-        bytes[i] = static_cast<unsigned char>(clamped * 255.0f + 0.5f);
+        bytes[i] = static_cast<unsigned char>(std::lround(clamped * 255.0f));
     }
-    GLuint texture = 0;
-    m_gl->glGenTextures(1, &texture);
-    m_gl->glBindTexture(GL_TEXTURE_2D, texture);
+    GlTexture texture(*m_gl);
+    m_gl->glBindTexture(GL_TEXTURE_2D, texture.name());
     m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     // Clamped: a face's bilinear filter must not wrap around to its opposite edge.
@@ -71,7 +71,7 @@ GLuint SkyBox::createTexture2D(const Image &face)
     m_gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     m_gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, face.width, face.height, 0, GL_RGB, GL_UNSIGNED_BYTE, bytes.data());
     m_gl->glBindTexture(GL_TEXTURE_2D, 0);
-    m_gl->checkError("uploading a skybox face");
+    m_gl->check("uploading a skybox face");
     return texture;
 }
 
@@ -87,7 +87,7 @@ void SkyBox::draw() const
     gl.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     for (std::size_t slot = 0; slot < skyBoxFaceOrder.size(); ++slot) {
         const int face = skyBoxFaceOrder[slot];
-        gl.glBindTexture(GL_TEXTURE_2D, m_textures[slot]);
+        gl.glBindTexture(GL_TEXTURE_2D, m_textures[slot].name());
         // The face's corners at (s, t) in {0, 1}^2: the cube's corners, textured by the
         // cube-map rule. (s, t) is affine on the face's plane, so GL's perspective-correct
         // interpolation reproduces the rule at every pixel.
@@ -107,9 +107,8 @@ void SkyBox::release()
 {
     if (!m_gl)
         return;
-    m_gl->glDeleteTextures(6, m_textures);
-    for (GLuint &texture : m_textures)
-        texture = 0;
+    for (GlTexture &texture : m_textures)
+        texture.reset();
     m_gl = nullptr;
     m_folder.clear();
 }

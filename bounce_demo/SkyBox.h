@@ -10,6 +10,7 @@
 
 #include "FixedFunctionGl.h"
 
+#include "glcore/GlObjects.h"
 #include "skybox/CubeMap.h"
 
 #include <array>
@@ -31,7 +32,7 @@ public:
 
     // Reads the six faces of `folder` and makes their textures, replacing any earlier
     // ones; the context must be current. Throws ImageError (a face is missing or bad)
-    // or GlFunctionError (an upload failed).
+    // or GlError (an upload failed).
     void init(const FixedFunctionGl &gl, const std::string &folder);
 
     // Draws the six faces as a cube of half-size 1 around the eye, with the current
@@ -48,12 +49,12 @@ public:
 protected:
     // Uploads one face as 8-bit RGBA, top row first, so texture t = 0 is the top row as
     // the cube-map rule wants it.
-    GLuint createTexture2D(const Image &face);
+    GlTexture createTexture2D(const Image &face);
 
 private:
     const FixedFunctionGl *m_gl = nullptr;
     std::string m_folder;
-    GLuint m_textures[6] = {}; // front, back, left, right, top, bottom (skyBoxFaceOrder)
+    std::array<GlTexture, 6> m_textures; // front, back, left, right, top, bottom (skyBoxFaceOrder)
 };
 
 } // namespace rt::bounce

@@ -19,6 +19,7 @@ function(rt_add_test name)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
 endfunction()
 
+# --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 rt_add_test(test_image_file SOURCES test_image_file.cpp)
 
@@ -27,11 +28,21 @@ rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader
 
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
+
+# --- the CPU reference tracer (app/reference): intersections, optics, lookups, light sampling, the tracer
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)
+rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)
+rt_add_test(test_reference_optics SOURCES test_reference_optics.cpp LIBS rt_reference)
+rt_add_test(test_reference_skybox_lookup SOURCES test_reference_skybox_lookup.cpp LIBS rt_reference)
+rt_add_test(test_reference_texture_lookup SOURCES test_reference_texture_lookup.cpp LIBS rt_reference)
+rt_add_test(test_reference_light_sampling SOURCES test_reference_light_sampling.cpp LIBS rt_reference)
+rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)
+
+# --- the GL layer both programs share (app/glcore): errors, framebuffer, readback
+rt_add_test(test_glcore SOURCES test_glcore.cpp LIBS rt_glcore rt_context)
 
 # --- the GL renderer (app/gl), analytic checks
 rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene)
-rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)
 
 # --- the command line (app/cli), run as a separate process
 rt_add_test(test_cli SOURCES test_cli.cpp)
@@ -40,15 +51,10 @@ target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:ra
 
 # --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
 rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
-rt_add_test(test_reference_optics SOURCES test_reference_optics.cpp LIBS rt_reference)
-rt_add_test(test_reference_skybox_lookup SOURCES test_reference_skybox_lookup.cpp LIBS rt_reference)
-rt_add_test(test_reference_texture_lookup SOURCES test_reference_texture_lookup.cpp LIBS rt_reference)
-rt_add_test(test_reference_light_sampling SOURCES test_reference_light_sampling.cpp LIBS rt_reference)
 
 # --- skyboxes: the loader (app/skybox) and the generator of the bundled images (skyboxes/generator)
 rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
-rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_reference)
 
 # --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher
 rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
@@ -103,7 +109,7 @@ endforeach()
 
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
-rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_gl rt_context rt_reference rt_shader)
+rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_glcore rt_context rt_reference rt_shader)
 rt_add_test(test_scene_invariants SOURCES test_scene_invariants.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
 rt_add_test(test_fuzz_regressions SOURCES fuzz/test_fuzz_regressions.cpp fuzz/FuzzInputs.cpp LIBS rt_scene)
 

@@ -13,8 +13,8 @@
 // Every table is printed: case, quantity, exact value, shader error, reference error,
 // bound. docs/numerical-stability.md lists the hard cases and summarises the errors.
 #include "context/HeadlessContext.h"
-#include "gl/GlFunctions.h"
-#include "gl/GlProgram.h"
+#include "glcore/GlObjects.h"
+#include "glcore/GlProgram.h"
 #include "reference/Optics.h"
 #include "reference/PlaneIntersection.h"
 #include "reference/RayOffset.h"
@@ -35,6 +35,7 @@
 #include <cfloat>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -160,52 +161,46 @@ public:
         std::string texels = assembleShader("texels.glsl", "");
         texels.erase(0, version.size());
         const std::string source = assembleShader("geometry.glsl", "") + optics + texels + harnessMain;
-        m_program = buildProgram(m_gl, {{GL_COMPUTE_SHADER, source, "the numerics harness"}}, "the numerics harness");
-        m_gl.GenBuffers(3, m_buffers);
-        m_gl.GenTextures(1, &m_texelTexture);
+        m_program.emplace(
+            m_gl, std::vector<ShaderStage> {{GL_COMPUTE_SHADER, source, "the numerics harness"}}, "the numerics harness");
+        m_caseCount = m_program->uniformLocation("case_count");
+        m_texels = m_program->uniformLocation("texels");
         setTexels({glm::vec4(0.0f)});
         m_gl.check("creating the harness");
-    }
-
-    ~ShaderHarness()
-    {
-        m_gl.DeleteTextures(1, &m_texelTexture);
-        m_gl.DeleteBuffers(3, m_buffers);
-        m_gl.DeleteProgram(m_program);
     }
 
     // The texel buffer the lookup kernels read, as glsl.frag's (RGBA32F, texture unit 1).
     void setTexels(const std::vector<glm::vec4> &texels)
     {
-        m_gl.BindBuffer(GL_TEXTURE_BUFFER, m_buffers[2]);
-        m_gl.BufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(glm::vec4)), texels.data(),
+        m_gl.glBindBuffer(GL_TEXTURE_BUFFER, m_texelBuffer.name());
+        m_gl.glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(glm::vec4)), texels.data(),
             GL_STATIC_DRAW);
-        m_gl.ActiveTexture(GL_TEXTURE1);
-        m_gl.BindTexture(GL_TEXTURE_BUFFER, m_texelTexture);
-        m_gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, m_buffers[2]);
-        m_gl.UseProgram(m_program);
-        m_gl.Uniform1i(m_gl.GetUniformLocation(m_program, "texels"), 1);
+        m_gl.glActiveTexture(GL_TEXTURE1);
+        m_gl.glBindTexture(GL_TEXTURE_BUFFER, m_texelTexture.name());
+        m_gl.glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, m_texelBuffer.name());
+        m_gl.glUseProgram(m_program->name());
+        m_gl.glUniform1i(m_texels, 1);
         m_gl.check("uploading the harness's texels");
     }
 
-    std::string renderer() const { return reinterpret_cast<const char *>(m_gl.GetString(GL_RENDERER)); }
+    std::string renderer() const { return reinterpret_cast<const char *>(m_gl.glGetString(GL_RENDERER)); }
 
     std::vector<GpuResult> run(const std::vector<GpuCase> &cases)
     {
         const GLsizeiptr caseBytes = static_cast<GLsizeiptr>(cases.size() * sizeof(GpuCase));
         const GLsizeiptr resultBytes = static_cast<GLsizeiptr>(cases.size() * sizeof(GpuResult));
-        m_gl.UseProgram(m_program);
-        m_gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, m_buffers[0]);
-        m_gl.BufferData(GL_SHADER_STORAGE_BUFFER, caseBytes, cases.data(), GL_STATIC_DRAW);
-        m_gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m_buffers[0]);
-        m_gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, m_buffers[1]);
-        m_gl.BufferData(GL_SHADER_STORAGE_BUFFER, resultBytes, nullptr, GL_DYNAMIC_READ);
-        m_gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m_buffers[1]);
-        m_gl.Uniform1i(m_gl.GetUniformLocation(m_program, "case_count"), static_cast<GLint>(cases.size()));
-        m_gl.DispatchCompute(static_cast<GLuint>((cases.size() + 63) / 64), 1, 1);
-        m_gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        m_gl.glUseProgram(m_program->name());
+        m_gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, m_cases.name());
+        m_gl.glBufferData(GL_SHADER_STORAGE_BUFFER, caseBytes, cases.data(), GL_STATIC_DRAW);
+        m_gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m_cases.name());
+        m_gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, m_results.name());
+        m_gl.glBufferData(GL_SHADER_STORAGE_BUFFER, resultBytes, nullptr, GL_DYNAMIC_READ);
+        m_gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m_results.name());
+        m_gl.glUniform1i(m_caseCount, static_cast<GLint>(cases.size()));
+        m_gl.glDispatchCompute(static_cast<GLuint>((cases.size() + 63) / 64), 1, 1);
+        m_gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         std::vector<GpuResult> results(cases.size());
-        m_gl.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, resultBytes, results.data());
+        m_gl.glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, resultBytes, results.data());
         m_gl.check("running the harness");
         return results;
     }
@@ -213,9 +208,13 @@ public:
 private:
     std::unique_ptr<HeadlessContext> m_context;
     GlFunctions m_gl;
-    GLuint m_program = 0;
-    GLuint m_buffers[3] = {}; // cases, results, texels
-    GLuint m_texelTexture = 0; // the buffer texture over the texels
+    GlBuffer m_cases {m_gl};
+    GlBuffer m_results {m_gl};
+    GlBuffer m_texelBuffer {m_gl};
+    GlTexture m_texelTexture {m_gl};
+    std::optional<GlProgram> m_program;
+    GLint m_caseCount = -1;
+    GLint m_texels = -1;
 };
 
 // ---- the printed table ---------------------------------------------------------------------

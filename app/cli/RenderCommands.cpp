@@ -2,7 +2,6 @@
 
 #include "cli/BuiltinScene.h"
 #include "cli/FrameTiming.h"
-#include "gl/GlFunctions.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
 #include "reference/ReferenceTracer.h"

@@ -1,41 +1,49 @@
 #include "gl/RayRenderer.h"
 
-#include "gl/GlFunctions.h"
-#include "gl/GlProgram.h"
 #include "gl/SceneBuffers.h"
+#include "glcore/Framebuffer.h"
+#include "glcore/GlObjects.h"
+#include "glcore/GlProgram.h"
+#include "glcore/Readback.h"
 #include "shader/ShaderSource.h"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace rt {
 
 namespace {
 
-enum BufferBinding { Materials, Spheres, Planes, Boxes, Lights, Textures, Texels, QueueOverflows, BufferCount };
+// The binding = N of each of glsl.frag's uniform blocks.
+enum BlockBinding : GLuint { Materials, Spheres, Planes, Boxes, Lights, Textures, BlockCount };
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
 template<typename T>
-void uploadBlock(const GlFunctions &gl, GLuint buffer, GLuint binding, const std::vector<T> &data, int capacity)
+void uploadBlock(
+    const GlFunctions &gl, const GlBuffer &buffer, GLuint binding, const std::vector<T> &data, int capacity)
 {
     std::vector<T> padded(static_cast<std::size_t>(capacity));
     std::copy_n(data.begin(), std::min(data.size(), padded.size()), padded.begin());
-    gl.BindBuffer(GL_UNIFORM_BUFFER, buffer);
-    gl.BufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(padded.size() * sizeof(T)), padded.data(), GL_STATIC_DRAW);
-    gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, buffer);
+    gl.glBindBuffer(GL_UNIFORM_BUFFER, buffer.name());
+    gl.glBufferData(
+        GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(padded.size() * sizeof(T)), padded.data(), GL_STATIC_DRAW);
+    gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, buffer.name());
 }
 
 // All textures' texels as one RGBA32F buffer texture (glsl.frag filters them itself).
-void uploadTexels(const GlFunctions &gl, GLuint buffer, GLuint texture, const std::vector<glm::vec4> &texels)
+void uploadTexels(
+    const GlFunctions &gl, const GlBuffer &buffer, const GlTexture &texture, const std::vector<glm::vec4> &texels)
 {
     const glm::vec4 none(0.0f); // a buffer texture needs some storage even with no textures
-    gl.BindBuffer(GL_TEXTURE_BUFFER, buffer);
-    gl.BufferData(GL_TEXTURE_BUFFER,
+    gl.glBindBuffer(GL_TEXTURE_BUFFER, buffer.name());
+    gl.glBufferData(GL_TEXTURE_BUFFER,
         static_cast<GLsizeiptr>(std::max<std::size_t>(texels.size(), 1) * sizeof(glm::vec4)),
         texels.empty() ? &none : texels.data(), GL_STATIC_DRAW);
-    gl.BindTexture(GL_TEXTURE_BUFFER, texture);
-    gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer);
+    gl.glBindTexture(GL_TEXTURE_BUFFER, texture.name());
+    gl.glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer.name());
 }
 
 bool sameImage(const Image &a, const Image &b)
@@ -61,56 +69,99 @@ bool sameImages(const Scene &a, const Scene &b)
     return true;
 }
 
-} // namespace
-
-RayRenderer::RayRenderer(const GlProcResolver &resolver)
-    : m_gl(std::make_unique<GlFunctions>(resolver))
+// The float colour target `target`, (re)made when it is missing or of another size.
+const Framebuffer &floatTarget(const GlFunctions &gl, std::optional<Framebuffer> &target, int width, int height)
 {
-    m_gl->GenVertexArrays(1, &m_vertexArray);
-    m_gl->GenBuffers(BufferCount, m_buffers);
-    m_gl->GenTextures(1, &m_texelTexture);
-    GLint maxTexels = 0;
-    m_gl->GetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-    m_maxTexels = static_cast<std::size_t>(std::max(maxTexels, 0));
-    m_gl->check("creating the renderer's GL objects");
+    if (!target || target->width() != width || target->height() != height) {
+        target.reset(); // the old one goes before the new one is made
+        target.emplace(gl, width, height, GL_RGBA32F);
+    }
+    return *target;
 }
 
-RayRenderer::~RayRenderer()
+} // namespace
+
+// A ray-tracing program and its uniforms' locations, looked up once when it is built.
+struct RayRenderer::TracerProgram {
+    explicit TracerProgram(GlProgram linked)
+        : program(std::move(linked))
+    {
+    }
+
+    GlProgram program;
+    GLint imageSize = program.uniformLocation("image_size");
+    GLint cameraRight = program.uniformLocation("camera_right");
+    GLint cameraUp = program.uniformLocation("camera_up");
+    GLint cameraForward = program.uniformLocation("camera_forward");
+    GLint sphereCount = program.uniformLocation("sphere_count");
+    GLint planeCount = program.uniformLocation("plane_count");
+    GLint boxCount = program.uniformLocation("box_count");
+    GLint lightCount = program.uniformLocation("light_count");
+    GLint sceneAmbient = program.uniformLocation("scene_ambient");
+    GLint maxDepth = program.uniformLocation("max_depth");
+    GLint minPower = program.uniformLocation("min_power");
+    GLint samplesPerPixel = program.uniformLocation("samples_per_pixel");
+    GLint passIndex = program.uniformLocation("pass_index");
+    GLint queueSize = program.uniformLocation("queue_size");
+    GLint skyFaces = program.uniformLocation("sky_faces");
+    GLint texels = program.uniformLocation("texels");
+};
+
+struct RayRenderer::GlState {
+    explicit GlState(const GlProcResolver &resolver)
+        : gl(resolver)
+    {
+    }
+
+    GlFunctions gl; // first: every object below is deleted through it
+    GlVertexArray vertexArray {gl}; // empty: the full-screen triangle comes from gl_VertexID
+    std::array<GlBuffer, BlockCount> blocks {
+        GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by BlockBinding
+    GlBuffer texels {gl}; // every texture's and the skybox's texels
+    GlTexture texelTexture {gl}; // the buffer texture over texels
+    GlBuffer queueOverflows {gl}; // glsl.frag's atomic counter queue_overflows
+    std::map<std::string, TracerProgram> programs; // by the feature defines they were built with
+    std::optional<Framebuffer> target; // renderImage's
+    std::optional<Framebuffer> accumulation; // drawProgressive's running mean
+};
+
+RayRenderer::RayRenderer(const GlProcResolver &resolver)
+    : m_gl(std::make_unique<GlState>(resolver))
 {
-    for (const auto &entry : m_programs)
-        m_gl->DeleteProgram(entry.second);
-    m_gl->DeleteBuffers(BufferCount, m_buffers);
-    m_gl->DeleteTextures(1, &m_texelTexture);
-    m_gl->DeleteVertexArrays(1, &m_vertexArray);
-    for (unsigned framebuffer : {m_targetFramebuffer, m_accumulationFramebuffer})
-        if (framebuffer)
-            m_gl->DeleteFramebuffers(1, &framebuffer);
-    for (unsigned texture : {m_targetTexture, m_accumulationTexture})
-        if (texture)
-            m_gl->DeleteTextures(1, &texture);
+    const GlFunctions &gl = m_gl->gl;
+    GLint maxTexels = 0;
+    gl.glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    m_maxTexels = static_cast<std::size_t>(std::max(maxTexels, 0));
+    gl.check("creating the renderer's GL objects");
+}
+
+RayRenderer::~RayRenderer() = default;
+
+std::size_t RayRenderer::cachedProgramCount() const
+{
+    return m_gl->programs.size();
 }
 
 std::string RayRenderer::glRenderer() const
 {
-    return reinterpret_cast<const char *>(m_gl->GetString(GL_RENDERER));
+    return reinterpret_cast<const char *>(m_gl->gl.glGetString(GL_RENDERER));
 }
 
 std::string RayRenderer::glVersion() const
 {
-    return reinterpret_cast<const char *>(m_gl->GetString(GL_VERSION));
+    return reinterpret_cast<const char *>(m_gl->gl.glGetString(GL_VERSION));
 }
 
-unsigned RayRenderer::programFor(const ShaderFeatures &features)
+const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &features)
 {
     const std::string defines = features.defines();
-    if (const auto found = m_programs.find(defines); found != m_programs.end())
+    if (const auto found = m_gl->programs.find(defines); found != m_gl->programs.end())
         return found->second;
-    const GLuint program = buildProgram(*m_gl,
+    GlProgram program(m_gl->gl,
         {{GL_VERTEX_SHADER, assembleShader("fullscreen.vert", ""), "fullscreen.vert"},
             {GL_FRAGMENT_SHADER, assembleShader("glsl.frag", defines), "glsl.frag"}},
         "the ray-tracing program");
-    m_programs.emplace(defines, program);
-    return program;
+    return m_gl->programs.try_emplace(defines, std::move(program)).first->second;
 }
 
 void RayRenderer::setScene(const Scene &scene, bool specialize)
@@ -127,14 +178,14 @@ void RayRenderer::setScene(const Scene &scene, bool specialize)
     if (const std::size_t texels = packedTexelCount(scene); texels > m_maxTexels)
         throw GlError("the scene's textures and skybox have " + std::to_string(texels)
             + " texels; this GL's buffer textures hold at most " + std::to_string(m_maxTexels));
-    const unsigned program = programFor(features); // may throw: keep the old scene then
+    const TracerProgram &program = programFor(features); // may throw: keep the old scene then
     // Packing and copying the texels (megabytes for a skybox) is skipped when they are
     // the ones already uploaded: the bench sets one scene's variants over and over.
     const bool imagesChanged = !m_imagesUploaded || !sameImages(scene, m_scene);
     m_scene = scene;
     m_features = features;
     m_startingDefines = startingDefines;
-    m_program = program;
+    m_program = &program;
     if (imagesChanged)
         uploadImages();
     m_imagesUploaded = true;
@@ -152,25 +203,26 @@ void RayRenderer::setCamera(const Camera &camera)
 void RayRenderer::uploadGeometry()
 {
     const PackedScene packed = packScene(m_scene, m_scene.camera.position);
-    const GlFunctions &gl = *m_gl;
-    uploadBlock(gl, m_buffers[Materials], Materials, packed.materials, gpuCapacity::materials);
-    uploadBlock(gl, m_buffers[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
-    uploadBlock(gl, m_buffers[Planes], Planes, packed.planes, gpuCapacity::planes);
-    uploadBlock(gl, m_buffers[Boxes], Boxes, packed.boxes, gpuCapacity::boxes);
-    uploadBlock(gl, m_buffers[Lights], Lights, packed.lights, gpuCapacity::lights);
+    const GlFunctions &gl = m_gl->gl;
+    const auto &blocks = m_gl->blocks;
+    uploadBlock(gl, blocks[Materials], Materials, packed.materials, gpuCapacity::materials);
+    uploadBlock(gl, blocks[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
+    uploadBlock(gl, blocks[Planes], Planes, packed.planes, gpuCapacity::planes);
+    uploadBlock(gl, blocks[Boxes], Boxes, packed.boxes, gpuCapacity::boxes);
+    uploadBlock(gl, blocks[Lights], Lights, packed.lights, gpuCapacity::lights);
     gl.check("uploading the scene");
 }
 
 void RayRenderer::uploadImages()
 {
-    const GlFunctions &gl = *m_gl;
+    const GlFunctions &gl = m_gl->gl;
     // Textures and the skybox's faces live in one buffer texture and are filtered by
     // glsl.frag itself, with the weights and the face rule the CPU reference uses
     // (docs/tracing-conventions.md); llvmpipe's cube-map sampler cost more than the
     // four fetches (docs/performance.md).
     const PackedTextures packed = packTextures(m_scene);
-    uploadBlock(gl, m_buffers[Textures], Textures, packed.textures, gpuCapacity::textures);
-    uploadTexels(gl, m_buffers[Texels], m_texelTexture, packed.texels);
+    uploadBlock(gl, m_gl->blocks[Textures], Textures, packed.textures, gpuCapacity::textures);
+    uploadTexels(gl, m_gl->texels, m_gl->texelTexture, packed.texels);
     m_skyFaces = packed.skyFaces;
     gl.check("uploading the textures and the skybox");
 }
@@ -190,126 +242,92 @@ void RayRenderer::growQueue()
 {
     ShaderFeatures grown = m_features;
     grown.queueSize = std::min(2 * m_features.queueSize, m_scene.render.queueSize);
-    m_program = programFor(grown);
+    m_program = &programFor(grown);
     m_features = grown;
     m_grownQueueEntries[m_startingDefines] = grown.queueSize;
 }
 
 bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
 {
-    const GlFunctions &gl = *m_gl;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    gl.Viewport(0, 0, width, height);
-    gl.UseProgram(m_program);
+    const GlFunctions &gl = m_gl->gl;
+    const TracerProgram &program = *m_program;
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.glViewport(0, 0, width, height);
+    gl.glUseProgram(program.program.name());
     const CameraFrame frame = cameraFrame(m_scene.camera, static_cast<double>(width) / height);
-    auto location = [&](const char *name) { return gl.GetUniformLocation(m_program, name); };
-    gl.Uniform2f(location("image_size"), static_cast<float>(width), static_cast<float>(height));
-    gl.Uniform3f(location("camera_right"), frame.right.x, frame.right.y, frame.right.z);
-    gl.Uniform3f(location("camera_up"), frame.up.x, frame.up.y, frame.up.z);
-    gl.Uniform3f(location("camera_forward"), frame.forward.x, frame.forward.y, frame.forward.z);
-    gl.Uniform1i(location("sphere_count"), static_cast<int>(m_scene.spheres.size()));
-    gl.Uniform1i(location("plane_count"), static_cast<int>(m_scene.planes.size()));
-    gl.Uniform1i(location("box_count"), static_cast<int>(m_scene.boxes.size()));
-    gl.Uniform1i(location("light_count"), static_cast<int>(m_scene.lights.size()));
+    gl.glUniform2f(program.imageSize, static_cast<float>(width), static_cast<float>(height));
+    gl.glUniform3f(program.cameraRight, frame.right.x, frame.right.y, frame.right.z);
+    gl.glUniform3f(program.cameraUp, frame.up.x, frame.up.y, frame.up.z);
+    gl.glUniform3f(program.cameraForward, frame.forward.x, frame.forward.y, frame.forward.z);
+    gl.glUniform1i(program.sphereCount, static_cast<int>(m_scene.spheres.size()));
+    gl.glUniform1i(program.planeCount, static_cast<int>(m_scene.planes.size()));
+    gl.glUniform1i(program.boxCount, static_cast<int>(m_scene.boxes.size()));
+    gl.glUniform1i(program.lightCount, static_cast<int>(m_scene.lights.size()));
     const glm::vec3 ambient(m_scene.ambient);
-    gl.Uniform3f(location("scene_ambient"), ambient.x, ambient.y, ambient.z);
-    gl.Uniform1i(location("max_depth"), m_scene.render.maxDepth);
-    gl.Uniform1f(location("min_power"), static_cast<float>(m_scene.render.minPower));
-    gl.Uniform1i(location("samples_per_pixel"), m_scene.render.samplesPerPixel);
-    gl.Uniform1i(location("pass_index"), pass);
-    gl.Uniform1i(location("queue_size"), m_scene.render.queueSize);
+    gl.glUniform3f(program.sceneAmbient, ambient.x, ambient.y, ambient.z);
+    gl.glUniform1i(program.maxDepth, m_scene.render.maxDepth);
+    gl.glUniform1f(program.minPower, static_cast<float>(m_scene.render.minPower));
+    gl.glUniform1i(program.samplesPerPixel, m_scene.render.samplesPerPixel);
+    gl.glUniform1i(program.passIndex, pass);
+    gl.glUniform1i(program.queueSize, m_scene.render.queueSize);
     const GLuint noOverflows = 0;
-    gl.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_buffers[QueueOverflows]);
-    gl.BufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noOverflows, &noOverflows, GL_DYNAMIC_READ);
-    gl.BindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_buffers[QueueOverflows]);
-    gl.Uniform2i(location("sky_faces"), m_skyFaces.x, m_skyFaces.y);
-    for (GLuint binding = 0; binding < Texels; ++binding)
-        gl.BindBufferBase(GL_UNIFORM_BUFFER, binding, m_buffers[binding]);
-    gl.ActiveTexture(GL_TEXTURE1);
-    gl.BindTexture(GL_TEXTURE_BUFFER, m_texelTexture);
-    gl.Uniform1i(location("texels"), 1);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindVertexArray(m_vertexArray);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->queueOverflows.name());
+    gl.glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noOverflows, &noOverflows, GL_DYNAMIC_READ);
+    gl.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_gl->queueOverflows.name());
+    gl.glUniform2i(program.skyFaces, m_skyFaces.x, m_skyFaces.y);
+    for (GLuint binding = 0; binding < BlockCount; ++binding)
+        gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, m_gl->blocks[binding].name());
+    gl.glActiveTexture(GL_TEXTURE1);
+    gl.glBindTexture(GL_TEXTURE_BUFFER, m_gl->texelTexture.name());
+    gl.glUniform1i(program.texels, 1);
+    gl.glActiveTexture(GL_TEXTURE0);
+    gl.glBindVertexArray(m_gl->vertexArray.name());
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");
     if (!queueCanGrow())
         return false; // the queue has all the scene's entries: nothing can overflow
     GLuint overflows = 0;
-    gl.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl.BindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_buffers[QueueOverflows]);
-    gl.GetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof overflows, &overflows);
+    gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->queueOverflows.name());
+    gl.glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof overflows, &overflows);
     gl.check("reading the queue's overflow count");
     return overflows > 0;
 }
 
-void RayRenderer::ensureFloatTarget(FloatTarget target, int width, int height)
-{
-    if (target.framebuffer && target.width == width && target.height == height)
-        return;
-    const GlFunctions &gl = *m_gl;
-    if (!target.framebuffer) {
-        gl.GenFramebuffers(1, &target.framebuffer);
-        gl.GenTextures(1, &target.texture);
-    }
-    gl.BindTexture(GL_TEXTURE_2D, target.texture);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.texture, 0);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw GlError(
-            "the float framebuffer of " + std::to_string(width) + "x" + std::to_string(height) + " is not complete");
-    gl.check("creating the float framebuffer");
-    target.width = width;
-    target.height = height;
-}
-
 Image RayRenderer::renderImage(int width, int height)
 {
-    ensureFloatTarget({m_targetFramebuffer, m_targetTexture, m_targetWidth, m_targetHeight}, width, height);
-    draw(m_targetFramebuffer, width, height);
-    const GlFunctions &gl = *m_gl;
-    std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
-    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba.data());
-    gl.check("reading the frame back");
-    // GL's rows count from the bottom; images are stored top row first.
-    Image image(width, height);
-    for (int y = 0; y < height; ++y) {
-        const float *row = &rgba[static_cast<std::size_t>(height - 1 - y) * width * 4];
-        for (int x = 0; x < width; ++x)
-            image.set(x, y, {row[x * 4], row[x * 4 + 1], row[x * 4 + 2]});
-    }
-    return image;
+    const Framebuffer &target = floatTarget(m_gl->gl, m_gl->target, width, height);
+    draw(target.name(), width, height);
+    return readColorBuffer(m_gl->gl, width, height);
 }
 
 void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, int renderWidth, int renderHeight)
 {
-    const GlFunctions &gl = *m_gl;
-    if (m_accumulationWidth != renderWidth || m_accumulationHeight != renderHeight)
+    const GlFunctions &gl = m_gl->gl;
+    const std::optional<Framebuffer> &previous = m_gl->accumulation;
+    if (!previous || previous->width() != renderWidth || previous->height() != renderHeight)
         m_passes = 0;
-    ensureFloatTarget({m_accumulationFramebuffer, m_accumulationTexture, m_accumulationWidth, m_accumulationHeight},
-        renderWidth, renderHeight);
+    const GLuint accumulation = floatTarget(gl, m_gl->accumulation, renderWidth, renderHeight).name();
     // Running mean by blending: mean_k = mean_(k-1) (1 - w) + pass_k w with w = 1/(k+1);
     // pass 0 (w = 1) overwrites whatever was there.
     const float weight = 1.0f / static_cast<float>(m_passes + 1);
-    gl.Enable(GL_BLEND);
-    gl.BlendColor(0.0f, 0.0f, 0.0f, weight);
-    gl.BlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    while (drawPass(m_accumulationFramebuffer, renderWidth, renderHeight, m_passes)) {
+    gl.glEnable(GL_BLEND);
+    gl.glBlendColor(0.0f, 0.0f, 0.0f, weight);
+    gl.glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    while (drawPass(accumulation, renderWidth, renderHeight, m_passes)) {
         // The pass is already blended in: start the mean again with the larger queue.
         growQueue();
         m_passes = 0;
-        gl.BlendColor(0.0f, 0.0f, 0.0f, 1.0f);
+        gl.glBlendColor(0.0f, 0.0f, 0.0f, 1.0f);
     }
-    gl.Disable(GL_BLEND);
+    gl.glDisable(GL_BLEND);
     ++m_passes;
     // Show it, scaled (bilinear) when the internal resolution is below the window's.
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_accumulationFramebuffer);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    gl.BlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation);
+    gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    gl.glBlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
         renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.check("showing the accumulated frame");
 }
 

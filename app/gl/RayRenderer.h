@@ -19,8 +19,6 @@
 
 namespace rt {
 
-struct GlFunctions;
-
 class RayRenderer {
 public:
     explicit RayRenderer(const GlProcResolver &resolver);
@@ -56,20 +54,17 @@ public:
     const ShaderFeatures &features() const { return m_features; }
     std::string glRenderer() const;
     std::string glVersion() const;
-    std::size_t cachedProgramCount() const { return m_programs.size(); }
+    std::size_t cachedProgramCount() const;
 
 private:
-    unsigned programFor(const ShaderFeatures &features);
+    struct TracerProgram;
+    // The GL objects, the programs and the render targets: defined in RayRenderer.cpp,
+    // so that GL's headers stay out of this one (Qt's GUI code includes it).
+    struct GlState;
+
+    const TracerProgram &programFor(const ShaderFeatures &features);
     void uploadGeometry();
     void uploadImages();
-    // A float colour target, referring to the renderer's members it keeps up to date.
-    struct FloatTarget {
-        unsigned &framebuffer;
-        unsigned &texture;
-        int &width;
-        int &height;
-    };
-    void ensureFloatTarget(FloatTarget target, int width, int height);
     // One full-screen pass; true when some pixel wanted more queue entries than the
     // program has (the pass is then not the contract's image and must be traced again).
     bool drawPass(unsigned framebuffer, int width, int height, int pass);
@@ -77,24 +72,16 @@ private:
     // Doubles the compiled queue entries, up to the scene's queue_size (glsl.frag's QMAX).
     void growQueue();
 
-    std::unique_ptr<GlFunctions> m_gl;
-    std::map<std::string, unsigned> m_programs; // by the feature defines they were built with
+    std::unique_ptr<GlState> m_gl;
     // Queue entries a feature set grew to, by the defines setScene started it with.
     std::map<std::string, int> m_grownQueueEntries;
     std::string m_startingDefines;
-    unsigned m_program = 0;
-    unsigned m_vertexArray = 0;
-    unsigned m_buffers[8] = {}; // materials spheres planes boxes lights textures texels queue-overflow counter
-    unsigned m_texelTexture = 0; // buffer texture over the texel buffer
+    const TracerProgram *m_program = nullptr;
     glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces
     bool m_imagesUploaded = false;
     std::size_t m_maxTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
-    unsigned m_targetFramebuffer = 0, m_targetTexture = 0;
-    int m_targetWidth = 0, m_targetHeight = 0;
     Scene m_scene;
     ShaderFeatures m_features;
-    unsigned m_accumulationFramebuffer = 0, m_accumulationTexture = 0;
-    int m_accumulationWidth = 0, m_accumulationHeight = 0;
     int m_passes = 0;
 };
 

@@ -1,0 +1,5 @@
+# The GL layer both programs share: the function table and GlError, owned GL objects,
+# programs, the off-screen framebuffer and the readback (no scene, no shader text).
+add_library(rt_glcore STATIC GlFunctions.cpp GlProgram.cpp Framebuffer.cpp Readback.cpp)
+target_include_directories(rt_glcore PUBLIC ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(rt_glcore PUBLIC rt_image PRIVATE rt_warnings)
