@@ -23,9 +23,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # OpenImageIO's CMake config on Debian 12 names a missing include dir; pkg-config is clean.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-# Warnings are errors, per target (no global flags leak into third-party code).
+# Warnings are errors, per target (no global flags leak into third-party code), in every
+# build, CI's included. Third-party headers (Qt, GLM, OpenImageIO) come from imported
+# targets or /usr/include, which the compiler treats as system headers: their warnings
+# are theirs, not ours, and need no flag turned off here.
 add_library(rt_warnings INTERFACE)
-target_compile_options(rt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy)
+target_compile_options(rt_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
 if(RT_SANITIZE)
   target_compile_options(rt_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(rt_warnings INTERFACE -fsanitize=address,undefined)
