@@ -1,4 +1,4 @@
-// The scene as the GPU reads it: std430 arrays in camera-relative single precision.
+// The scene as the GPU reads it: std140 uniform blocks in camera-relative single precision.
 //
 // Pure C++ (no GL) so the packing is testable. Positions are shifted by the camera
 // position in double precision before they become floats: a scene far from the origin
@@ -18,8 +18,8 @@
 
 namespace rt {
 
-// Each struct mirrors the one of the same name in glsl.frag (std140 = std430 here:
-// every member is a 16-byte vector).
+// Each struct mirrors the one of the same name in glsl.frag's uniform blocks (std140:
+// every member is a 16-byte vector, so std140's array stride is the C++ struct's size).
 struct GpuMaterial {
     glm::vec4 ambientPhong; // xyz ambient, w phong_factor
     glm::vec4 diffuseEta; // xyz diffuse, w eta
@@ -56,9 +56,9 @@ struct PackedScene {
     std::vector<GpuLight> lights;
 };
 
-// Geometry and lights relative to cameraPosition, materials as they are: re-packed
-// whenever the camera moves.
-PackedScene packScene(const Scene &scene, const glm::dvec3 &cameraPosition);
+// Geometry and lights relative to origin (the camera's position), materials as they
+// are: re-packed whenever the camera moves.
+PackedScene packScene(const Scene &scene, const glm::dvec3 &origin);
 
 // The textures and the skybox, packed once per scene (they do not move with the camera).
 struct PackedTextures {

@@ -55,8 +55,8 @@ public:
     RayWindow(const Scene &scene, const QString &scenePath);
     ~RayWindow() override;
 
-    // OpenGL 4.5 core: the renderer's SSBOs and #version 450; QPainter draws the overlay
-    // on the same context.
+    // OpenGL 4.5 core: #version 450 and the renderer's uniform blocks, texel buffer and
+    // atomic counter; QPainter draws the overlay on the same context.
     static QSurfaceFormat requiredFormat();
 
     // The document's setTrack: tracking captures the cursor, hides it and lets its
