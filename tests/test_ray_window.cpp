@@ -488,13 +488,15 @@ private slots:
         // A save that names a damaged image (the 368-byte PNG whose text chunk claims
         // 1.7 GB): refused from the image's header, the last good scene stays.
         refused.clear();
-        const QString damaged = test::testDataDir()
-            + QStringLiteral("/fuzz_regressions/image_loading/png-text-chunk-claims-1.7-GB.png");
+        const QString damaged
+            = test::testDataDir() + QStringLiteral("/fuzz_regressions/image_loading/png-text-chunk-claims-1.7-GB.png");
         writeFile(path,
-            QByteArray(json).replace("\"shininess\": 32 }", "\"shininess\": 32, \"texture\": \"" + damaged.toUtf8() + "\" }"));
+            QByteArray(json).replace(
+                "\"shininess\": 32 }", "\"shininess\": 32, \"texture\": \"" + damaged.toUtf8() + "\" }"));
         QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 5000);
         qInfo("shown for a save naming a damaged image: %s", qPrintable(m_window->errorText()));
-        QVERIFY2(m_window->errorText().contains(QLatin1String("materials.red.texture")), qPrintable(m_window->errorText()));
+        QVERIFY2(
+            m_window->errorText().contains(QLatin1String("materials.red.texture")), qPrintable(m_window->errorText()));
         QVERIFY2(m_window->errorText().contains(QLatin1String("damaged PNG")), qPrintable(m_window->errorText()));
         QCOMPARE(m_window->scene().spheres[0].radius, 0.6);
 

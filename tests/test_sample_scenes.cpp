@@ -55,22 +55,22 @@ struct TracerBackend {
     }
 };
 
-}  // namespace
+} // namespace
 
 class SampleScenesTest : public QObject {
     Q_OBJECT
     std::unique_ptr<TracerBackend> m_egl, m_osmesa;
 
     void checkDifference(const QString &name, const Image &actual, const Image &expected, double psnrAtLeast,
-                         double threshold, double fractionAtMost)
+        double threshold, double fractionAtMost)
     {
         const ImageDifference d = compareImages(actual, expected, threshold);
         qInfo("%s: %s", qPrintable(name), d.summary().c_str());
         const bool ok = d.nonFinite == 0 && d.psnr >= psnrAtLeast && d.fractionOver <= fractionAtMost;
         if (!ok) {
             const QString folder = test::saveFailedComparison(name, actual, expected);
-            QFAIL(qPrintable(name + QStringLiteral(" differs: ") + QString::fromStdString(d.summary()) +
-                             QStringLiteral("; images in ") + folder));
+            QFAIL(qPrintable(name + QStringLiteral(" differs: ") + QString::fromStdString(d.summary())
+                + QStringLiteral("; images in ") + folder));
         }
     }
 
@@ -90,7 +90,8 @@ private slots:
     void everySampleSceneMatchesReferenceAndBackends_data()
     {
         QTest::addColumn<QString>("path");
-        const QStringList files = QDir(test::scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+        const QStringList files
+            = QDir(test::scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
         QVERIFY2(files.size() >= 8, "scenes/ holds the sample scenes");
         for (const QString &file : files)
             QTest::newRow(qPrintable(file)) << test::scenesDir() + QLatin1Char('/') + file;
@@ -106,7 +107,8 @@ private slots:
         const Image full = m_egl->render(scene, false);
         const Image osmesa = m_osmesa->render(scene, true);
         QCOMPARE(countNonFinite(reference), 0LL);
-        checkDifference(name + QStringLiteral("-glsl-vs-reference"), egl, reference, minPsnr, edgeThreshold, maxEdgeFraction);
+        checkDifference(
+            name + QStringLiteral("-glsl-vs-reference"), egl, reference, minPsnr, edgeThreshold, maxEdgeFraction);
         checkDifference(name + QStringLiteral("-osmesa-vs-egl"), osmesa, egl, 0.0, backendTolerance, 0.0);
         checkDifference(name + QStringLiteral("-full-vs-specialised"), full, egl, 0.0, specialisationTolerance, 0.0);
     }

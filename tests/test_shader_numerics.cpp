@@ -161,8 +161,8 @@ public:
         std::string texels = assembleShader("texels.glsl", "");
         texels.erase(0, version.size());
         const std::string source = assembleShader("geometry.glsl", "") + optics + texels + harnessMain;
-        m_program.emplace(
-            m_gl, std::vector<ShaderStage> {{GL_COMPUTE_SHADER, source, "the numerics harness"}}, "the numerics harness");
+        m_program.emplace(m_gl, std::vector<ShaderStage> {{GL_COMPUTE_SHADER, source, "the numerics harness"}},
+            "the numerics harness");
         m_caseCount = m_program->uniformLocation("case_count");
         m_texels = m_program->uniformLocation("texels");
         setTexels({glm::vec4(0.0f)});
