@@ -10,9 +10,10 @@
 #include <QFile>
 #include <QJsonDocument>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -33,23 +34,33 @@ bool pixelOver(const Image &a, const Image &b, int x, int y, double threshold)
     return false;
 }
 
-// The camera moved and turned by `shift` of the viewing distance, its position and its
-// target each toward a corner of a tetrahedron (a different one): no direction rounding
-// could take is far from one of them. Turning matters where a ray meets a surface at a
-// grazing angle, where the shader's errors along the surface grow as 1/cos of incidence
-// (the edge slack of line_plane_intersection among them), as a turned ray's hit does.
-std::array<Scene, 4> shiftedCameras(const Scene &scene, double shift)
+// The scenes whose reference images explain a pixel: the camera moved and turned by
+// `shift` of the viewing distance, its position and its target each toward a corner of a
+// tetrahedron (a different one), so that no direction rounding could take is far from one
+// of them (turning matters at grazing incidence, where the shader's errors along a surface
+// grow as 1/cos theta, the edge slack of line_plane_intersection among them, as a turned
+// ray's hit does); and every sphere grown and shrunk by `radiusScale`, what rounding its
+// centre and radius to float can do (for a ground sphere of radius 1e4, ~1e-3: far more
+// than the camera's move).
+std::vector<Scene> perturbedScenes(const Scene &scene, const Tolerance &tolerance)
 {
     const double distance = glm::length(scene.camera.target - scene.camera.position);
     const std::array<glm::dvec3, 4> corners {
         glm::dvec3(1, 1, 1), glm::dvec3(1, -1, -1), glm::dvec3(-1, 1, -1), glm::dvec3(-1, -1, 1)};
-    std::array<Scene, 4> shifted;
+    std::vector<Scene> perturbed;
     for (std::size_t k = 0; k < corners.size(); ++k) {
-        shifted[k] = scene;
-        shifted[k].camera.position += shift * distance * glm::normalize(corners[k]);
-        shifted[k].camera.target += shift * distance * glm::normalize(corners[(k + 1) % corners.size()]);
+        Scene &moved = perturbed.emplace_back(scene);
+        moved.camera.position += tolerance.cameraShift * distance * glm::normalize(corners[k]);
+        moved.camera.target += tolerance.cameraShift * distance * glm::normalize(corners[(k + 1) % corners.size()]);
     }
-    return shifted;
+    if (!scene.spheres.empty()) {
+        for (double sign : {-1.0, 1.0}) {
+            Scene &rounded = perturbed.emplace_back(scene);
+            for (Sphere &sphere : rounded.spheres)
+                sphere.radius *= 1.0 + sign * tolerance.radiusScale;
+        }
+    }
+    return perturbed;
 }
 
 } // namespace
@@ -115,14 +126,28 @@ Verdict DifferentialRunner::compare(const Scene &scene, int width, int height)
                 over.emplace_back(x, y);
     verdict.pixelsOver = static_cast<long long>(over.size());
     if (!over.empty() && verdict.difference.nonFinite == 0) {
-        std::vector<bool> explained(over.size(), false);
-        for (const Scene &shifted : shiftedCameras(scene, m_tolerance.cameraShift)) {
-            const Image moved = renderReference(shifted, width, height);
-            for (std::size_t k = 0; k < over.size(); ++k)
-                explained[k] = explained[k]
-                    || !pixelOver(verdict.glsl, moved, over[k].first, over[k].second, m_tolerance.channel);
+        // Each disagreeing pixel's range over the reference and its perturbed renders: a
+        // value inside it (to the channel tolerance) is one some perturbation between them
+        // gives (a soft shadow's share moves in steps of 1/samples as a surface moves).
+        std::vector<glm::vec3> lowest, highest;
+        for (const auto &[x, y] : over) {
+            lowest.push_back(verdict.reference.at(x, y));
+            highest.push_back(verdict.reference.at(x, y));
         }
-        verdict.unexplained = std::count(explained.begin(), explained.end(), false);
+        for (const Scene &perturbed : perturbedScenes(scene, m_tolerance)) {
+            const Image image = renderReference(perturbed, width, height);
+            for (std::size_t k = 0; k < over.size(); ++k) {
+                lowest[k] = glm::min(lowest[k], image.at(over[k].first, over[k].second));
+                highest[k] = glm::max(highest[k], image.at(over[k].first, over[k].second));
+            }
+        }
+        const auto tolerance = static_cast<float>(m_tolerance.channel);
+        for (std::size_t k = 0; k < over.size(); ++k) {
+            const glm::vec3 value = verdict.glsl.at(over[k].first, over[k].second);
+            const bool inside = glm::all(glm::greaterThanEqual(value, lowest[k] - tolerance))
+                && glm::all(glm::lessThanEqual(value, highest[k] + tolerance));
+            verdict.unexplained += inside ? 0 : 1;
+        }
     } else {
         verdict.unexplained = verdict.pixelsOver; // NaN or Inf is never explained
     }

@@ -9,8 +9,9 @@
 // either answer is right. Those are told apart by asking the reference itself: it renders
 // the scene again with the camera moved and turned by a hair (1e-5 of the viewing
 // distance, some 170 float ulps: far above the shader's rounding, far below anything a
-// picture shows); a pixel that one of those renders also gives, to 0.1, is explained. A
-// scene agrees when every disagreeing pixel is explained.
+// picture shows), and with every sphere's radius scaled by 1 -+ 2^-22 (what rounding a
+// huge sphere to float moves its surface by); a pixel within 0.1 of the range those
+// renders span is explained. A scene agrees when every disagreeing pixel is explained.
 #pragma once
 
 #include "image/Image.h"
@@ -32,13 +33,14 @@ namespace rt::differential {
 struct Tolerance {
     double channel = 0.1; // a pixel disagrees when some channel differs by more
     double cameraShift = 1e-5; // the hair the camera moves and turns by, relative to the viewing distance
+    double radiusScale = 0x1p-22; // spheres grown and shrunk by this share: 4 half-ulps of a float
 };
 
 struct Verdict {
     bool agrees = false;
     ImageDifference difference; // GLSL against the reference, at Tolerance::channel
     long long pixelsOver = 0; // pixels with a channel off by more than Tolerance::channel
-    long long unexplained = 0; // ... that no reference with a moved camera gives either
+    long long unexplained = 0; // ... outside the range of the perturbed references
     Image glsl, reference;
     QString summary() const;
 };
