@@ -1,8 +1,9 @@
 // Differential testing: random scenes over the whole scene format (tests/differential/
 // SceneGenerator), each traced by glsl.frag and by the CPU reference at a tiny size and
 // compared (tests/differential/DifferentialRun: a pixel may differ by more than 0.1 only
-// where the reference itself does when its camera moves by 1e-5 of the viewing distance,
-// i.e. where the ray passes within rounding of a discontinuity). Then every minimised
+// within the range the reference spans when the scene moves by float's uncertainty about
+// it, the camera by 1e-5 of the viewing distance and spheres' radii by 2^-22, i.e. where
+// the ray passes within rounding of a discontinuity). Then every minimised
 // finding of earlier hunts, tests/data/differential/*.json, at the size it was found at.
 // docs/differential-testing.md says what the fixed seeds cover and what only a long hunt
 // (differential_tester --minutes N) does. Images of a failed comparison, and the scene,
