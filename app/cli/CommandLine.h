@@ -1,4 +1,4 @@
-// The command-line contract (docs/cli.md, from shared/spec/cli.md), parsed into options.
+// The command-line contract (docs/cli.md), parsed into options.
 #pragma once
 
 #include "context/HeadlessContext.h"
