@@ -127,9 +127,9 @@ private slots:
         Scene scene;
         scene.render.queueSize = 5;
         const ShaderFeatures all = allFeatures(scene);
-        for (const char *name : {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection",
-                 "refraction", "textures", "sphere_textures", "plane_textures", "box_textures", "skybox",
-                 "supersampling"})
+        for (const char *name :
+            {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection", "refraction",
+                "textures", "sphere_textures", "plane_textures", "box_textures", "skybox", "supersampling"})
             QVERIFY2(has(all, name), name);
         QCOMPARE(all.queueSize, 5);
     }

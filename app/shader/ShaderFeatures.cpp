@@ -103,9 +103,8 @@ ShaderFeatures featuresFor(const Scene &scene)
     f.shadows = f.local && !phong && !scene.lights.empty();
     // Any light of radius > 0 is sampled on its disc, one sample too (at the Vogel point
     // k = 0 of m = 1, not at the centre: docs/tracing-conventions.md).
-    f.softShadows = f.shadows && std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light &l) {
-        return l.radius > 0.0;
-    });
+    f.softShadows = f.shadows
+        && std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light &l) { return l.radius > 0.0; });
     f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
         return m.phongFactor < 1.0;
     });
@@ -116,11 +115,10 @@ ShaderFeatures featuresFor(const Scene &scene)
     // texture: every line of the shader runs for every pixel on llvmpipe (glsl.frag), and
     // a sphere's (atan, asin) is long.
     const auto textured = [&scene](const auto &objects) {
-        return std::any_of(objects.begin(), objects.end(),
-            [&scene](const auto &object) {
-                const auto index = static_cast<std::size_t>(object.material);
-                return index < scene.materials.size() && scene.materials[index].texture >= 0;
-            });
+        return std::any_of(objects.begin(), objects.end(), [&scene](const auto &object) {
+            const auto index = static_cast<std::size_t>(object.material);
+            return index < scene.materials.size() && scene.materials[index].texture >= 0;
+        });
     };
     f.sphereTextures = textured(scene.spheres);
     f.planeTextures = textured(scene.planes);
