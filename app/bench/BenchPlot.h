@@ -22,6 +22,6 @@ constexpr int plotPanelWidth = 1000, plotPanelHeight = 700;
 QImage plotBench(const std::vector<SceneResult> &results, const std::string &machine);
 
 // The plot as an rt::Image, for writeImage: every image file goes through OpenImageIO.
-Image imageFromQImage(const QImage &image);
+Image imageFromQImage(const QImage &source);
 
 } // namespace rt

@@ -5,7 +5,7 @@
 namespace rt {
 
 OsMesaContext::OsMesaContext(GlProfile profile)
-    : m_buffer(4 * 4 * 4)
+    : m_buffer(std::size_t {4} * 4 * 4) // 4 x 4 RGBA8
 {
     const int profileValue = profile == GlProfile::Core45 ? OSMESA_CORE_PROFILE : OSMESA_COMPAT_PROFILE;
     const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE,

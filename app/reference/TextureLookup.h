@@ -18,7 +18,7 @@ struct TextureCoords {
 
 // Longitude/latitude of a unit outward sphere normal n: u = 0.5 + atan2(n.x, n.z) / 2 pi
 // (u = 0.5 facing +Z), v = 0.5 + asin(n.y) / pi (v = 1 at the north pole, +Y).
-TextureCoords sphereTextureCoords(const glm::dvec3 &unitNormal);
+TextureCoords sphereTextureCoords(const glm::dvec3 &n);
 
 // The filtered texture colour at (u, v).
 glm::dvec3 textureLookup(const Image &texture, TextureCoords uv);

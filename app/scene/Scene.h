@@ -35,7 +35,7 @@ constexpr int maxDepth = 64;
 constexpr int maxQueueSize = 64;
 constexpr int maxImageSide = 4096;
 constexpr int maxJsonNesting = 16;
-constexpr long long maxSceneFileBytes = 4 * 1024 * 1024;
+constexpr long long maxSceneFileBytes = 4LL * 1024 * 1024;
 // The budget all of a scene's images share, textures and skybox faces together
 // (docs/image-loading.md): 32 Mi texels is 384 MiB of decoded float RGB, room for a
 // 2048-pixel skybox and a few large textures; the bytes of all image files; and the wall

@@ -447,7 +447,7 @@ void RayWindow::setTrack(bool track)
 
 void RayWindow::centreCursor()
 {
-    m_trackCentre = QPointF(width() / 2, height() / 2);
+    m_trackCentre = QPointF(QPoint(width() / 2, height() / 2)); // a whole pixel: the cursor sits on one
     QCursor::setPos(screen(), mapToGlobal(m_trackCentre.toPoint()));
 }
 
