@@ -75,12 +75,19 @@ Image decodeImage(const std::string &path, std::string_view bytes, const ImageHe
         refuse(path, "it is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
                 + ", over the limit of " + std::to_string(limits.maxSide) + " pixels a side or "
                 + std::to_string(limits.maxTexels) + " texels");
-    // Only the colour channels are read: a file may carry more.
+    // Only the colour channels are read: a file may carry more. They are read as stored
+    // and converted here: asked for floats, OpenImageIO converts through a scratch buffer
+    // of up to 64 MB per read, whatever the image's size.
     const int channels = std::min(spec.nchannels, 3);
-    std::vector<float> raw(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+    const std::size_t values = static_cast<std::size_t>(spec.width) * spec.height * channels;
+    const OIIO::TypeDesc stored = spec.format;
+    std::vector<unsigned char> native(values * stored.size());
+    if (!input->read_image(0, 0, 0, channels, stored, native.data()))
         throw ImageError("cannot decode image " + path + ": " + input->geterror());
     input->close();
+    std::vector<float> raw(values);
+    if (!OIIO::convert_pixel_values(stored, native.data(), OIIO::TypeDesc::FLOAT, raw.data(), static_cast<int>(values)))
+        throw ImageError("cannot decode image " + path + ": its " + std::string(stored.c_str()) + " values do not convert to float");
 
     Image image(spec.width, spec.height);
     for (std::size_t p = 0, n = static_cast<std::size_t>(spec.width) * spec.height; p < n; ++p) {
