@@ -66,7 +66,8 @@ private slots:
     void installedProgramsSayTheirVersion()
     {
         for (const char *program : {"raytrace", "bounce_demo"}) {
-            const Run version = run(installed(QStringLiteral("bin/") + QLatin1String(program)), {QStringLiteral("--version")});
+            const Run version
+                = run(installed(QStringLiteral("bin/") + QLatin1String(program)), {QStringLiteral("--version")});
             qInfo("%s", qPrintable(version.output.trimmed()));
             QCOMPARE(version.exitCode, 0);
             QVERIFY(version.output.startsWith(QLatin1String(program) + QStringLiteral(" " RT_PROJECT_VERSION)));
@@ -77,10 +78,11 @@ private slots:
     {
         const Run help = run(installed(QStringLiteral("bin/raytrace")), {QStringLiteral("--help")});
         QCOMPARE(help.exitCode, 0);
-        QVERIFY2(help.output.contains(QStringLiteral("Sample scenes (") + installed(QStringLiteral("share/raytrace/scenes"))),
+        QVERIFY2(help.output.contains(
+                     QStringLiteral("Sample scenes (") + installed(QStringLiteral("share/raytrace/scenes"))),
             qPrintable(help.output));
-        QVERIFY(help.output.contains(QStringLiteral("Bundled skyboxes (") + installed(QStringLiteral("share/raytrace/skyboxes"))
-            + QStringLiteral("): lake orientation sunset")));
+        QVERIFY(help.output.contains(QStringLiteral("Bundled skyboxes (")
+            + installed(QStringLiteral("share/raytrace/skyboxes")) + QStringLiteral("): lake orientation sunset")));
         QVERIFY(help.output.contains(QStringLiteral("default.json")));
     }
 
@@ -89,17 +91,17 @@ private slots:
     {
         const QStringList size = {QStringLiteral("--size"), QStringLiteral("96x72")};
         const Run fromInstall = run(installed(QStringLiteral("bin/raytrace")),
-            QStringList{QStringLiteral("--render"), installed(QStringLiteral("share/raytrace/scenes/default.json")),
+            QStringList {QStringLiteral("--render"), installed(QStringLiteral("share/raytrace/scenes/default.json")),
                 QStringLiteral("-o"), output("installed.exr")}
                 + size);
         QVERIFY2(fromInstall.exitCode == 0, qPrintable(fromInstall.output));
         const Run fromBuild = run(QStringLiteral(RT_RAYTRACE_BINARY),
-            QStringList{QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/default.json"),
+            QStringList {QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/default.json"),
                 QStringLiteral("-o"), output("build.exr")}
                 + size);
         QVERIFY2(fromBuild.exitCode == 0, qPrintable(fromBuild.output));
-        const ImageDifference d = compareImages(
-            readImage(output("installed.exr").toStdString(), 96), readImage(output("build.exr").toStdString(), 96), 0.0);
+        const ImageDifference d = compareImages(readImage(output("installed.exr").toStdString(), 96),
+            readImage(output("build.exr").toStdString(), 96), 0.0);
         qInfo("installed vs build tree: %s", d.summary().c_str());
         QCOMPARE(d.maxAbs, 0.0);
     }
@@ -109,10 +111,10 @@ private slots:
         const QStringList frame = {QStringLiteral("--size"), QStringLiteral("96x72"), QStringLiteral("--time"),
             QStringLiteral("0.4"), QStringLiteral("--skybox"), QStringLiteral("sunset")};
         const Run fromInstall = run(installed(QStringLiteral("bin/bounce_demo")),
-            QStringList{QStringLiteral("--render"), output("installed-bounce.png")} + frame);
+            QStringList {QStringLiteral("--render"), output("installed-bounce.png")} + frame);
         QVERIFY2(fromInstall.exitCode == 0, qPrintable(fromInstall.output));
-        const Run fromBuild
-            = run(QStringLiteral(RT_BOUNCE_DEMO_BINARY), QStringList{QStringLiteral("--render"), output("build-bounce.png")} + frame);
+        const Run fromBuild = run(QStringLiteral(RT_BOUNCE_DEMO_BINARY),
+            QStringList {QStringLiteral("--render"), output("build-bounce.png")} + frame);
         QVERIFY2(fromBuild.exitCode == 0, qPrintable(fromBuild.output));
         const ImageDifference d = compareImages(readImage(output("installed-bounce.png").toStdString(), 96),
             readImage(output("build-bounce.png").toStdString(), 96), 0.0);
@@ -123,7 +125,8 @@ private slots:
     void installedMenuEntriesAndIconsAreInPlace()
     {
         for (const char *program : {"raytrace", "bounce_demo"}) {
-            QVERIFY(QFileInfo::exists(installed(QStringLiteral("share/applications/%1.desktop").arg(QLatin1String(program)))));
+            QVERIFY(QFileInfo::exists(
+                installed(QStringLiteral("share/applications/%1.desktop").arg(QLatin1String(program)))));
             QVERIFY(QFileInfo::exists(
                 installed(QStringLiteral("share/icons/hicolor/256x256/apps/%1.png").arg(QLatin1String(program)))));
         }

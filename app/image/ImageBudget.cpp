@@ -12,8 +12,7 @@ ImageBudget::ImageBudget(const ImageBudgetLimits &limits)
 
 ImageBudget ImageBudget::forOneImage(int maxSide)
 {
-    return ImageBudget(
-        {maxSide, static_cast<long long>(maxSide) * maxSide, defaultMaxFileBytes, defaultMaxTime});
+    return ImageBudget({maxSide, static_cast<long long>(maxSide) * maxSide, defaultMaxFileBytes, defaultMaxTime});
 }
 
 void ImageBudget::chargeFileBytes(const std::string &path, long long bytes)
@@ -32,8 +31,8 @@ void ImageBudget::chargeTexels(const std::string &path, int width, int height)
             + ", larger than the limit of " + std::to_string(m_limits.maxSide) + " pixels a side");
     const long long texels = static_cast<long long>(width) * height;
     if (texels > m_limits.maxTexels - m_texels)
-        throw ImageError("image " + path + " is " + std::to_string(width) + "x" + std::to_string(height)
-            + "; with the " + std::to_string(m_texels) + " texels decoded before it, that is over the budget of "
+        throw ImageError("image " + path + " is " + std::to_string(width) + "x" + std::to_string(height) + "; with the "
+            + std::to_string(m_texels) + " texels decoded before it, that is over the budget of "
             + std::to_string(m_limits.maxTexels) + " texels");
     m_texels += texels;
 }

@@ -11,10 +11,10 @@
 namespace rt {
 
 struct ImageBudgetLimits {
-    int maxSide = 4096;              // pixels a side, per image
-    long long maxTexels = 0;         // decoded texels, all images together
-    long long maxFileBytes = 0;      // bytes read from files, all images together
-    std::chrono::milliseconds maxTime{0}; // wall time from the budget's creation
+    int maxSide = 4096; // pixels a side, per image
+    long long maxTexels = 0; // decoded texels, all images together
+    long long maxFileBytes = 0; // bytes read from files, all images together
+    std::chrono::milliseconds maxTime {0}; // wall time from the budget's creation
 };
 
 class ImageBudget {
@@ -25,7 +25,7 @@ public:
 
     // The defaults of a single image: a 4096² RGBA float EXR is 256 MiB uncompressed.
     static constexpr long long defaultMaxFileBytes = 256LL * 1024 * 1024;
-    static constexpr std::chrono::milliseconds defaultMaxTime{10000};
+    static constexpr std::chrono::milliseconds defaultMaxTime {10000};
 
     int maxSide() const { return m_limits.maxSide; }
     long long texelsLeft() const { return m_limits.maxTexels - m_texels; }

@@ -43,7 +43,8 @@ namespace {
 
 } // namespace
 
-Image decodeImage(const std::string &path, std::string_view bytes, const ImageHeader &header, const DecodeLimits &limits)
+Image decodeImage(
+    const std::string &path, std::string_view bytes, const ImageHeader &header, const DecodeLimits &limits)
 {
     configureOpenImageIO();
     // The decoder reads the bytes in memory (already checked, metadata stripped), not the
@@ -64,17 +65,19 @@ Image decodeImage(const std::string &path, std::string_view bytes, const ImageHe
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         refuse(path, "it is empty");
     if (header.width > 0 && (spec.width != header.width || spec.height != header.height))
-        refuse(path, "its decoder reads " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
+        refuse(path,
+            "its decoder reads " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
                 + " pixels where its header says " + std::to_string(header.width) + "x"
                 + std::to_string(header.height));
     if (spec.nchannels > maxImageChannels)
-        refuse(path, "it has " + std::to_string(spec.nchannels) + " channels, more than the limit of "
+        refuse(path,
+            "it has " + std::to_string(spec.nchannels) + " channels, more than the limit of "
                 + std::to_string(maxImageChannels));
     if (spec.width > limits.maxSide || spec.height > limits.maxSide
         || static_cast<long long>(spec.width) * spec.height > limits.maxTexels)
-        refuse(path, "it is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
-                + ", over the limit of " + std::to_string(limits.maxSide) + " pixels a side or "
-                + std::to_string(limits.maxTexels) + " texels");
+        refuse(path,
+            "it is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", over the limit of "
+                + std::to_string(limits.maxSide) + " pixels a side or " + std::to_string(limits.maxTexels) + " texels");
     // Only the colour channels are read: a file may carry more. They are read as stored
     // and converted here: asked for floats, OpenImageIO converts through a scratch buffer
     // of up to 64 MB per read, whatever the image's size.
@@ -87,7 +90,8 @@ Image decodeImage(const std::string &path, std::string_view bytes, const ImageHe
     input->close();
     std::vector<float> raw(values);
     if (!OIIO::convert_pixel_values(stored, native.data(), OIIO::TypeDesc::FLOAT, raw.data(), static_cast<int>(values)))
-        throw ImageError("cannot decode image " + path + ": its " + std::string(stored.c_str()) + " values do not convert to float");
+        throw ImageError(
+            "cannot decode image " + path + ": its " + std::string(stored.c_str()) + " values do not convert to float");
 
     Image image(spec.width, spec.height);
     for (std::size_t p = 0, n = static_cast<std::size_t>(spec.width) * spec.height; p < n; ++p) {
@@ -104,7 +108,7 @@ namespace {
 // the length and text of the error.
 struct ChildAnswer {
     std::int32_t ok = 0;
-    std::int32_t width = 0;  // or the error's length
+    std::int32_t width = 0; // or the error's length
     std::int32_t height = 0;
 };
 
@@ -136,10 +140,10 @@ bool writeAll(int fd, const void *data, std::size_t size)
     }
     const rlim_t mapped = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE));
     const rlim_t imageBytes = static_cast<rlim_t>(limits.maxTexels) * maxImageChannels * sizeof(float);
-    const rlimit memory{mapped + 2 * imageBytes + (256u << 20), mapped + 2 * imageBytes + (256u << 20)};
+    const rlimit memory {mapped + 2 * imageBytes + (256u << 20), mapped + 2 * imageBytes + (256u << 20)};
     setrlimit(RLIMIT_AS, &memory);
     const rlim_t seconds = static_cast<rlim_t>(timeLimit.count() + 999) / 1000;
-    const rlimit cpu{seconds, seconds};
+    const rlimit cpu {seconds, seconds};
     setrlimit(RLIMIT_CPU, &cpu);
     ChildAnswer answer;
     try {
@@ -161,10 +165,11 @@ bool readAll(int fd, void *data, std::size_t size, std::chrono::steady_clock::ti
 {
     char *p = static_cast<char *>(data);
     while (size > 0) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left
+            = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0)
             return false;
-        pollfd ready{fd, POLLIN, 0};
+        pollfd ready {fd, POLLIN, 0};
         const int polled = ::poll(&ready, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
         if (polled < 0 && errno != EINTR)
             return false;
@@ -235,8 +240,7 @@ Image decodeImageInChildProcess(const std::string &path, std::string_view bytes,
         ::kill(child, SIGKILL);
     ::close(fds[0]);
     int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) { }
     if (!complete)
         refuse(path, describeEnd(status, timedOut, timeLimit));
     if (answer.ok != 1)

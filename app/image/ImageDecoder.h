@@ -32,7 +32,8 @@ constexpr int maxImageChannels = 16;
 // Decodes bytes (the content of path, format named by its extension) in this process.
 // For a format with a header of the project's own (header.width > 0) the decoder must
 // agree with it. Throws ImageError.
-Image decodeImage(const std::string &path, std::string_view bytes, const ImageHeader &header, const DecodeLimits &limits);
+Image decodeImage(
+    const std::string &path, std::string_view bytes, const ImageHeader &header, const DecodeLimits &limits);
 
 // The same decode in a forked child process limited to the memory the image can need
 // and to timeLimit of CPU and wall time; a decoder that crashes, runs out of memory or

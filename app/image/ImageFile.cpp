@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -76,7 +77,8 @@ Image readImage(const std::string &path, ImageBudget &budget)
     const std::string decoderBytes = stripMetadata(path, header.format, bytes);
     if (header.width > 0)
         budget.chargeTexels(path, header.width, header.height);
-    const DecodeLimits limits{budget.maxSide(), budget.texelsLeft() + static_cast<long long>(header.width) * header.height};
+    const DecodeLimits limits {
+        budget.maxSide(), budget.texelsLeft() + static_cast<long long>(header.width) * header.height};
     Image image = decodesInChildProcess(header.format)
         ? decodeImageInChildProcess(path, decoderBytes, header, limits, timeLeft)
         : decodeImage(path, decoderBytes, header, limits);
@@ -117,7 +119,7 @@ void writeImage(const std::string &path, const Image &image)
         std::vector<unsigned char> bytes(image.pixels.size());
         std::transform(image.pixels.begin(), image.pixels.end(), bytes.begin(), [](float v) {
             const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN maps to 0
-            return static_cast<unsigned char>(clamped * 255.0f + 0.5f);
+            return static_cast<unsigned char>(std::lround(clamped * 255.0f));
         });
         ok = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
     }

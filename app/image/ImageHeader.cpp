@@ -128,14 +128,26 @@ ImageHeader pngHeader(const HeaderBytes &h)
     // IHDR must be the first chunk: length 13, then width, height, bit depth, colour type.
     if (h.u32be(8) != 13 || h.text(12, 4) != "IHDR")
         h.fail("not a valid PNG: the first chunk is not IHDR");
-    ImageHeader header{ImageFormat::Png, checkedSide(h, h.u32be(16), "width"), checkedSide(h, h.u32be(20), "height"), 0};
+    ImageHeader header {
+        ImageFormat::Png, checkedSide(h, h.u32be(16), "width"), checkedSide(h, h.u32be(20), "height"), 0};
+    // Channels by colour type: 0 grey, 2 RGB, 3 palette (expanded to RGB), 4 grey and
+    // alpha, 6 RGBA.
     switch (h.byte(25)) {
-    case 0: header.channels = 1; break; // grey
-    case 2: header.channels = 3; break; // RGB
-    case 3: header.channels = 3; break; // palette, expanded to RGB
-    case 4: header.channels = 2; break; // grey + alpha
-    case 6: header.channels = 4; break; // RGBA
-    default: h.fail("not a valid PNG: colour type " + std::to_string(h.byte(25)));
+    case 0:
+        header.channels = 1;
+        break;
+    case 2:
+    case 3:
+        header.channels = 3;
+        break;
+    case 4:
+        header.channels = 2;
+        break;
+    case 6:
+        header.channels = 4;
+        break;
+    default:
+        h.fail("not a valid PNG: colour type " + std::to_string(h.byte(25)));
     }
     return header;
 }
@@ -247,7 +259,8 @@ ImageHeader exrHeader(const HeaderBytes &h)
 // Radiance: text lines up to an empty one, then the resolution line, e.g. "-Y 512 +X 768".
 ImageHeader hdrHeader(const HeaderBytes &h)
 {
-    const std::size_t headerEnd = std::string_view(h.text(0, std::min<std::size_t>(h.size(), 64 * 1024))).find("\n\n");
+    const std::size_t headerEnd
+        = std::string_view(h.text(0, std::min<std::size_t>(h.size(), std::size_t {64} * 1024))).find("\n\n");
     if (headerEnd == std::string_view::npos)
         h.fail("not a valid Radiance HDR: no end of header in its first 64 KiB");
     const std::size_t line = headerEnd + 2;
@@ -308,15 +321,24 @@ ImageHeader targaHeader(const HeaderBytes &h)
 const char *formatName(ImageFormat format)
 {
     switch (format) {
-    case ImageFormat::Png: return "PNG";
-    case ImageFormat::Jpeg: return "JPEG";
-    case ImageFormat::Bmp: return "BMP";
-    case ImageFormat::Tiff: return "TIFF";
-    case ImageFormat::OpenExr: return "OpenEXR";
-    case ImageFormat::RadianceHdr: return "Radiance HDR";
-    case ImageFormat::Pnm: return "PNM";
-    case ImageFormat::Targa: return "Targa";
-    case ImageFormat::Other: break;
+    case ImageFormat::Png:
+        return "PNG";
+    case ImageFormat::Jpeg:
+        return "JPEG";
+    case ImageFormat::Bmp:
+        return "BMP";
+    case ImageFormat::Tiff:
+        return "TIFF";
+    case ImageFormat::OpenExr:
+        return "OpenEXR";
+    case ImageFormat::RadianceHdr:
+        return "Radiance HDR";
+    case ImageFormat::Pnm:
+        return "PNM";
+    case ImageFormat::Targa:
+        return "Targa";
+    case ImageFormat::Other:
+        break;
     }
     return "other";
 }
@@ -331,18 +353,27 @@ ImageHeader readImageHeader(const std::string &path, std::string_view bytes)
             + (named ? formatName(*named) : "another format"));
     // Targa is the one format without magic bytes: its name alone says what it is.
     if (named && !magic && *named != ImageFormat::Targa)
-        h.fail(std::string("is not a ") + formatName(*named) + " file (its first bytes are not "
-            + formatName(*named) + "'s signature)");
+        h.fail(std::string("is not a ") + formatName(*named) + " file (its first bytes are not " + formatName(*named)
+            + "'s signature)");
     switch (magic ? *magic : named.value_or(ImageFormat::Other)) {
-    case ImageFormat::Png: return pngHeader(h);
-    case ImageFormat::Jpeg: return jpegHeader(h);
-    case ImageFormat::Bmp: return bmpHeader(h);
-    case ImageFormat::Tiff: return tiffHeader(h);
-    case ImageFormat::OpenExr: return exrHeader(h);
-    case ImageFormat::RadianceHdr: return hdrHeader(h);
-    case ImageFormat::Pnm: return pnmHeader(h);
-    case ImageFormat::Targa: return targaHeader(h);
-    case ImageFormat::Other: break;
+    case ImageFormat::Png:
+        return pngHeader(h);
+    case ImageFormat::Jpeg:
+        return jpegHeader(h);
+    case ImageFormat::Bmp:
+        return bmpHeader(h);
+    case ImageFormat::Tiff:
+        return tiffHeader(h);
+    case ImageFormat::OpenExr:
+        return exrHeader(h);
+    case ImageFormat::RadianceHdr:
+        return hdrHeader(h);
+    case ImageFormat::Pnm:
+        return pnmHeader(h);
+    case ImageFormat::Targa:
+        return targaHeader(h);
+    case ImageFormat::Other:
+        break;
     }
     return {};
 }

@@ -78,9 +78,12 @@ std::string jpegWithoutMetadata(const std::string &path, std::string_view bytes)
 std::string stripMetadata(const std::string &path, ImageFormat format, std::string_view bytes)
 {
     switch (format) {
-    case ImageFormat::Png: return pngPixelChunks(path, bytes);
-    case ImageFormat::Jpeg: return jpegWithoutMetadata(path, bytes);
-    default: return std::string(bytes);
+    case ImageFormat::Png:
+        return pngPixelChunks(path, bytes);
+    case ImageFormat::Jpeg:
+        return jpegWithoutMetadata(path, bytes);
+    default:
+        return std::string(bytes);
     }
 }
 

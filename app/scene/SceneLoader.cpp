@@ -435,7 +435,7 @@ QJsonArray SceneReader::list(const QJsonObject &parent, const char *key, int lim
         return {};
     if (!value.isArray())
         fail(key, "must be an array, got " + describe(value));
-    const QJsonArray array = value.toArray();
+    QJsonArray array = value.toArray();
     if (array.size() > limit)
         fail(key,
             "has " + std::to_string(array.size()) + " " + what + ", more than the limit of " + std::to_string(limit));

@@ -1,10 +1,9 @@
 // Reading a scene file into a validated Scene, through Qt's JSON parser.
 //
-// Implements the scene format, docs/scene-format.md: a file that is not valid JSON, lacks a required key, has an unknown key (outside
-// "extra" objects), a value of the wrong type or out of range, an unknown material
-// or skybox, or a missing or bad image, or images over the scene's budget
-// (limits::maxSceneTexels and the rest) is refused with one SceneError. Nothing of a
-// refused scene is returned.
+// Implements the scene format, docs/scene-format.md: a file that is not valid JSON, lacks a required key, has an
+// unknown key (outside "extra" objects), a value of the wrong type or out of range, an unknown material or skybox, or a
+// missing or bad image, or images over the scene's budget (limits::maxSceneTexels and the rest) is refused with one
+// SceneError. Nothing of a refused scene is returned.
 #pragma once
 
 #include "scene/Scene.h"
@@ -44,4 +43,4 @@ Scene loadSceneFile(const std::string &path);
 // messages, baseDir resolves relative skybox and texture paths. Throws SceneError.
 Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir);
 
-}  // namespace rt
+} // namespace rt
