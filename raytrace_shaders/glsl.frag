@@ -26,18 +26,15 @@
 #include "optics.glsl"
 #include "texels.glsl"
 
-// How this shader is written for llvmpipe (Mesa 22.3, measured in docs/performance.md):
-// a SIMD group of 8 pixels runs every statement under a lane mask. Both sides of every
-// `if` run, and a loop's body runs at least once even when no lane enters it: the
-// "any lane active" test is only at the loop's end. So the cost of a group is its longest
-// pixel's number of queue trips times the cost of one whole trip, every branch included:
-// what a scene does not use is compiled out (app/shader/ShaderFeatures) rather than
-// branched around.
+// This shader is written for how llvmpipe runs it, stated once, with the measurements, in
+// docs/performance.md, "How llvmpipe runs this shader" ("llvmpipe's rules" below): both
+// sides of every `if` run; a loop's body runs at least once; a uniform read at a
+// compile-time index is one load, at a per-lane index a gather. So what a scene does not
+// use is compiled out (app/shader/ShaderFeatures) rather than branched around.
 
 // --- Scene buffers (layout written by app/gl/SceneBuffers.cpp) ---------------------
 // The scene lives in uniform blocks (std140; every member a vec4, so std140 and the
-// host's packing agree): llvmpipe reads a uniform block at a loop index known at compile
-// time as one scalar load, where a storage buffer costs a load per SIMD lane. The
+// host's packing agree), read at loop indices known at compile time (llvmpipe's rules). The
 // capacities are the loader's limits (app/scene/Scene.h) and fit the 64 KiB a block may hold.
 struct GpuMaterial {
     vec4 ambient_phong;        // xyz ambient, w phong_factor
@@ -177,8 +174,8 @@ vec2 sphere_uv(in vec3 n)
 bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
 {
     // The nearest surface's data are copied as the loops find it, at indices known at
-    // compile time (one scalar read each, then a select); read after the loops at the
-    // hit's index, which differs per lane, each would be a gather.
+    // compile time; read after the loops at the hit's index, each would be a gather
+    // (llvmpipe's rules).
     float nearest = 1.0 / 0.0;
     int hit_kind = 0; // 0 nothing, 1 sphere, 2 plane, 3 box
     int material_index = 0;
@@ -248,13 +245,12 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         material_index = int(hit_box.min_material.w);
     }
 #endif
-    // One material read for whichever surface was hit: every branch runs (see the top
-    // of the file), and this read, at an index that differs per lane, is a gather.
+    // One material read for whichever surface was hit (a gather: llvmpipe's rules).
     mat = material_at(material_index);
 #ifdef FEATURE_TEXTURES
-    // Texture coordinates only for the kinds of object that carry a texture (each block
-    // runs whenever it is compiled in): sphere_uv's atan and asin are long polynomials on
-    // llvmpipe.
+    // Texture coordinates only for the kinds of object that carry a texture: each block
+    // runs whenever it is compiled in (llvmpipe's rules), and sphere_uv's atan and asin
+    // are long polynomials.
     if (mat.texture >= 0) {
 #ifdef FEATURE_SPHERE_TEXTURES
         if (hit_kind == 1)
@@ -380,10 +376,18 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
 #endif
 
 #ifdef FEATURE_SKYBOX
-// The scene's skybox along d (texels.glsl).
+// The scene's skybox along d (texels.glsl). The full program (--no-specialize) has the
+// skybox compiled in whether or not the scene has one: a side of 0 means none. The lookup
+// then still clamps to a side of 1 (a clamp to [0, -1] is undefined in GLSL) and
+// scene_has_sky() turns what it fetched into black.
 texel_lookup sky_lookup(in vec3 d)
 {
-    return sky_texels(d, sky_faces);
+    return sky_texels(d, ivec2(sky_faces.x, max(sky_faces.y, 1)));
+}
+
+bool scene_has_sky()
+{
+    return sky_faces.y > 0;
 }
 #endif
 
@@ -393,14 +397,16 @@ texel_lookup sky_lookup(in vec3 d)
 vec3 surface_or_sky_texels(bool hit_surface, in material mat, in vec2 uv, in vec3 direction)
 {
 #if defined(FEATURE_TEXTURES) && defined(FEATURE_SKYBOX)
-    return bilinear_texels(hit_surface && mat.texture >= 0 ? texture_lookup(mat.texture, uv) : sky_lookup(direction));
+    bool textured = hit_surface && mat.texture >= 0;
+    vec3 fetched = bilinear_texels(textured ? texture_lookup(mat.texture, uv) : sky_lookup(direction));
+    return textured || scene_has_sky() ? fetched : vec3(0.0);
 #elif defined(FEATURE_TEXTURES)
     // No sky: a ray that escapes sees black (the scene format), not the texels its lookup
     // fetched for the material a miss reports.
     vec3 surface = bilinear_texels(texture_lookup(mat.texture, uv));
     return hit_surface ? surface : vec3(0.0);
 #elif defined(FEATURE_SKYBOX)
-    return bilinear_texels(sky_lookup(direction));
+    return scene_has_sky() ? bilinear_texels(sky_lookup(direction)) : vec3(0.0);
 #else
     return vec3(0.0);
 #endif
@@ -442,9 +448,9 @@ int queue_count;
 bool queue_overflowed;
 
 // Queue slots are read and written through loops over constant indices: unrolled, each
-// slot is a register, and an access is a few selects. A plain queue[i] with an index
-// that differs between the SIMD lanes llvmpipe runs together costs a scatter or gather
-// per lane, which made the queue the largest cost of the whole shader.
+// slot is a register, and an access is a few selects. A plain queue[i] at a per-lane
+// index is a scatter or gather (llvmpipe's rules), which made the queue the largest cost
+// of the whole shader.
 ray queue_load(int index)
 {
     ray r = queue[0];
@@ -457,8 +463,7 @@ ray queue_load(int index)
 
 // Queues `first`, then `second` if has_second, each dropped where the contract drops it:
 // too deep, too weak, or no room left among queue_size entries. Both in one pass over
-// the slots: an `if` around a second pass would not save it (llvmpipe runs both sides
-// of an if).
+// the slots: an `if` around a second pass would not save it (llvmpipe's rules).
 void enqueue_pair(in ray first, in bool has_second, in ray second)
 {
     bool wants_first = first.depth <= max_depth && first.power >= min_power && queue_count < queue_size;

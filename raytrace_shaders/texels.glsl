@@ -4,8 +4,9 @@
 // so both run this very code. The rules are the CPU reference's (app/reference/
 // BilinearFilter.cpp, TextureLookup.cpp, SkyboxLookup.cpp).
 
-// Texels are many: a buffer texture. texelFetch goes through llvmpipe's SIMD texture
-// path, where a storage-buffer read at an index that differs per lane is a scalar loop.
+// Texels are many: a buffer texture, read by texelFetch through the SIMD texture path,
+// where a storage-buffer read at a per-lane index would be a scalar loop
+// (docs/performance.md, "How llvmpipe runs this shader").
 uniform samplerBuffer texels;
 
 // A bilinear lookup in the texel buffer: a texture's or a skybox face's texels from
@@ -43,9 +44,9 @@ vec3 bilinear_texels(in texel_lookup q)
 // Bilinear, texel centres at (x + 0.5)/W, with wrap-around (repeat) addressing, v = 1 the
 // image's top row. The coordinates are first brought into [0, 1] by fract (1 itself where
 // fract rounds a tiny negative up), so the footprint's first texel is in [-1, size - 1]
-// and its second in [0, size]: each wraps with one select (bilinear_texels). (An integer
-// % would be a scalar division per lane, x86 having no vector integer divide; a float
-// modulo, a division per texel.)
+// and its second in [0, size]: each wraps with one select (bilinear_texels). (No integer
+// %: a scalar division per lane, docs/performance.md; no float modulo: a division per
+// texel.)
 texel_lookup texture_texels(in ivec4 offset_size, in vec2 uv)
 {
     ivec2 size = offset_size.yz;
