@@ -168,6 +168,17 @@ private slots:
         QVERIFY(message.contains(QStringLiteral("400 channels")));
     }
 
+    // A 25-byte GIF (a fuzzer's find) whose decoder asks for 327 MB: it decodes in a
+    // child process under a memory limit, which ends only the child.
+    void decoderOverItsMemoryLimitEndsOnlyItsChildProcess()
+    {
+        ImageBudget budget = ImageBudget::forOneImage(64);
+        const QString message = refusal(regressionFile("gif-decoder-allocates-327-MB.gif"), budget);
+        qInfo("%s", qPrintable(message));
+        QVERIFY(message.contains(QStringLiteral("gif-decoder-allocates-327-MB.gif")));
+        QVERIFY(message.contains(QStringLiteral("its decoder asked for more than the")));
+    }
+
     void formatOtherThanTheExtensionSaysIsRefused()
     {
         writeImage(scratch("really.png").toStdString(), gradient(4, 4));

@@ -12,9 +12,23 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <new>
+
+// Built with AddressSanitizer (the sanitizer build, the fuzz targets): its runtime's hooks.
+#if defined(__SANITIZE_ADDRESS__)
+#define RT_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RT_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifdef RT_ADDRESS_SANITIZER
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 namespace rt {
 
@@ -51,6 +65,15 @@ bool writeAll(int fd, const void *data, std::size_t size)
 [[noreturn]] void runChild(int fd, const std::string &path, std::string_view bytes, const ImageHeader &header,
     const DecodeLimits &limits, std::chrono::milliseconds timeLimit)
 {
+    // The child is a plain decoder: a crash or a refused allocation ends it with the
+    // default action and the parent says so. The handlers it inherited would report its
+    // end as the parent's own (libFuzzer's would write a crash input for a decoder that
+    // met its memory limit, as it should).
+    for (const int signal : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE, SIGXCPU})
+        std::signal(signal, SIG_DFL);
+#ifdef RT_ADDRESS_SANITIZER
+    __sanitizer_set_death_callback(nullptr);
+#endif
     // Memory: what the process maps already plus what this image can need (its floats
     // twice over, for the decoder's buffers and the conversion) and room for the decoder.
     long pages = 0;
@@ -61,7 +84,8 @@ bool writeAll(int fd, const void *data, std::size_t size)
     }
     const rlim_t mapped = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE));
     const rlim_t imageBytes = static_cast<rlim_t>(limits.maxTexels) * maxImageChannels * sizeof(float);
-    const rlimit memory {mapped + 2 * imageBytes + (256u << 20), mapped + 2 * imageBytes + (256u << 20)};
+    const rlim_t allowance = 2 * imageBytes + (rlim_t {256} << 20);
+    const rlimit memory {mapped + allowance, mapped + allowance};
     setrlimit(RLIMIT_AS, &memory);
     const rlim_t seconds = static_cast<rlim_t>(timeLimit.count() + 999) / 1000;
     const rlimit cpu {seconds, seconds};
@@ -74,7 +98,10 @@ bool writeAll(int fd, const void *data, std::size_t size)
             && writeAll(fd, image.pixels.data(), image.pixels.size() * sizeof(float));
         _exit(sent ? 0 : 1);
     } catch (const std::exception &e) {
-        const std::string message = e.what();
+        const bool outOfMemory = dynamic_cast<const std::bad_alloc *>(&e) != nullptr;
+        const std::string message = outOfMemory ? "cannot read image " + path + ": its decoder asked for more than the "
+                + std::to_string(allowance >> 20) + " MB it may use for an image of this budget"
+                                                : std::string(e.what());
         answer = {0, static_cast<std::int32_t>(message.size()), 0};
         const bool sent = writeAll(fd, &answer, sizeof answer) && writeAll(fd, message.data(), message.size());
         _exit(sent ? 0 : 1);

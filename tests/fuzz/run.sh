@@ -51,7 +51,11 @@ scene_pid=$!
 # Leaks are not checked here, neither per input nor at exit: OpenImageIO's decoders leak on
 # their error paths (libpng's longjmp past a std::string, and more), third-party code the
 # project cannot fix; every crash, overflow and undefined behaviour is still caught.
-ASAN_OPTIONS=detect_leaks=0 build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
+# An allocation over the memory limit of a child-process decoder (app/image/
+# ChildProcessDecode.cpp) throws std::bad_alloc there, which the child reports as its
+# refusal, rather than printing a sanitizer report; one in this process would escape the
+# loader as an exception and still be a finding.
+ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
 
