@@ -42,10 +42,19 @@ cp scenes/*.json tests/data/bad_scenes/*.json tests/data/invariants/*.json tests
 cp tests/fuzz/seeds/images/* tests/data/scene_loader/quad.png tests/data/bad_scenes/*.png \
   tests/data/fuzz_regressions/image_loading/* "$run/image_loading/corpus/"
 
+# What else would make two machines' runs of one seed differ: libFuzzer's table of recent
+# comparisons feeds compared values (pointers, which ASLR moves; scratch paths, which carry
+# the process id) back into its mutations, so fixed runs go without it (-use_cmp=0
+# -use_memmem=0) and without address randomisation (setarch -R). Hunts keep both.
 common=(-seed="$seed" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1)
+launch=()
+if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
+  common+=(-use_cmp=0 -use_memmem=0)
+  launch=(setarch "$(uname -m)" -R)
+fi
 # Whole stacks, so that the suppressions of third-party leaks match (Qt has no frame pointers).
 ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
-  build-fuzz/fuzz_scene_loader "${common[@]}" "${budget_scene[@]}" -dict=tests/fuzz/scene.dict \
+  "${launch[@]}" build-fuzz/fuzz_scene_loader "${common[@]}" "${budget_scene[@]}" -dict=tests/fuzz/scene.dict \
   -artifact_prefix="$run/scene_loader/findings/" "$run/scene_loader/corpus" >"$run/scene_loader/log" 2>&1 &
 scene_pid=$!
 # Leaks are not checked here, neither per input nor at exit: OpenImageIO's decoders leak on
@@ -55,7 +64,7 @@ scene_pid=$!
 # ChildProcessDecode.cpp) throws std::bad_alloc there, which the child reports as its
 # refusal, rather than printing a sanitizer report; one in this process would escape the
 # loader as an exception and still be a finding.
-ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
+ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "${launch[@]}" build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
 
