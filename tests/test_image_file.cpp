@@ -176,7 +176,10 @@ private slots:
         const QString message = refusal(regressionFile("gif-decoder-allocates-327-MB.gif"), budget);
         qInfo("%s", qPrintable(message));
         QVERIFY(message.contains(QStringLiteral("gif-decoder-allocates-327-MB.gif")));
-        QVERIFY(message.contains(QStringLiteral("its decoder asked for more than the")));
+        // Where allocations over the limit throw, the child says so; under AddressSanitizer
+        // (the CI's sanitizer build) the refused allocation ends the child instead.
+        QVERIFY(message.contains(QStringLiteral("its decoder asked for more than the"))
+            || message.contains(QStringLiteral("the decoder ran out of its memory")));
     }
 
     void formatOtherThanTheExtensionSaysIsRefused()

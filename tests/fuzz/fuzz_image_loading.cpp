@@ -6,14 +6,21 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    // One scratch folder per process: fuzzing jobs may run side by side.
-    static const std::string scratch
-        = (std::filesystem::temp_directory_path() / ("rt-fuzz-image-" + std::to_string(getpid()))).string();
+    // One scratch folder per process, fuzzing jobs may run side by side; run.sh gives one
+    // of a fixed path (not named by the process id), so that a seed's run is the same on
+    // every machine.
+    static const std::string scratch = [] {
+        const char *fixed = std::getenv("RT_FUZZ_SCRATCH_DIR");
+        return fixed && *fixed
+            ? std::string(fixed)
+            : (std::filesystem::temp_directory_path() / ("rt-fuzz-image-" + std::to_string(getpid()))).string();
+    }();
     rt::fuzz::loadImageBytes(data, size, scratch);
     return 0;
 }

@@ -46,11 +46,21 @@ cp tests/fuzz/seeds/images/* tests/data/scene_loader/quad.png tests/data/bad_sce
 # comparisons feeds compared values (pointers, which ASLR moves; scratch paths, which carry
 # the process id) back into its mutations, so fixed runs go without it (-use_cmp=0
 # -use_memmem=0) and without address randomisation (setarch -R). Hunts keep both.
+# And the paths the targets see (they reach messages, and their lengths the coverage
+# counts): fixed runs read copies of their data at one fixed path and write scratch files
+# there, whatever folder the clone is in.
 common=(-seed="$seed" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1)
 launch=()
 if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
   common+=(-use_cmp=0 -use_memmem=0)
   launch=(setarch "$(uname -m)" -R)
+  fixed=/tmp/raytrace-fuzz-fixed
+  rm -rf "$fixed"
+  mkdir -p "$fixed"
+  cp -r tests/data/scene_loader "$fixed/scene_loader"
+  cp -r skyboxes "$fixed/skyboxes"
+  export RT_FUZZ_SCENE_BASE_DIR="$fixed/scene_loader" RAYTRACE_SKYBOX_DIR="$fixed/skyboxes"
+  export RT_FUZZ_SCRATCH_DIR="$fixed/image-scratch"
 fi
 # Whole stacks, so that the suppressions of third-party leaks match (Qt has no frame pointers).
 ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
