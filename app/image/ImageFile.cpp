@@ -16,20 +16,6 @@ namespace rt {
 
 namespace {
 
-std::string lowerExtension(const std::string &path)
-{
-    std::string ext = std::filesystem::path(path).extension().string();
-    if (!ext.empty())
-        ext.erase(0, 1); // the dot
-    std::transform(
-        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
-} // namespace
-
-namespace {
-
 // The whole file, charged to the budget by its size before a byte is read. A file that
 // grew since its size was taken reads one byte too many and is refused.
 std::string readFileBytes(const std::string &path, ImageBudget &budget)

@@ -88,29 +88,27 @@ std::optional<ImageFormat> formatOfMagic(std::string_view bytes)
 
 std::optional<ImageFormat> formatOfExtension(const std::string &path)
 {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     static const std::map<std::string, ImageFormat> formats = {
-        {".png", ImageFormat::Png},
-        {".jpg", ImageFormat::Jpeg},
-        {".jpeg", ImageFormat::Jpeg},
-        {".jpe", ImageFormat::Jpeg},
-        {".jfif", ImageFormat::Jpeg},
-        {".bmp", ImageFormat::Bmp},
-        {".dib", ImageFormat::Bmp},
-        {".tif", ImageFormat::Tiff},
-        {".tiff", ImageFormat::Tiff},
-        {".exr", ImageFormat::OpenExr},
-        {".hdr", ImageFormat::RadianceHdr},
-        {".rgbe", ImageFormat::RadianceHdr},
-        {".ppm", ImageFormat::Pnm},
-        {".pgm", ImageFormat::Pnm},
-        {".pbm", ImageFormat::Pnm},
-        {".pnm", ImageFormat::Pnm},
-        {".tga", ImageFormat::Targa},
-        {".tpic", ImageFormat::Targa},
+        {"png", ImageFormat::Png},
+        {"jpg", ImageFormat::Jpeg},
+        {"jpeg", ImageFormat::Jpeg},
+        {"jpe", ImageFormat::Jpeg},
+        {"jfif", ImageFormat::Jpeg},
+        {"bmp", ImageFormat::Bmp},
+        {"dib", ImageFormat::Bmp},
+        {"tif", ImageFormat::Tiff},
+        {"tiff", ImageFormat::Tiff},
+        {"exr", ImageFormat::OpenExr},
+        {"hdr", ImageFormat::RadianceHdr},
+        {"rgbe", ImageFormat::RadianceHdr},
+        {"ppm", ImageFormat::Pnm},
+        {"pgm", ImageFormat::Pnm},
+        {"pbm", ImageFormat::Pnm},
+        {"pnm", ImageFormat::Pnm},
+        {"tga", ImageFormat::Targa},
+        {"tpic", ImageFormat::Targa},
     };
-    const auto it = formats.find(ext);
+    const auto it = formats.find(lowerExtension(path));
     return it == formats.end() ? std::nullopt : std::optional(it->second);
 }
 
@@ -317,6 +315,16 @@ ImageHeader targaHeader(const HeaderBytes &h)
 }
 
 } // namespace
+
+std::string lowerExtension(const std::string &path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    if (!ext.empty())
+        ext.erase(0, 1); // the dot
+    std::transform(
+        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
 
 const char *formatName(ImageFormat format)
 {

@@ -31,6 +31,10 @@ enum class ImageFormat {
 // The format's name for messages: "PNG", "JPEG", ...
 const char *formatName(ImageFormat format);
 
+// path's extension in lower case, without the dot ("png"); empty when it has none. The
+// one rule for what a file's name says about its format, reading and writing.
+std::string lowerExtension(const std::string &path);
+
 struct ImageHeader {
     ImageFormat format = ImageFormat::Other;
     // 0 for ImageFormat::Other: unknown until the decoder opens it.
