@@ -1,5 +1,5 @@
 // Geometry of the tracer: the design document's structs and its two intersection
-// routines (sections 4.2.1, 5.3, 5.4), and the boxes' slab test. Included by glsl.frag and by the shader unit
+// routines (sections 4.2.1, 5.3, 5.4), Included by glsl.frag and by the shader unit
 // harness (tests), so both run this very code.
 //
 // Numerics: the GPU works in single precision in camera-relative coordinates (the
@@ -110,39 +110,6 @@ bool line_plane_intersection(in vec3 origin, in vec3 direction, in plane p, out 
         return false;
     dist = dot(p.height, e_cross_w) * inv_det;
     return dist > 0.0;
-}
-
-// A box is its six bounded faces (the scene format). A ray meets them where it enters
-// the slab intersection of the box (from outside) or leaves it (from inside), so the
-// slab test finds the same hit as the six plane tests at a fraction of the cost. Faces
-// are numbered as app/scene's boxFaces lists them: 0 -X, 1 +X, 2 -Y, 3 +Y, 4 -Z, 5 +Z.
-bool line_box_intersection(
-    in vec3 origin, in vec3 inv_direction, in vec3 box_min, in vec3 box_max, out float dist, out int face)
-{
-    vec3 t0 = (box_min - origin) * inv_direction;
-    vec3 t1 = (box_max - origin) * inv_direction;
-    vec3 lo = min(t0, t1), hi = max(t0, t1);
-    float enter = max(max(lo.x, lo.y), lo.z);
-    float leave = min(min(hi.x, hi.y), hi.z);
-    dist = 0.0;
-    face = 0;
-    if (leave < enter || leave <= 0.0)
-        return false;
-    bool from_outside = enter > 0.0;
-    dist = from_outside ? enter : leave;
-    vec3 t_axis = from_outside ? lo : hi;
-    int axis = t_axis.x == dist ? 0 : (t_axis.y == dist ? 1 : 2);
-    // Entering through a face means travelling against its outward normal; leaving, along it.
-    bool positive_face = from_outside ? inv_direction[axis] < 0.0 : inv_direction[axis] > 0.0;
-    face = 2 * axis + (positive_face ? 1 : 0);
-    return true;
-}
-
-// 1/direction for the slab test, with zero components replaced by a tiny number so that
-// 0 * infinity never makes a NaN for a ray that starts on a face plane.
-vec3 slab_inverse(in vec3 direction)
-{
-    return 1.0 / mix(direction, vec3(1e-30), equal(direction, vec3(0.0)));
 }
 
 // Where on a plane a point lies, as (u, v) over width and height (for textures).

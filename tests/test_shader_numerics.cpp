@@ -1,5 +1,5 @@
 // Shader unit harness: the GLSL tracer's own intersection, optics and texel functions
-// (raytrace_shaders/geometry.glsl, optics.glsl and texels.glsl, the very files glsl.frag
+// (raytrace_shaders/geometry.glsl, optics.glsl, texels.glsl and boxes.glsl, the very files glsl.frag
 // includes, assembled by app/shader/ShaderSource) compiled into a small compute shader,
 // fed tables of hard inputs through a buffer (and texels through a buffer texture, as
 // glsl.frag gets them), and compared with expectations worked out here in long double
@@ -96,7 +96,7 @@ struct GpuResult {
 };
 static_assert(sizeof(GpuCase) == 112 && sizeof(GpuResult) == 32, "std430 layout of the harness buffers");
 
-// The harness's own main, appended to geometry.glsl and optics.glsl. Each kernel calls
+// The harness's own main, appended to the modules. Each kernel calls
 // one function exactly as glsl.frag does (cosi = -n.v for refraction, as shade_ray).
 const char *const harnessMain = R"(
 layout(local_size_x = 64) in;
@@ -151,16 +151,17 @@ public:
         : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
         , m_gl(m_context->resolver())
     {
-        // The tracer's files as glsl.frag gets them; assembleShader puts `#version` first,
-        // so the second file's copy of that line goes.
+        // The tracer's standalone modules as glsl.frag gets them, each compiled directly;
+        // assembleShader puts `#version` first, so the later files' copies of that line go.
         const std::string version = "#version 450 core\n";
-        std::string optics = assembleShader("optics.glsl", "");
-        if (optics.rfind(version, 0) != 0)
-            throw ShaderSourceError("assembleShader no longer starts with " + version);
-        optics.erase(0, version.size());
-        std::string texels = assembleShader("texels.glsl", "");
-        texels.erase(0, version.size());
-        const std::string source = assembleShader("geometry.glsl", "") + optics + texels + harnessMain;
+        std::string source = version;
+        for (const char *module : {"geometry.glsl", "optics.glsl", "texels.glsl", "boxes.glsl"}) {
+            std::string text = assembleShader(module, "");
+            if (text.rfind(version, 0) != 0)
+                throw ShaderSourceError("assembleShader no longer starts with " + version);
+            source += text.erase(0, version.size());
+        }
+        source += harnessMain;
         m_program.emplace(m_gl, std::vector<ShaderStage> {{GL_COMPUTE_SHADER, source, "the numerics harness"}},
             "the numerics harness");
         m_caseCount = m_program->uniformLocation("case_count");

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,15 @@ struct GpuLight {
 struct GpuTexture {
     glm::ivec4 offsetSize; // x first texel, y width, z height
 };
+
+// std140 as glsl.frag's blocks declare it (scene_buffers.glsl): 16-byte members, no
+// padding, so an array's stride is sizeof. A member added on one side only breaks these.
+static_assert(sizeof(GpuMaterial) == 64 && offsetof(GpuMaterial, textureIndex) == 48, "GpuMaterial std140");
+static_assert(sizeof(GpuSphere) == 32 && offsetof(GpuSphere, materialIndex) == 16, "GpuSphere std140");
+static_assert(sizeof(GpuPlane) == 64 && offsetof(GpuPlane, normal) == 48, "GpuPlane std140");
+static_assert(sizeof(GpuBox) == 32 && offsetof(GpuBox, max) == 16, "GpuBox std140");
+static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, colorSamples) == 16, "GpuLight std140");
+static_assert(sizeof(GpuTexture) == 16, "GpuTexture std140");
 
 struct PackedScene {
     std::vector<GpuMaterial> materials;

@@ -3,76 +3,120 @@
 #include "shader/ShaderCapacities.h"
 
 #include <algorithm>
-#include <tuple>
+#include <iterator>
 
 namespace rt {
 
 namespace {
 
-auto asTuple(const ShaderFeatures &f)
+bool anyMaterial(const Scene &scene, bool (*test)(const Material &))
 {
-    return std::tie(f.spheres, f.planes, f.boxes, f.local, f.shadows, f.softShadows, f.transport, f.refraction,
-        f.textures, f.sphereTextures, f.planeTextures, f.boxTextures, f.skybox, f.supersampling, f.phongShading,
-        f.queueSize);
+    return std::any_of(scene.materials.begin(), scene.materials.end(), test);
 }
+
+// Whether some object of the list has a textured material.
+template<typename Objects> bool anyTextured(const Scene &scene, const Objects &objects)
+{
+    return std::any_of(objects.begin(), objects.end(), [&scene](const auto &object) {
+        const auto index = static_cast<std::size_t>(object.material);
+        return index < scene.materials.size() && scene.materials[index].texture >= 0;
+    });
+}
+
+bool phong(const Scene &scene)
+{
+    return scene.render.shading == Shading::Phong;
+}
+
+// One row per effect: its flag, its --stats name, its #define, and when a scene calls
+// for it, given the rows above it (the rows are in the order their rules need).
+// `baseline`: compiled into the unspecialised program whatever the scene (false only for
+// the Phong mode, which changes the picture rather than adding to it).
+struct FeatureRow {
+    bool ShaderFeatures::*flag;
+    const char *name;
+    const char *define;
+    bool (*calledFor)(const Scene &, const ShaderFeatures &soFar);
+    bool baseline;
+};
+
+const FeatureRow featureTable[] = {
+    {&ShaderFeatures::spheres, "spheres", "FEATURE_SPHERES",
+        [](const Scene &s, const ShaderFeatures &) { return !s.spheres.empty(); }, true},
+    {&ShaderFeatures::planes, "planes", "FEATURE_PLANES",
+        [](const Scene &s, const ShaderFeatures &) { return !s.planes.empty(); }, true},
+    {&ShaderFeatures::boxes, "boxes", "FEATURE_BOXES",
+        [](const Scene &s, const ShaderFeatures &) { return !s.boxes.empty(); }, true},
+    {&ShaderFeatures::local, "local_shading", "FEATURE_LOCAL",
+        [](const Scene &s, const ShaderFeatures &) {
+            return anyMaterial(s, [](const Material &m) { return m.phongFactor > 0.0; });
+        },
+        true},
+    {&ShaderFeatures::shadows, "shadows", "FEATURE_SHADOWS",
+        [](const Scene &s, const ShaderFeatures &f) { return f.local && !phong(s) && !s.lights.empty(); }, true},
+    // Any light of radius > 0 is sampled on its disc, one sample too (at the Vogel point
+    // k = 0 of m = 1, not at the centre: docs/tracing-conventions.md).
+    {&ShaderFeatures::softShadows, "soft_shadows", "FEATURE_SOFT_SHADOWS",
+        [](const Scene &s, const ShaderFeatures &f) {
+            return f.shadows
+                && std::any_of(s.lights.begin(), s.lights.end(), [](const Light &l) { return l.radius > 0.0; });
+        },
+        true},
+    {&ShaderFeatures::transport, "reflection", "FEATURE_TRANSPORT",
+        [](const Scene &s, const ShaderFeatures &) {
+            return !phong(s) && anyMaterial(s, [](const Material &m) { return m.phongFactor < 1.0; });
+        },
+        true},
+    {&ShaderFeatures::refraction, "refraction", "FEATURE_REFRACTION",
+        [](const Scene &s, const ShaderFeatures &f) {
+            return f.transport && anyMaterial(s, [](const Material &m) { return m.phongFactor < 1.0 && m.eta > 0.0; });
+        },
+        true},
+    // Texture coordinates are compiled in only for the kinds of object that carry a
+    // texture: every line of the shader runs for every pixel on llvmpipe (glsl.frag), and
+    // a sphere's (atan, asin) is long.
+    {&ShaderFeatures::sphereTextures, "sphere_textures", "FEATURE_SPHERE_TEXTURES",
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.spheres); }, true},
+    {&ShaderFeatures::planeTextures, "plane_textures", "FEATURE_PLANE_TEXTURES",
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.planes); }, true},
+    {&ShaderFeatures::boxTextures, "box_textures", "FEATURE_BOX_TEXTURES",
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.boxes); }, true},
+    {&ShaderFeatures::textures, "textures", "FEATURE_TEXTURES",
+        [](const Scene &, const ShaderFeatures &f) { return f.sphereTextures || f.planeTextures || f.boxTextures; },
+        true},
+    {&ShaderFeatures::skybox, "skybox", "FEATURE_SKYBOX",
+        [](const Scene &s, const ShaderFeatures &) { return s.skybox.has_value(); }, true},
+    {&ShaderFeatures::supersampling, "supersampling", "FEATURE_SUPERSAMPLING",
+        [](const Scene &s, const ShaderFeatures &) { return s.render.samplesPerPixel > 1; }, true},
+    {&ShaderFeatures::phongShading, "phong_only", "SHADING_PHONG",
+        [](const Scene &s, const ShaderFeatures &) { return phong(s); }, false},
+};
 
 } // namespace
 
 bool ShaderFeatures::operator==(const ShaderFeatures &other) const
 {
-    return asTuple(*this) == asTuple(other);
+    return queueSize == other.queueSize
+        && std::all_of(std::begin(featureTable), std::end(featureTable),
+            [&](const FeatureRow &row) { return this->*row.flag == other.*row.flag; });
 }
 
 std::vector<std::string> ShaderFeatures::names() const
 {
-    const std::pair<bool, const char *> all[] = {
-        {spheres, "spheres"},
-        {planes, "planes"},
-        {boxes, "boxes"},
-        {local, "local_shading"},
-        {shadows, "shadows"},
-        {softShadows, "soft_shadows"},
-        {transport, "reflection"},
-        {refraction, "refraction"},
-        {textures, "textures"},
-        {sphereTextures, "sphere_textures"},
-        {planeTextures, "plane_textures"},
-        {boxTextures, "box_textures"},
-        {skybox, "skybox"},
-        {supersampling, "supersampling"},
-        {phongShading, "phong_only"},
-    };
     std::vector<std::string> result;
-    for (const auto &[on, name] : all) {
-        if (on)
-            result.emplace_back(name);
+    for (const FeatureRow &row : featureTable) {
+        if (this->*row.flag)
+            result.emplace_back(row.name);
     }
     return result;
 }
 
 std::string ShaderFeatures::defines() const
 {
-    const std::pair<bool, const char *> all[] = {
-        {spheres, "FEATURE_SPHERES"},
-        {planes, "FEATURE_PLANES"},
-        {boxes, "FEATURE_BOXES"},
-        {local, "FEATURE_LOCAL"},
-        {shadows, "FEATURE_SHADOWS"},
-        {softShadows, "FEATURE_SOFT_SHADOWS"},
-        {transport, "FEATURE_TRANSPORT"},
-        {refraction, "FEATURE_REFRACTION"},
-        {textures, "FEATURE_TEXTURES"},
-        {sphereTextures, "FEATURE_SPHERE_TEXTURES"},
-        {planeTextures, "FEATURE_PLANE_TEXTURES"},
-        {boxTextures, "FEATURE_BOX_TEXTURES"},
-        {skybox, "FEATURE_SKYBOX"},
-        {supersampling, "FEATURE_SUPERSAMPLING"},
-        {phongShading, "SHADING_PHONG"},
-    };
     std::string text;
-    for (const auto &[on, name] : all) {
-        if (on)
-            text += std::string("#define ") + name + "\n";
+    for (const FeatureRow &row : featureTable) {
+        if (this->*row.flag)
+            text += std::string("#define ") + row.define + "\n";
     }
     text += "#define QMAX " + std::to_string(std::max(queueSize, 1)) + "\n";
     const std::pair<int, const char *> counts[] = {{sphereCount, "SPHERE_COUNT"}, {planeCount, "PLANE_COUNT"},
@@ -93,39 +137,8 @@ std::string ShaderFeatures::defines() const
 ShaderFeatures featuresFor(const Scene &scene)
 {
     ShaderFeatures f;
-    const bool phong = scene.render.shading == Shading::Phong;
-    f.phongShading = phong;
-    f.spheres = !scene.spheres.empty();
-    f.planes = !scene.planes.empty();
-    f.boxes = !scene.boxes.empty();
-    f.local = std::any_of(
-        scene.materials.begin(), scene.materials.end(), [](const Material &m) { return m.phongFactor > 0.0; });
-    f.shadows = f.local && !phong && !scene.lights.empty();
-    // Any light of radius > 0 is sampled on its disc, one sample too (at the Vogel point
-    // k = 0 of m = 1, not at the centre: docs/tracing-conventions.md).
-    f.softShadows = f.shadows
-        && std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light &l) { return l.radius > 0.0; });
-    f.transport = !phong && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
-        return m.phongFactor < 1.0;
-    });
-    f.refraction = f.transport && std::any_of(scene.materials.begin(), scene.materials.end(), [](const Material &m) {
-        return m.phongFactor < 1.0 && m.eta > 0.0;
-    });
-    // Texture coordinates are compiled in only for the kinds of object that carry a
-    // texture: every line of the shader runs for every pixel on llvmpipe (glsl.frag), and
-    // a sphere's (atan, asin) is long.
-    const auto textured = [&scene](const auto &objects) {
-        return std::any_of(objects.begin(), objects.end(), [&scene](const auto &object) {
-            const auto index = static_cast<std::size_t>(object.material);
-            return index < scene.materials.size() && scene.materials[index].texture >= 0;
-        });
-    };
-    f.sphereTextures = textured(scene.spheres);
-    f.planeTextures = textured(scene.planes);
-    f.boxTextures = textured(scene.boxes);
-    f.textures = f.sphereTextures || f.planeTextures || f.boxTextures;
-    f.skybox = scene.skybox.has_value();
-    f.supersampling = scene.render.samplesPerPixel > 1;
+    for (const FeatureRow &row : featureTable)
+        f.*row.flag = row.calledFor(scene, f);
     // Without refraction every hit spawns at most one ray, which is taken before the
     // next is spawned: one entry is all the queue can ever hold. With refraction, start
     // small: the renderer grows the entries when a pixel wants more.
@@ -140,12 +153,8 @@ ShaderFeatures featuresFor(const Scene &scene)
 ShaderFeatures allFeatures(const Scene &scene)
 {
     ShaderFeatures f;
-    f.phongShading = scene.render.shading == Shading::Phong;
-    f.spheres = f.planes = f.boxes = true;
-    f.local = f.shadows = f.softShadows = true;
-    f.transport = f.refraction = true;
-    f.textures = f.sphereTextures = f.planeTextures = f.boxTextures = true;
-    f.skybox = f.supersampling = true;
+    for (const FeatureRow &row : featureTable)
+        f.*row.flag = row.baseline || row.calledFor(scene, f);
     f.queueSize = scene.render.queueSize;
     return f;
 }

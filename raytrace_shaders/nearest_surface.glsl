@@ -1,0 +1,121 @@
+// The nearest surface along a ray (the design document's next_intersection), by brute
+// force over every object, in loops over compile-time counts (glsl.frag's
+// specialisation), and next_surface, the same with the surface's texels fetched.
+
+// The design document's next_intersection: the nearest surface along the ray. On a hit,
+// origin becomes the hit point, normal the surface's outward geometric normal, mat its
+// material and uv the texture coordinates where mat has a texture (the caller fetches
+// it: see next_surface).
+bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
+{
+    // The nearest surface's data are copied as the loops find it, at indices known at
+    // compile time; read after the loops at the hit's index, each would be a gather
+    // (llvmpipe's rules).
+    float nearest = 1.0 / 0.0;
+    int hit_kind = 0; // 0 nothing, 1 sphere, 2 plane, 3 box
+    int material_index = 0;
+    float dist;
+    uv = vec2(0.0);
+#ifdef FEATURE_SPHERES
+    sphere hit_sphere = sphere_at(0);
+    for (int i = 0; i < SPHERE_COUNT; ++i) {
+        sphere s = sphere_at(i);
+        if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
+            nearest = dist;
+            hit_kind = 1;
+            hit_sphere = s;
+        }
+    }
+#endif
+#ifdef FEATURE_PLANES
+    plane hit_plane = plane_at(0);
+    for (int i = 0; i < PLANE_COUNT; ++i) {
+        plane p = plane_at(i);
+        if (line_plane_intersection(origin, direction, p, dist) && dist < nearest) {
+            nearest = dist;
+            hit_kind = 2;
+            hit_plane = p;
+        }
+    }
+#endif
+#ifdef FEATURE_BOXES
+    GpuBox hit_box = boxes[0];
+    int hit_face = 0;
+    vec3 inv_direction = slab_inverse(direction);
+    for (int b = 0; b < BOX_COUNT; ++b) {
+        int face;
+        if (line_box_intersection(origin, inv_direction, boxes[b].min_material.xyz, boxes[b].max.xyz, dist, face)
+            && dist < nearest) {
+            nearest = dist;
+            hit_kind = 3;
+            hit_box = boxes[b];
+            hit_face = face;
+        }
+    }
+#endif
+    if (hit_kind == 0) {
+        normal = vec3(0.0);
+        mat = material_at(0);
+        return false;
+    }
+    vec3 hit = origin + nearest * direction;
+#ifdef FEATURE_SPHERES
+    if (hit_kind == 1) {
+        normal = normalize(hit - hit_sphere.center);
+        // Re-project onto the surface: the hit point's rounding error is then that of the
+        // centre and radius, not of the (possibly long) ray.
+        hit = hit_sphere.center + hit_sphere.radius * normal;
+        material_index = hit_sphere.mat;
+    }
+#endif
+#ifdef FEATURE_PLANES
+    if (hit_kind == 2) {
+        normal = hit_plane.normal;
+        material_index = hit_plane.mat;
+    }
+#endif
+#ifdef FEATURE_BOXES
+    if (hit_kind == 3) {
+        normal = box_face_normal(hit_face);
+        material_index = int(hit_box.min_material.w);
+    }
+#endif
+    // One material read for whichever surface was hit (a gather: llvmpipe's rules).
+    mat = material_at(material_index);
+#ifdef FEATURE_TEXTURES
+    // Texture coordinates only for the kinds of object that carry a texture: each block
+    // runs whenever it is compiled in (llvmpipe's rules), and sphere_uv's atan and asin
+    // are long polynomials.
+    if (mat.texture >= 0) {
+#ifdef FEATURE_SPHERE_TEXTURES
+        if (hit_kind == 1)
+            uv = sphere_uv(normal);
+#endif
+#ifdef FEATURE_PLANE_TEXTURES
+        if (hit_kind == 2)
+            uv = plane_uv(hit_plane, hit);
+#endif
+#ifdef FEATURE_BOX_TEXTURES
+        if (hit_kind == 3)
+            uv = box_face_uv(hit_box.min_material.xyz, hit_box.max.xyz, hit_face, hit);
+#endif
+    }
+#endif
+    origin = hit;
+    return true;
+}
+
+
+// next_intersection with its texels fetched: on a hit mat.diffuse carries the surface's
+// texture, on a miss `sky` is what the ray sees of the sky (black without a skybox).
+bool next_surface(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky)
+{
+    vec2 uv;
+    bool hit_surface = next_intersection(origin, direction, normal, mat, uv);
+    sky = surface_or_sky_texels(hit_surface, mat, uv, direction);
+#ifdef FEATURE_TEXTURES
+    if (hit_surface && mat.texture >= 0)
+        mat.diffuse = sky;
+#endif
+    return hit_surface;
+}
