@@ -54,3 +54,17 @@ vec2 box_face_uv(in vec3 box_min, in vec3 box_max, int face, in vec3 hit)
     if (face == 4) return rel.yx;
     return rel.xy;
 }
+
+// Whether the ray meets the bounds lo..hi before `limit` (for the hierarchy's nodes: the
+// nearest hit so far, or the light's distance). The slab test as line_box_intersection's:
+// inv_direction is finite (slab_inverse), so an origin on a face plane gives t = 0, never
+// 0 * inf = NaN; a ray that starts inside is entered at t = 0; touching counts as entering.
+bool bounds_entered(in vec3 origin, in vec3 inv_direction, in vec3 lo, in vec3 hi, in float limit)
+{
+    vec3 t0 = (lo - origin) * inv_direction;
+    vec3 t1 = (hi - origin) * inv_direction;
+    vec3 near = min(t0, t1), far = max(t0, t1);
+    float enter = max(max(near.x, near.y), max(near.z, 0.0));
+    float leave = min(min(far.x, far.y), far.z);
+    return enter <= leave && enter <= limit;
+}

@@ -21,6 +21,8 @@
 //   FEATURE_SKYBOX         a skybox, else black
 //   FEATURE_SUPERSAMPLING  samples_per_pixel > 1
 //   SHADING_PHONG          render.shading "phong": local term of the first hit only
+//   FEATURE_HIERARCHY      objects found through the bounding hierarchy (hierarchy.glsl),
+//                          not by the brute-force loops: scenes past the crossover count
 
 // One module a job, in the order each needs the last:
 #include "geometry.glsl"
@@ -29,6 +31,7 @@
 #include "boxes.glsl"
 #include "scene_buffers.glsl"
 #include "surface_texels.glsl"
+#include "hierarchy.glsl"
 #include "nearest_surface.glsl"
 #include "lights.glsl"
 #include "ray_queue.glsl"

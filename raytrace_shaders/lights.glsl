@@ -6,20 +6,24 @@
 // between origin and a point at light_distance along direction? Every material blocks.
 bool light_intersection(in vec3 origin, in vec3 direction, in float light_distance)
 {
+#ifdef FEATURE_HIERARCHY
+    if (hierarchy_blocked(origin, direction, light_distance))
+        return true;
+#endif
     float dist;
-#ifdef FEATURE_SPHERES
+#if defined(FEATURE_SPHERES) && !defined(HIERARCHY_SPHERES)
     for (int i = 0; i < SPHERE_COUNT; ++i) {
         if (line_sphere_intersection(origin, direction, sphere_at(i), dist) && dist < light_distance)
             return true;
     }
 #endif
-#ifdef FEATURE_PLANES
+#if defined(FEATURE_PLANES) && !defined(HIERARCHY_PLANES)
     for (int i = 0; i < PLANE_COUNT; ++i) {
         if (line_plane_intersection(origin, direction, plane_at(i), dist) && dist < light_distance)
             return true;
     }
 #endif
-#ifdef FEATURE_BOXES
+#if defined(FEATURE_BOXES) && !defined(HIERARCHY_BOXES)
     vec3 inv_direction = slab_inverse(direction);
     for (int b = 0; b < BOX_COUNT; ++b) {
         int face;

@@ -1,6 +1,7 @@
-// The nearest surface along a ray (the design document's next_intersection), by brute
+// The nearest surface along a ray (the design document's next_intersection): through the
+// bounding hierarchy (hierarchy.glsl) when the scene has it compiled in, else by brute
 // force over every object, in loops over compile-time counts (glsl.frag's
-// specialisation), and next_surface, the same with the surface's texels fetched.
+// specialisation); and next_surface, the same with the surface's texels fetched.
 
 // The design document's next_intersection: the nearest surface along the ray. On a hit,
 // origin becomes the hit point, normal the surface's outward geometric normal, mat its
@@ -16,8 +17,14 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     int material_index = 0;
     float dist;
     uv = vec2(0.0);
-#ifdef FEATURE_SPHERES
-    sphere hit_sphere = sphere_at(0);
+    sphere hit_sphere = sphere(vec3(0.0), 1.0, 0);
+    plane hit_plane = plane(vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), 0);
+    GpuBox hit_box = GpuBox(vec4(0.0), vec4(1.0));
+    int hit_face = 0;
+#ifdef FEATURE_HIERARCHY
+    hierarchy_nearest(origin, direction, nearest, hit_kind, hit_sphere, hit_plane, hit_box, hit_face);
+#endif
+#if defined(FEATURE_SPHERES) && !defined(HIERARCHY_SPHERES)
     for (int i = 0; i < SPHERE_COUNT; ++i) {
         sphere s = sphere_at(i);
         if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
@@ -27,8 +34,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         }
     }
 #endif
-#ifdef FEATURE_PLANES
-    plane hit_plane = plane_at(0);
+#if defined(FEATURE_PLANES) && !defined(HIERARCHY_PLANES)
     for (int i = 0; i < PLANE_COUNT; ++i) {
         plane p = plane_at(i);
         if (line_plane_intersection(origin, direction, p, dist) && dist < nearest) {
@@ -38,9 +44,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         }
     }
 #endif
-#ifdef FEATURE_BOXES
-    GpuBox hit_box = boxes[0];
-    int hit_face = 0;
+#if defined(FEATURE_BOXES) && !defined(HIERARCHY_BOXES)
     vec3 inv_direction = slab_inverse(direction);
     for (int b = 0; b < BOX_COUNT; ++b) {
         int face;

@@ -42,7 +42,7 @@ rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_refe
 rt_add_test(test_glcore SOURCES test_glcore.cpp LIBS rt_glcore rt_context)
 
 # --- the GL renderer (app/gl), analytic checks
-rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene)
+rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene rt_reference)
 
 # --- the command line (app/cli), run as a separate process
 rt_add_test(test_cli SOURCES test_cli.cpp)
@@ -57,6 +57,9 @@ rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
 
 # --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher
+# --- the bounding hierarchy (app/hierarchy)
+rt_add_test(test_bounding_hierarchy SOURCES test_bounding_hierarchy.cpp LIBS rt_hierarchy)
+
 rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
 rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS rt_window)
 rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)

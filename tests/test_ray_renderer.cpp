@@ -4,6 +4,7 @@
 #include "gl/RayRenderer.h"
 #include "gl/SceneBuffers.h"
 #include "image/ImageCompare.h"
+#include "reference/ReferenceTracer.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
@@ -12,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include <memory>
+#include <random>
 
 using namespace rt;
 
@@ -49,6 +51,64 @@ Scene litPlaneScene()
     scene.planes = {{{-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0}};
     scene.lights = {{{0, 0, 3}, {1, 1, 1}, 0.0, 1}};
     return scene;
+}
+
+// A crowd of small spheres and boxes of Phong, mirror and glass materials over a floor
+// of planes, one light: the hierarchy's cases (fixed seed).
+Scene crowdedScene(unsigned seed, int spheres, int boxes, int planes)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Scene scene;
+    scene.camera.position = {0, 3, 9};
+    scene.camera.target = {0, 0.5, 0};
+    scene.camera.fovYDegrees = 45;
+    scene.ambient = {0.3, 0.3, 0.3};
+    Material red;
+    red.phongFactor = 1.0;
+    red.ambient = {0.2, 0.02, 0.02};
+    red.diffuse = {0.8, 0.1, 0.1};
+    red.specular = {0.5, 0.5, 0.5};
+    red.shininess = 32;
+    Material mirror;
+    mirror.phongFactor = 0.0;
+    Material glass;
+    glass.phongFactor = 0.0;
+    glass.eta = 1.5;
+    Material floor = red;
+    floor.diffuse = {0.5, 0.5, 0.45};
+    scene.materials = {red, mirror, glass, floor};
+    const auto material = [&] {
+        const double m = unit(random);
+        return m < 0.7 ? 0 : (m < 0.85 ? 1 : 2);
+    };
+    for (int i = 0; i < spheres; ++i) {
+        const double r = 0.05 + 0.25 * unit(random);
+        scene.spheres.push_back({{8 * unit(random) - 4, r + 2 * unit(random), 8 * unit(random) - 6}, r, material()});
+    }
+    for (int i = 0; i < boxes; ++i) {
+        const glm::dvec3 lo(8 * unit(random) - 4, 2 * unit(random), 8 * unit(random) - 6);
+        scene.boxes.push_back({lo, lo + glm::dvec3(0.1 + 0.3 * unit(random)), material()});
+    }
+    for (int i = 0; i < planes; ++i) // floor tiles, side by side
+        scene.planes.push_back({{-5.0 + 10.0 * i / planes, 0, 4}, {10.0 / planes, 0, 0}, {0, 0, -12}, 3});
+    scene.lights = {{{3, 8, 4}, {1, 1, 1}, 0.0, 1}};
+    scene.render.maxDepth = 6;
+    return scene;
+}
+
+// featuresFor(scene) with the kinds of object put into the hierarchy or the loops.
+ShaderFeatures withHierarchy(const Scene &scene, bool spheres, bool planes, bool boxes)
+{
+    ShaderFeatures f = featuresFor(scene);
+    f.sphereHierarchy = spheres;
+    f.planeHierarchy = planes;
+    f.boxHierarchy = boxes;
+    f.hierarchy = spheres || planes || boxes;
+    f.sphereCount = spheres ? -1 : static_cast<int>(scene.spheres.size());
+    f.planeCount = planes ? -1 : static_cast<int>(scene.planes.size());
+    f.boxCount = boxes ? -1 : static_cast<int>(scene.boxes.size());
+    return f;
 }
 
 } // namespace
@@ -241,6 +301,56 @@ private slots:
         const Image dropped = m_renderer->renderImage(160, 120);
         QCOMPARE(m_renderer->features().queueSize, initialQueueEntries);
         QVERIFY(compareImages(dropped, wholeQueue, 1e-3).fractionOver > 0.001);
+    }
+
+    // The hierarchy finds what testing every object finds: the same image as the
+    // brute-force loops (GLSL) and as the CPU reference's brute force (double precision).
+    void hierarchyGivesTheBruteForceImage()
+    {
+        constexpr int w = 96, h = 72;
+        for (unsigned seed : {1u, 2u, 3u}) {
+            const Scene scene = crowdedScene(seed, 220, 50, 7);
+            m_renderer->setScene(scene, withHierarchy(scene, false, false, false));
+            const Image loops = m_renderer->renderImage(w, h);
+            m_renderer->setScene(scene, withHierarchy(scene, true, true, true));
+            const Image hierarchy = m_renderer->renderImage(w, h);
+            m_renderer->setScene(scene); // the scene's own choice: spheres and boxes in it
+            QVERIFY(m_renderer->features().sphereHierarchy && !m_renderer->features().planeHierarchy);
+            const Image chosen = m_renderer->renderImage(w, h);
+            const Image reference = renderReference(scene, w, h);
+            const QString name = QStringLiteral("hierarchy_seed_%1").arg(seed);
+            // Hierarchy and loops run the same float tests on the same objects: only the
+            // order of exact ties can differ.
+            const ImageDifference same = compareImages(hierarchy, loops, 1e-4);
+            const ImageDifference sameChosen = compareImages(chosen, loops, 1e-4);
+            // Against the reference, the differential tester's tolerance.
+            const ImageDifference agree = compareImages(hierarchy, reference, 0.1);
+            qInfo("seed %u: hierarchy vs loops %.4f%% of pixels over 1e-4, chosen vs loops %.4f%%, vs reference "
+                  "%.3f%% over 0.1 (PSNR %.1f dB)",
+                seed, 100 * same.fractionOver, 100 * sameChosen.fractionOver, 100 * agree.fractionOver, agree.psnr);
+            if (same.fractionOver > 0.0005 || sameChosen.fractionOver > 0.0005 || agree.fractionOver > 0.002)
+                test::saveFailedComparison(name, hierarchy, agree.fractionOver > 0.002 ? reference : loops);
+            QVERIFY(same.fractionOver <= 0.0005);
+            QVERIFY(sameChosen.fractionOver <= 0.0005);
+            QVERIFY(agree.fractionOver <= 0.002);
+        }
+    }
+
+    // Past the loops' uniform blocks (256 spheres) only the hierarchy can trace a scene.
+    void thousandsOfSpheresAgreeWithTheReference()
+    {
+        constexpr int w = 64, h = 48;
+        const Scene scene = crowdedScene(9, 3000, 0, 1);
+        m_renderer->setScene(scene);
+        QVERIFY(m_renderer->features().sphereHierarchy);
+        const Image image = m_renderer->renderImage(w, h);
+        const Image reference = renderReference(scene, w, h);
+        const ImageDifference agree = compareImages(image, reference, 0.1);
+        qInfo(
+            "3000 spheres: %.3f%% of pixels off by more than 0.1 (PSNR %.1f dB)", 100 * agree.fractionOver, agree.psnr);
+        if (agree.fractionOver > 0.002)
+            test::saveFailedComparison(QStringLiteral("hierarchy_3000_spheres"), image, reference);
+        QVERIFY(agree.fractionOver <= 0.002);
     }
 
     void cameraFrameFollowsTheContract()

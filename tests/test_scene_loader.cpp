@@ -353,6 +353,49 @@ private slots:
             e->what());
     }
 
+    // The object limits are the bounding hierarchy's (docs/scene-format.md): a scene at
+    // the sphere limit loads; one more sphere, plane or box is refused with the count and
+    // the limit.
+    void objectLimitsAreAcceptedAndOneMoreRefused()
+    {
+        const auto spheres = [](int count) {
+            QByteArray list;
+            list.reserve(count * 48);
+            for (int i = 0; i < count; ++i) {
+                list += i ? ", " : "";
+                list += QStringLiteral(R"({"center": [%1, 0, %2], "radius": 0.1, "material": "red"})")
+                            .arg(i % 512)
+                            .arg(i / 512)
+                            .toUtf8();
+            }
+            return minimalScene(R"("spheres": [)" + list + "]");
+        };
+        QElapsedTimer timer;
+        timer.start();
+        const QByteArray atLimit = spheres(limits::maxSpheres);
+        QVERIFY2(atLimit.size() <= limits::maxSceneFileBytes, "the file limit holds the sphere limit");
+        QCOMPARE(parseScene(atLimit, "inline.json", fixturesDir().toStdString()).spheres.size(),
+            std::size_t(limits::maxSpheres));
+        qInfo("%d spheres (%lld bytes) parsed in %lld ms", limits::maxSpheres, static_cast<long long>(atLimit.size()),
+            static_cast<long long>(timer.elapsed()));
+        // One more of each kind: refused on the count, before any element is read.
+        const std::pair<const char *, int> kinds[]
+            = {{"spheres", limits::maxSpheres}, {"planes", limits::maxPlanes}, {"boxes", limits::maxBoxes}};
+        for (const auto &[kind, limit] : kinds) {
+            QByteArray list = "{}";
+            for (int i = 0; i < limit; ++i)
+                list += ", {}";
+            const auto e = refusal(minimalScene("\"" + QByteArray(kind) + "\": [" + list + "]"));
+            QVERIFY(e);
+            QCOMPARE(QString::fromStdString(e->jsonPath()), QString::fromLatin1(kind));
+            QVERIFY2(
+                QString::fromStdString(e->problem())
+                    .contains(
+                        QStringLiteral("has %1 %2, more than the limit of %3").arg(limit + 1).arg(kind).arg(limit)),
+                e->what());
+        }
+    }
+
     void skyboxIsFoundByItsBundledName()
     {
         // A name with no folder beside the scene is looked up among the bundled skyboxes.
@@ -417,7 +460,7 @@ private slots:
             } catch (const SceneError &e) {
                 QVERIFY(e.jsonPath().empty());
                 QVERIFY2(QString::fromStdString(e.problem())
-                             .contains(QStringLiteral("more than the limit of 4194304 bytes")),
+                             .contains(QStringLiteral("more than the limit of 33554432 bytes")),
                     e.what());
             }
         }

@@ -122,14 +122,31 @@ private slots:
         QVERIFY(!f.textures && !f.planeTextures);
     }
 
+    void kindsPastTheCrossoverGoThroughTheHierarchy()
+    {
+        Scene scene;
+        scene.materials = {Material {}};
+        scene.spheres.resize(hierarchyCrossoverObjects + 1);
+        scene.boxes.resize(3);
+        ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.hierarchy && f.sphereHierarchy && !f.boxHierarchy);
+        QCOMPARE(f.sphereCount, -1); // no count compiled in: one program for every size
+        QCOMPARE(f.boxCount, 3);
+        QVERIFY(has(f, "sphere_hierarchy") && has(f, "hierarchy"));
+        scene.spheres.resize(hierarchyCrossoverObjects);
+        f = featuresFor(scene);
+        QVERIFY(!f.hierarchy && !f.sphereHierarchy);
+        QCOMPARE(f.sphereCount, hierarchyCrossoverObjects);
+    }
+
     void baselineHasEveryEffect()
     {
         Scene scene;
         scene.render.queueSize = 5;
         const ShaderFeatures all = allFeatures(scene);
-        for (const char *name :
-            {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection", "refraction",
-                "textures", "sphere_textures", "plane_textures", "box_textures", "skybox", "supersampling"})
+        for (const char *name : {"spheres", "planes", "boxes", "local_shading", "shadows", "soft_shadows", "reflection",
+                 "refraction", "textures", "sphere_textures", "plane_textures", "box_textures", "skybox",
+                 "supersampling", "sphere_hierarchy", "plane_hierarchy", "box_hierarchy", "hierarchy"})
             QVERIFY2(has(all, name), name);
         QCOMPARE(all.queueSize, 5);
     }

@@ -83,7 +83,8 @@ enum Kernel {
     OffsetKernel,
     BoxKernel,
     SkyKernel,
-    TextureKernel
+    TextureKernel,
+    BoundsKernel
 };
 
 struct GpuCase {
@@ -140,6 +141,9 @@ void main()
         a = vec4(bilinear_texels(sky_texels(k.v[0].xyz, ivec2(k.v[1].xy))), 0.0);
     } else if (k.kernel.x == 7) { // texture: (u, v), offset_size (first texel, width, height)
         a = vec4(bilinear_texels(texture_texels(ivec4(k.v[1]), k.v[0].xy)), 0.0);
+    } else if (k.kernel.x == 8) { // the hierarchy's node test: origin, direction, lo, hi, limit
+        bool entered = bounds_entered(k.v[0].xyz, slab_inverse(k.v[1].xyz), k.v[2].xyz, k.v[3].xyz, k.v[4].x);
+        a = vec4(entered ? 1.0 : 0.0, 0.0, 0.0, 0.0);
     }
     results[i] = NumericsResult(a, b);
 }
@@ -761,6 +765,39 @@ std::vector<BoxCase> boxCases()
     return cases;
 }
 
+// ---- the hierarchy's node test ------------------------------------------------------------
+
+// Whether the ray's segment t in [0, limit] meets the closed box, in long double on the
+// float inputs, and by how much (the segment's length inside, 0 when it only touches:
+// then either answer is right, since packHierarchy widens every node's bounds).
+struct ExactBoundsHit {
+    bool entered = false;
+    Real inside = 0;
+    // Runs in a face's plane: the slab test sees t = 0 * 1e30 at that slab's end, and may
+    // answer either way. Harmless for the hierarchy: packHierarchy widens each node by
+    // 2^-20 of its size, so no object inside comes near its planes.
+    bool inFacePlane = false;
+};
+
+ExactBoundsHit exactBoundsHit(const BoxCase &b, float limit)
+{
+    Real enter = 0, leave = INFINITY;
+    bool inFacePlane = false;
+    for (int axis = 0; axis < 3; ++axis) {
+        const Real o = b.origin[axis], d = b.direction[axis], lo = b.lo[axis], hi = b.hi[axis];
+        if (d == 0) {
+            if (o < lo || o > hi)
+                return {};
+            inFacePlane = inFacePlane || o == lo || o == hi;
+            continue;
+        }
+        enter = std::max(enter, std::min((lo - o) / d, (hi - o) / d));
+        leave = std::min(leave, std::max((lo - o) / d, (hi - o) / d));
+    }
+    leave = std::min(leave, static_cast<Real>(limit));
+    return {enter <= leave, leave - enter, inFacePlane};
+}
+
 // ---- texel lookups: skybox and textures -------------------------------------------------
 
 // A texel value that tells texels apart: r by column, g by row, b by image.
@@ -1036,6 +1073,50 @@ private slots:
         checkTable("line_box_intersection (shader, float, the slab test) and a box's six faces through "
                    "intersectPlane (reference, double)",
             rows);
+    }
+
+    void hierarchyNodeTestMatchesExactArithmetic()
+    {
+        // bounds_entered (boxes.glsl), the hierarchy's node test: the slab cases of
+        // boxCases with no limit, with a limit before, at and past the box, and rays
+        // parallel to a slab from on and beside its planes, with zero and negative-zero
+        // components (slab_inverse turns them into 1e30: products overflow to infinity,
+        // never 0 * inf), from origins 1e30 away.
+        const float inf = INFINITY;
+        const glm::vec3 lo(-1.25f, -0.5f, -3.0f), hi(0.75f, 1.5f, -1.0f);
+        std::vector<std::pair<BoxCase, float>> cases;
+        for (const BoxCase &c : boxCases())
+            cases.push_back({c, inf});
+        const std::vector<std::pair<BoxCase, float>> more = {
+            {{"limit before the box (miss)", {-0.25f, 0.5f, 5}, {0, 0, -1}, lo, hi}, 5.9f},
+            {{"limit just past the entry", {-0.25f, 0.5f, 5}, {0, 0, -1}, lo, hi}, 6.001f},
+            {{"limit inside the box, origin inside", {-0.25f, 0.5f, -2}, {0, 0, -1}, lo, hi}, 1e-6f},
+            {{"parallel to X, origin on the -Y plane", {-9, -0.5f, -2}, {1, 0, 0}, lo, hi}, inf},
+            {{"parallel to X, -0 components, on the +Y plane", {-9, 1.5f, -2}, {1, -0.0f, -0.0f}, lo, hi}, inf},
+            {{"parallel to Z, beside the box (miss)", {0.76f, 0.5f, 5}, {0, 0, -1}, lo, hi}, inf},
+            {{"parallel to Z, 1 ulp inside +X", {std::nextafter(0.75f, 0.0f), 0.5f, 5}, {0, 0, -1}, lo, hi}, inf},
+            {{"origin 1e30 away along -Z", {-0.25f, 0.5f, 1e30f}, {0, 0, -1}, lo, hi}, inf},
+            {{"origin 1e30 away, parallel and beside (miss)", {-0.25f, 9.0f, 1e30f}, {0, 0, -1}, lo, hi}, inf},
+            {{"origin on the +X face, heading away", {0.75f, 0.5f, -2}, {1, 0, 0}, lo, hi}, inf},
+            {{"box behind, long limit (miss)", {-0.25f, 0.5f, 5}, {0, 0, 1}, lo, hi}, 1e30f},
+        };
+        cases.insert(cases.end(), more.begin(), more.end());
+        std::vector<GpuCase> gpu;
+        for (const auto &[c, limit] : cases)
+            gpu.push_back(gpuCase(BoundsKernel, {v4(c.origin), v4(c.direction), v4(c.lo), v4(c.hi), glm::vec4(limit)}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const auto &[c, limit] = cases[i];
+            const ExactBoundsHit e = exactBoundsHit(c, limit);
+            const bool entered = results[i].a.x != 0.0f;
+            // Touching (no length inside) or running in a face's plane goes either way;
+            // the node's widening covers both.
+            const bool resolvable = !(e.entered && e.inside <= 0) && !e.inFacePlane;
+            rows.push_back({c.name, QStringLiteral("entered?"), e.entered ? 1.0 : 0.0,
+                entered == e.entered || !resolvable ? 0.0 : wrongOutcome, 0.0, 0.0, 0.0, QString()});
+        }
+        checkTable("bounds_entered (shader, float): the hierarchy's node test against long double", rows);
     }
 
     void skyboxLookupMatchesTheReference()

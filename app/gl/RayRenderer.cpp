@@ -18,6 +18,14 @@ namespace {
 
 // The binding = N of each of glsl.frag's uniform blocks.
 enum BlockBinding : GLuint { Materials, Spheres, Planes, Boxes, Lights, Textures, BlockCount };
+// The binding = N of each of hierarchy.glsl's storage buffers.
+enum HierarchyBinding : GLuint {
+    HierarchyNodes,
+    HierarchySpheres,
+    HierarchyPlanes,
+    HierarchyBoxes,
+    HierarchyBufferCount
+};
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
@@ -31,6 +39,17 @@ void uploadBlock(
     gl.glBufferData(
         GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(padded.size() * sizeof(T)), padded.data(), GL_STATIC_DRAW);
     gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, buffer.name());
+}
+
+// A storage buffer of exactly `data` (one zero element for none: a bound buffer needs
+// some storage).
+template<typename T> void uploadStorage(const GlFunctions &gl, const GlBuffer &buffer, const std::vector<T> &data)
+{
+    const T none {};
+    gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer.name());
+    gl.glBufferData(GL_SHADER_STORAGE_BUFFER,
+        static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)), data.empty() ? &none : data.data(),
+        GL_STATIC_DRAW);
 }
 
 // All textures' texels as one RGBA32F buffer texture (glsl.frag filters them itself).
@@ -105,6 +124,7 @@ struct RayRenderer::TracerProgram {
     GLint queueSize = program.uniformLocation("queue_size");
     GLint skyFaces = program.uniformLocation("sky_faces");
     GLint texels = program.uniformLocation("texels");
+    GLint hierarchyNodeCount = program.uniformLocation("hierarchy_node_count");
 };
 
 struct RayRenderer::GlState {
@@ -117,6 +137,8 @@ struct RayRenderer::GlState {
     GlVertexArray vertexArray {gl}; // empty: the full-screen triangle comes from gl_VertexID
     std::array<GlBuffer, BlockCount> blocks {
         GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by BlockBinding
+    std::array<GlBuffer, HierarchyBufferCount> hierarchy {
+        GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by HierarchyBinding
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
     GlBuffer queueOverflows {gl}; // glsl.frag's atomic counter queue_overflows
@@ -166,7 +188,11 @@ const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &
 
 void RayRenderer::setScene(const Scene &scene, bool specialize)
 {
-    ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
+    setScene(scene, specialize ? featuresFor(scene) : allFeatures(scene));
+}
+
+void RayRenderer::setScene(const Scene &scene, ShaderFeatures features)
+{
     // A feature set whose queue grew before starts where it grew to (the bench and a
     // reloaded scene set the same scene again and again); still no more than this
     // scene's queue_size.
@@ -184,6 +210,11 @@ void RayRenderer::setScene(const Scene &scene, bool specialize)
     const bool imagesChanged = !m_imagesUploaded || !sameImages(scene, m_scene);
     m_scene = scene;
     m_features = features;
+    // Built once per scene in double precision; packed again relative to the camera
+    // whenever it moves (uploadGeometry).
+    m_hierarchy = features.hierarchy
+        ? buildSceneHierarchy(m_scene, {features.sphereHierarchy, features.planeHierarchy, features.boxHierarchy})
+        : SceneHierarchy {};
     m_startingDefines = startingDefines;
     m_program = &program;
     if (imagesChanged)
@@ -202,9 +233,18 @@ void RayRenderer::setCamera(const Camera &camera)
 
 void RayRenderer::uploadGeometry()
 {
-    const PackedScene packed = packScene(m_scene, m_scene.camera.position);
+    const PackedScene packed = packScene(m_scene, m_scene.camera.position,
+        {!m_features.sphereHierarchy, !m_features.planeHierarchy, !m_features.boxHierarchy});
     const GlFunctions &gl = m_gl->gl;
     const auto &blocks = m_gl->blocks;
+    if (m_features.hierarchy) {
+        const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
+        const auto &buffers = m_gl->hierarchy;
+        uploadStorage(gl, buffers[HierarchyNodes], hierarchy.nodes);
+        uploadStorage(gl, buffers[HierarchySpheres], hierarchy.spheres);
+        uploadStorage(gl, buffers[HierarchyPlanes], hierarchy.planes);
+        uploadStorage(gl, buffers[HierarchyBoxes], hierarchy.boxes);
+    }
     uploadBlock(gl, blocks[Materials], Materials, packed.materials, gpuCapacity::materials);
     uploadBlock(gl, blocks[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
     uploadBlock(gl, blocks[Planes], Planes, packed.planes, gpuCapacity::planes);
@@ -277,6 +317,11 @@ bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.glUniform2i(program.skyFaces, m_skyFaces.x, m_skyFaces.y);
     for (GLuint binding = 0; binding < BlockCount; ++binding)
         gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, m_gl->blocks[binding].name());
+    if (m_features.hierarchy) {
+        for (GLuint binding = 0; binding < HierarchyBufferCount; ++binding)
+            gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, m_gl->hierarchy[binding].name());
+        gl.glUniform1i(program.hierarchyNodeCount, static_cast<int>(m_hierarchy.nodes.size()));
+    }
     gl.glActiveTexture(GL_TEXTURE1);
     gl.glBindTexture(GL_TEXTURE_BUFFER, m_gl->texelTexture.name());
     gl.glUniform1i(program.texels, 1);

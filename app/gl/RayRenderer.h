@@ -7,6 +7,7 @@
 #pragma once
 
 #include "context/GlProcResolver.h"
+#include "hierarchy/SceneHierarchy.h"
 #include "image/Image.h"
 #include "scene/Scene.h"
 #include "shader/ShaderFeatures.h"
@@ -30,6 +31,9 @@ public:
     // every feature when specialize is false, and uploads scene, textures and skybox.
     // Throws GlError (with the compiler's log) or ShaderSourceError.
     void setScene(const Scene &scene, bool specialize = true);
+    // The same with the effects given (featuresFor's, some switched off or on: the
+    // window's effect toggles, the tests that force the hierarchy or the loops).
+    void setScene(const Scene &scene, ShaderFeatures features);
 
     // Moves the viewpoint without re-uploading images: geometry is re-packed relative
     // to the new camera position.
@@ -82,6 +86,7 @@ private:
     std::size_t m_maxTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
     Scene m_scene;
     ShaderFeatures m_features;
+    SceneHierarchy m_hierarchy; // built when m_features.hierarchy
     int m_passes = 0;
 };
 

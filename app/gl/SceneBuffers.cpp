@@ -1,7 +1,11 @@
 #include "gl/SceneBuffers.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace rt {
 
@@ -25,9 +29,64 @@ void appendTexels(std::vector<glm::vec4> &texels, const Image &image)
         texels.emplace_back(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 1.0f);
 }
 
+GpuSphere packSphere(const Sphere &s, const glm::dvec3 &origin)
+{
+    return {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)};
+}
+
+GpuBox packBox(const Box &box, const glm::dvec3 &origin)
+{
+    return {relative(box.min, origin, static_cast<float>(box.material)), relative(box.max, origin, 0.0f)};
+}
+
+// x as a float no greater (down) or no less (up) than x - pad or x + pad.
+float roundedOutward(double x, double pad, bool up)
+{
+    const double widened = up ? x + pad : x - pad;
+    float f = static_cast<float>(widened);
+    if (up ? static_cast<double>(f) < widened : static_cast<double>(f) > widened)
+        f = std::nextafter(f, up ? INFINITY : -INFINITY);
+    return f;
+}
+
+// A node's corners relative to origin, each widened by 2^-20 of the largest coordinate
+// magnitude in the node: every float coordinate and radius of the objects inside is at
+// most that large, so their rounding (2^-24 of it) and the slab test's stay inside.
+GpuNode packNode(const HierarchyNode &node, const glm::dvec3 &origin)
+{
+    const glm::dvec3 lo = node.bounds.lo - origin, hi = node.bounds.hi - origin;
+    const glm::dvec3 magnitude = glm::max(glm::abs(lo), glm::abs(hi));
+    const double pad = std::ldexp(std::max(magnitude.x, std::max(magnitude.y, magnitude.z)), -20);
+    const int leaf = node.first << 6 | node.count << 2 | node.kind;
+    return {
+        glm::vec3(roundedOutward(lo.x, pad, false), roundedOutward(lo.y, pad, false), roundedOutward(lo.z, pad, false)),
+        node.skip,
+        glm::vec3(roundedOutward(hi.x, pad, true), roundedOutward(hi.y, pad, true), roundedOutward(hi.z, pad, true)),
+        leaf};
+}
+
 } // namespace
 
-PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
+PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin)
+{
+    PackedHierarchy packed;
+    // One layout per ray octant (orderedForOctant), one after the other: a ray walks
+    // the one of its direction's signs.
+    packed.nodes.reserve(directionOctants * hierarchy.nodes.size());
+    for (int octant = 0; octant < directionOctants; ++octant) {
+        for (const HierarchyNode &node : orderedForOctant(hierarchy.nodes, octant))
+            packed.nodes.push_back(packNode(node, origin));
+    }
+    for (int index : hierarchy.sphereOrder)
+        packed.spheres.push_back(packSphere(scene.spheres[static_cast<std::size_t>(index)], origin));
+    for (int index : hierarchy.planeOrder)
+        packed.planes.push_back(packPlane(scene.planes[static_cast<std::size_t>(index)], origin));
+    for (int index : hierarchy.boxOrder)
+        packed.boxes.push_back(packBox(scene.boxes[static_cast<std::size_t>(index)], origin));
+    return packed;
+}
+
+PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds objects)
 {
     PackedScene packed;
     for (const Material &m : scene.materials) {
@@ -35,14 +94,12 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
             glm::vec4(glm::vec3(m.diffuse), static_cast<float>(m.eta)),
             glm::vec4(glm::vec3(m.specular), static_cast<float>(m.shininess)), glm::ivec4(m.texture, 0, 0, 0)});
     }
-    for (const Sphere &s : scene.spheres)
-        packed.spheres.push_back(
-            {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)});
-    for (const Plane &p : scene.planes)
-        packed.planes.push_back(packPlane(p, origin));
-    for (const Box &box : scene.boxes)
-        packed.boxes.push_back(
-            {relative(box.min, origin, static_cast<float>(box.material)), relative(box.max, origin, 0.0f)});
+    for (std::size_t i = 0; objects.spheres && i < scene.spheres.size(); ++i)
+        packed.spheres.push_back(packSphere(scene.spheres[i], origin));
+    for (std::size_t i = 0; objects.planes && i < scene.planes.size(); ++i)
+        packed.planes.push_back(packPlane(scene.planes[i], origin));
+    for (std::size_t i = 0; objects.boxes && i < scene.boxes.size(); ++i)
+        packed.boxes.push_back(packBox(scene.boxes[i], origin));
     for (const Light &l : scene.lights) {
         packed.lights.push_back({relative(l.position, origin, static_cast<float>(l.radius)),
             glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});

@@ -6,6 +6,7 @@
 // viewer they have steps of 1e-7 of the distance).
 #pragma once
 
+#include "hierarchy/SceneHierarchy.h"
 #include "scene/Scene.h"
 #include "shader/ShaderCapacities.h"
 
@@ -58,6 +59,18 @@ static_assert(sizeof(GpuBox) == 32 && offsetof(GpuBox, max) == 16, "GpuBox std14
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, colorSamples) == 16, "GpuLight std140");
 static_assert(sizeof(GpuTexture) == 16, "GpuTexture std140");
 
+// A node of the bounding hierarchy as hierarchy.glsl reads it (std430: each int fills
+// its vec3's fourth word): bounds relative to the camera, rounded outward (packHierarchy).
+struct GpuNode {
+    glm::vec3 lo;
+    int skip; // the next node once this one is missed or done; -1: the end
+    glm::vec3 hi;
+    int leaf; // first << 6 | count << 2 | kind; count 0: an inner node
+};
+static_assert(sizeof(GpuNode) == 32 && offsetof(GpuNode, skip) == 12 && offsetof(GpuNode, hi) == 16
+        && offsetof(GpuNode, leaf) == 28,
+    "GpuNode std430");
+
 struct PackedScene {
     std::vector<GpuMaterial> materials;
     std::vector<GpuSphere> spheres;
@@ -67,8 +80,21 @@ struct PackedScene {
 };
 
 // Geometry and lights relative to origin (the camera's position), materials as they
-// are: re-packed whenever the camera moves.
-PackedScene packScene(const Scene &scene, const glm::dvec3 &origin);
+// are: re-packed whenever the camera moves. Only the kinds of object asked for: the
+// others go through the hierarchy (packHierarchy).
+PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds objects = {});
+
+// The hierarchy's nodes and the objects in leaf order (hierarchy.glsl's buffers),
+// relative to origin like packScene's. A node's float bounds contain its float objects:
+// each bound is rounded outward from double and widened by 2^-20 of the node's largest
+// coordinate, far above the rounding of the objects' float coordinates and of the slab test.
+struct PackedHierarchy {
+    std::vector<GpuNode> nodes; // directionOctants layouts of the hierarchy's nodes, in octant order
+    std::vector<GpuSphere> spheres;
+    std::vector<GpuPlane> planes;
+    std::vector<GpuBox> boxes;
+};
+PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin);
 
 // The textures and the skybox, packed once per scene (they do not move with the camera).
 struct PackedTextures {

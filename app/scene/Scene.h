@@ -23,9 +23,10 @@ namespace rt {
 // Limits that keep a hostile file harmless. The loader refuses anything above them
 // with a clear message; the shader's fixed-size arrays are sized from them.
 namespace limits {
-constexpr int maxSpheres = 256;
-constexpr int maxPlanes = 256;
-constexpr int maxBoxes = 64;
+// Objects: what the bounding hierarchy serves within the first-frame budget (docs/performance.md).
+constexpr int maxSpheres = 262144;
+constexpr int maxPlanes = 65536;
+constexpr int maxBoxes = 262144;
 constexpr int maxLights = 16;
 constexpr int maxMaterials = 256;
 constexpr int maxTextures = 16;
@@ -35,7 +36,8 @@ constexpr int maxDepth = 64;
 constexpr int maxQueueSize = 64;
 constexpr int maxImageSide = 4096;
 constexpr int maxJsonNesting = 16;
-constexpr long long maxSceneFileBytes = 4LL * 1024 * 1024;
+// Room for the object limits: a sphere is about 70 bytes of JSON.
+constexpr long long maxSceneFileBytes = 32LL * 1024 * 1024;
 // The budget all of a scene's images share, textures and skybox faces together
 // (docs/image-loading.md): 32 Mi texels is 384 MiB of decoded float RGB, room for a
 // 2048-pixel skybox and a few large textures; the bytes of all image files; and the wall

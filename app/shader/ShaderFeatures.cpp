@@ -23,6 +23,12 @@ template<typename Objects> bool anyTextured(const Scene &scene, const Objects &o
     });
 }
 
+// More objects of a kind than the crossover (or than the brute-force loops hold).
+template<typename Objects> bool needsHierarchy(const Objects &objects, int loopCapacity)
+{
+    return objects.size() > static_cast<std::size_t>(std::min(hierarchyCrossoverObjects, loopCapacity));
+}
+
 bool phong(const Scene &scene)
 {
     return scene.render.shading == Shading::Phong;
@@ -88,6 +94,15 @@ const FeatureRow featureTable[] = {
         [](const Scene &s, const ShaderFeatures &) { return s.skybox.has_value(); }, true},
     {&ShaderFeatures::supersampling, "supersampling", "FEATURE_SUPERSAMPLING",
         [](const Scene &s, const ShaderFeatures &) { return s.render.samplesPerPixel > 1; }, true},
+    {&ShaderFeatures::sphereHierarchy, "sphere_hierarchy", "HIERARCHY_SPHERES",
+        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.spheres, gpuCapacity::spheres); }, true},
+    {&ShaderFeatures::planeHierarchy, "plane_hierarchy", "HIERARCHY_PLANES",
+        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.planes, gpuCapacity::planes); }, true},
+    {&ShaderFeatures::boxHierarchy, "box_hierarchy", "HIERARCHY_BOXES",
+        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.boxes, gpuCapacity::boxes); }, true},
+    {&ShaderFeatures::hierarchy, "hierarchy", "FEATURE_HIERARCHY",
+        [](const Scene &, const ShaderFeatures &f) { return f.sphereHierarchy || f.planeHierarchy || f.boxHierarchy; },
+        true},
     {&ShaderFeatures::phongShading, "phong_only", "SHADING_PHONG",
         [](const Scene &s, const ShaderFeatures &) { return phong(s); }, false},
 };
@@ -143,9 +158,10 @@ ShaderFeatures featuresFor(const Scene &scene)
     // next is spawned: one entry is all the queue can ever hold. With refraction, start
     // small: the renderer grows the entries when a pixel wants more.
     f.queueSize = f.refraction ? std::min(scene.render.queueSize, initialQueueEntries) : 1;
-    f.sphereCount = static_cast<int>(scene.spheres.size());
-    f.planeCount = static_cast<int>(scene.planes.size());
-    f.boxCount = static_cast<int>(scene.boxes.size());
+    // A kind in the hierarchy has no count compiled in: one program serves every size.
+    f.sphereCount = f.sphereHierarchy ? -1 : static_cast<int>(scene.spheres.size());
+    f.planeCount = f.planeHierarchy ? -1 : static_cast<int>(scene.planes.size());
+    f.boxCount = f.boxHierarchy ? -1 : static_cast<int>(scene.boxes.size());
     f.lightCount = static_cast<int>(scene.lights.size());
     return f;
 }

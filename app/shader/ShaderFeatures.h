@@ -16,6 +16,12 @@ namespace rt {
 // sample scenes' views fill 4 to 16 (docs/shader-features.md).
 constexpr int initialQueueEntries = 4;
 
+// Objects of a kind from which the bounding hierarchy finds them faster than the
+// brute-force loops on llvmpipe (measured: docs/performance.md, "The bounding
+// hierarchy"); a kind with more objects than the loops' uniform blocks hold always goes
+// through it.
+constexpr int hierarchyCrossoverObjects = 48;
+
 struct ShaderFeatures {
     bool spheres = false;
     bool planes = false; // free planes
@@ -30,13 +36,18 @@ struct ShaderFeatures {
     bool skybox = false;
     bool supersampling = false; // samples_per_pixel > 1
     bool phongShading = false; // render.shading "phong"
+    // Objects found through the bounding hierarchy instead of testing every one: by kind,
+    // for the kinds with more objects than hierarchyCrossoverObjects (the rest keep the
+    // brute-force loops); `hierarchy` when any kind is in it.
+    bool hierarchy = false;
+    bool sphereHierarchy = false, planeHierarchy = false, boxHierarchy = false;
     // QMAX, the queue entries compiled in. The scene's queue_size is the contract's
     // capacity; the specialised shader starts with at most initialQueueEntries, and the
     // renderer doubles them while some pixel wants more (the queue's cost grows with its
     // entries, and most views fill far fewer than queue_size).
     int queueSize = 1;
     // Object counts compiled in as constants (loops unroll, scene reads become scalar);
-    // -1: read from a uniform at run time (the full shader).
+    // -1: read from a uniform at run time (the full shader), or not used (the hierarchy).
     int sphereCount = -1, planeCount = -1, boxCount = -1, lightCount = -1;
 
     bool operator==(const ShaderFeatures &other) const;

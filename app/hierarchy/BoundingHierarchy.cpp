@@ -1,0 +1,220 @@
+#include "hierarchy/BoundingHierarchy.h"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+namespace rt {
+
+namespace {
+
+constexpr int binCount = 16;
+// The SAH's cost of a node visit against one primitive test. Both are a slab test or
+// about as long on this shader (hierarchy.glsl), so equal (measured: docs/performance.md).
+constexpr double traversalCost = 1.0;
+constexpr double intersectionCost = 1.0;
+// Past this depth ranges are halved by index: the SAH can peel one primitive at a time
+// off a pathological input, and the depth bounds the builder's recursion.
+constexpr int maxSahDepth = 48;
+
+struct Split {
+    int axis = -1;
+    int bin = 0; // primitives in bins [0, bin] go left
+    double cost = 0.0;
+};
+
+class Builder {
+public:
+    Builder(const std::vector<Bounds> &primitives, int maxLeafSize)
+        : m_primitives(primitives)
+        , m_maxLeafSize(maxLeafSize)
+    {
+        m_centroids.reserve(primitives.size());
+        for (const Bounds &b : primitives)
+            m_centroids.push_back(b.centroid());
+        m_hierarchy.order.resize(primitives.size());
+        for (std::size_t i = 0; i < primitives.size(); ++i)
+            m_hierarchy.order[i] = static_cast<int>(i);
+        m_hierarchy.nodes.reserve(2 * primitives.size() / static_cast<std::size_t>(maxLeafSize) + 1);
+    }
+
+    BoundingHierarchy build()
+    {
+        if (!m_primitives.empty())
+            buildRange(0, static_cast<int>(m_primitives.size()), 0);
+        const int end = static_cast<int>(m_hierarchy.nodes.size());
+        for (HierarchyNode &node : m_hierarchy.nodes) {
+            if (node.skip == end)
+                node.skip = -1;
+        }
+        return std::move(m_hierarchy);
+    }
+
+private:
+    // Appends the subtree of order[begin, end) in depth-first order.
+    void buildRange(int begin, int end, int depth)
+    {
+        const int index = static_cast<int>(m_hierarchy.nodes.size());
+        m_hierarchy.nodes.emplace_back();
+        Bounds bounds, centroidBounds;
+        for (int i = begin; i < end; ++i) {
+            bounds.grow(m_primitives[static_cast<std::size_t>(order(i))]);
+            centroidBounds.grow(centroid(i));
+        }
+        m_hierarchy.nodes[static_cast<std::size_t>(index)].bounds = bounds;
+        const int count = end - begin;
+        const int middle = count > 1 ? partition(begin, end, depth, bounds, centroidBounds) : begin;
+        m_hierarchy.nodes[static_cast<std::size_t>(index)].axis = m_lastAxis;
+        if (middle == begin) {
+            HierarchyNode &leaf = m_hierarchy.nodes[static_cast<std::size_t>(index)];
+            leaf.first = begin;
+            leaf.count = count;
+        } else {
+            buildRange(begin, middle, depth + 1);
+            buildRange(middle, end, depth + 1);
+        }
+        m_hierarchy.nodes[static_cast<std::size_t>(index)].skip = static_cast<int>(m_hierarchy.nodes.size());
+    }
+
+    // Reorders order[begin, end) into two children and returns where the second starts,
+    // or begin for a leaf.
+    int partition(int begin, int end, int depth, const Bounds &bounds, const Bounds &centroidBounds)
+    {
+        const int count = end - begin;
+        const glm::dvec3 extent = centroidBounds.hi - centroidBounds.lo;
+        const bool separable = extent.x > 0.0 || extent.y > 0.0 || extent.z > 0.0;
+        const Split split = separable && depth < maxSahDepth ? bestSplit(begin, end, bounds, centroidBounds) : Split {};
+        const double leafCost = intersectionCost * count;
+        if (count <= m_maxLeafSize && (split.axis < 0 || split.cost >= leafCost))
+            return begin;
+        if (split.axis < 0)
+            return halveByIndex(begin, end, extent);
+        m_lastAxis = split.axis;
+        const double lo = centroidBounds.lo[split.axis];
+        const double scale = binCount / extent[split.axis];
+        const auto goesLeft = [&](int primitive) {
+            return binOf(m_centroids[static_cast<std::size_t>(primitive)][split.axis], lo, scale) <= split.bin;
+        };
+        const auto middle
+            = std::partition(m_hierarchy.order.begin() + begin, m_hierarchy.order.begin() + end, goesLeft);
+        return static_cast<int>(middle - m_hierarchy.order.begin());
+    }
+
+    // The SAH's cheapest plane between bins on any axis; axis -1 when every plane leaves
+    // one side empty.
+    Split bestSplit(int begin, int end, const Bounds &bounds, const Bounds &centroidBounds) const
+    {
+        Split best;
+        const double parentArea = std::max(bounds.halfArea(), 1e-300);
+        for (int axis = 0; axis < 3; ++axis) {
+            const double extent = centroidBounds.hi[axis] - centroidBounds.lo[axis];
+            if (!(extent > 0.0))
+                continue;
+            std::array<Bounds, binCount> binBounds;
+            std::array<int, binCount> binCounts {};
+            const double scale = binCount / extent;
+            for (int i = begin; i < end; ++i) {
+                const int bin = binOf(centroid(i)[axis], centroidBounds.lo[axis], scale);
+                binBounds[static_cast<std::size_t>(bin)].grow(m_primitives[static_cast<std::size_t>(order(i))]);
+                ++binCounts[static_cast<std::size_t>(bin)];
+            }
+            // Areas and counts right of each plane, swept from the right.
+            std::array<double, binCount> rightArea {};
+            std::array<int, binCount> rightCount {};
+            Bounds right;
+            int rightTotal = 0;
+            for (int bin = binCount - 1; bin > 0; --bin) {
+                right.grow(binBounds[static_cast<std::size_t>(bin)]);
+                rightTotal += binCounts[static_cast<std::size_t>(bin)];
+                rightArea[static_cast<std::size_t>(bin)] = right.halfArea();
+                rightCount[static_cast<std::size_t>(bin)] = rightTotal;
+            }
+            Bounds left;
+            int leftTotal = 0;
+            for (int bin = 0; bin < binCount - 1; ++bin) {
+                left.grow(binBounds[static_cast<std::size_t>(bin)]);
+                leftTotal += binCounts[static_cast<std::size_t>(bin)];
+                const int rightOf = rightCount[static_cast<std::size_t>(bin + 1)];
+                if (leftTotal == 0 || rightOf == 0)
+                    continue;
+                const double cost = traversalCost
+                    + intersectionCost
+                        * (left.halfArea() * leftTotal + rightArea[static_cast<std::size_t>(bin + 1)] * rightOf)
+                        / parentArea;
+                if (best.axis < 0 || cost < best.cost)
+                    best = {axis, bin, cost};
+            }
+        }
+        return best;
+    }
+
+    // Centroids that cannot be told apart (or a pathologically deep SAH): two halves by
+    // index along the widest axis, so the leaves still hold at most maxLeafSize.
+    int halveByIndex(int begin, int end, const glm::dvec3 &extent)
+    {
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        m_lastAxis = axis;
+        const int middle = begin + (end - begin) / 2;
+        std::nth_element(m_hierarchy.order.begin() + begin, m_hierarchy.order.begin() + middle,
+            m_hierarchy.order.begin() + end, [&](int a, int b) {
+                return m_centroids[static_cast<std::size_t>(a)][axis] < m_centroids[static_cast<std::size_t>(b)][axis];
+            });
+        return middle;
+    }
+
+    static int binOf(double value, double lo, double scale)
+    {
+        return std::clamp(static_cast<int>((value - lo) * scale), 0, binCount - 1);
+    }
+
+    int order(int position) const { return m_hierarchy.order[static_cast<std::size_t>(position)]; }
+    const glm::dvec3 &centroid(int position) const { return m_centroids[static_cast<std::size_t>(order(position))]; }
+
+    const std::vector<Bounds> &m_primitives;
+    const int m_maxLeafSize;
+    int m_lastAxis = 0; // the axis partition split on
+    std::vector<glm::dvec3> m_centroids;
+    BoundingHierarchy m_hierarchy;
+};
+
+// Appends the subtree at `node` of the depth-first `nodes` to `out`, nearer child first.
+void appendOrdered(const std::vector<HierarchyNode> &nodes, int node, int octant, std::vector<HierarchyNode> &out)
+{
+    const HierarchyNode &source = nodes[static_cast<std::size_t>(node)];
+    const std::size_t index = out.size();
+    out.push_back(source);
+    if (source.count == 0) {
+        const int lower = node + 1; // the first child: the lower centroids on source.axis
+        const int upper = nodes[static_cast<std::size_t>(lower)].skip;
+        const bool negative = (octant >> source.axis & 1) != 0;
+        appendOrdered(nodes, negative ? upper : lower, octant, out);
+        appendOrdered(nodes, negative ? lower : upper, octant, out);
+    }
+    out[index].skip = static_cast<int>(out.size());
+}
+
+} // namespace
+
+std::vector<HierarchyNode> orderedForOctant(const std::vector<HierarchyNode> &nodes, int octant)
+{
+    std::vector<HierarchyNode> out;
+    out.reserve(nodes.size());
+    for (int root = nodes.empty() ? -1 : 0; root >= 0; root = nodes[static_cast<std::size_t>(root)].skip)
+        appendOrdered(nodes, root, octant, out);
+    const int end = static_cast<int>(out.size());
+    for (HierarchyNode &node : out) {
+        if (node.skip == end)
+            node.skip = -1;
+    }
+    return out;
+}
+
+BoundingHierarchy buildHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize)
+{
+    if (maxLeafSize < 1 || maxLeafSize > maxHierarchyLeafSize)
+        throw std::invalid_argument(
+            "hierarchy leaves hold 1 to " + std::to_string(maxHierarchyLeafSize) + " primitives");
+    return Builder(primitives, maxLeafSize).build();
+}
+
+} // namespace rt

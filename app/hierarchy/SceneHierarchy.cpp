@@ -1,0 +1,72 @@
+#include "hierarchy/SceneHierarchy.h"
+
+namespace rt {
+
+Bounds sphereBounds(const Sphere &sphere)
+{
+    Bounds b;
+    b.grow(sphere.center - glm::dvec3(sphere.radius));
+    b.grow(sphere.center + glm::dvec3(sphere.radius));
+    return b;
+}
+
+Bounds planeBounds(const Plane &plane)
+{
+    Bounds b;
+    b.grow(plane.point);
+    b.grow(plane.point + plane.width);
+    b.grow(plane.point + plane.height);
+    b.grow(plane.point + plane.width + plane.height);
+    return b;
+}
+
+Bounds boxBounds(const Box &box)
+{
+    Bounds b;
+    b.grow(box.min);
+    b.grow(box.max);
+    return b;
+}
+
+namespace {
+
+template<typename Object>
+std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> &objects,
+    Bounds (*boundsOf)(const Object &), PrimitiveKind kind, int leafSize)
+{
+    std::vector<Bounds> bounds;
+    bounds.reserve(objects.size());
+    for (const Object &object : objects)
+        bounds.push_back(boundsOf(object));
+    BoundingHierarchy subtree = buildHierarchy(bounds, leafSize);
+    if (subtree.nodes.empty())
+        return {};
+    const int offset = static_cast<int>(scene.nodes.size());
+    // The previous subtree's end (-1) now leads here.
+    for (HierarchyNode &node : scene.nodes) {
+        if (node.skip < 0)
+            node.skip = offset;
+    }
+    for (HierarchyNode node : subtree.nodes) {
+        node.skip = node.skip < 0 ? -1 : node.skip + offset;
+        node.kind = static_cast<int>(kind);
+        scene.nodes.push_back(node);
+    }
+    return std::move(subtree.order);
+}
+
+} // namespace
+
+SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int leafSize)
+{
+    SceneHierarchy hierarchy;
+    if (kinds.spheres)
+        hierarchy.sphereOrder = appendSubtree(hierarchy, scene.spheres, sphereBounds, PrimitiveKind::Sphere, leafSize);
+    if (kinds.planes)
+        hierarchy.planeOrder = appendSubtree(hierarchy, scene.planes, planeBounds, PrimitiveKind::Plane, leafSize);
+    if (kinds.boxes)
+        hierarchy.boxOrder = appendSubtree(hierarchy, scene.boxes, boxBounds, PrimitiveKind::Box, leafSize);
+    return hierarchy;
+}
+
+} // namespace rt

@@ -1,0 +1,40 @@
+// The scene's bounding hierarchy: one subtree per kind of object (spheres, bounded
+// planes, boxes; triangles will be a fourth), chained one after the other in the
+// stackless layout of BoundingHierarchy, so every leaf holds objects of one kind and
+// the shader tests a leaf with that kind's intersection routine only.
+#pragma once
+
+#include "hierarchy/BoundingHierarchy.h"
+#include "scene/Scene.h"
+
+#include <vector>
+
+namespace rt {
+
+// A leaf's kind of object (HierarchyNode::kind), as glsl.frag's hierarchy.glsl reads it.
+enum class PrimitiveKind : int { Sphere = 0, Plane = 1, Box = 2 };
+
+// Primitives per leaf: measured fastest on llvmpipe for the scaling scenes
+// (docs/performance.md, "The bounding hierarchy").
+constexpr int sceneLeafSize = 4;
+
+struct SceneHierarchy {
+    std::vector<HierarchyNode> nodes; // depth-first, the kinds' subtrees chained by skip
+    // Leaf position -> index into scene.spheres / planes / boxes: a leaf's primitives are
+    // spheres[sphereOrder[first + k]] for k < count (for a sphere leaf), and so on.
+    std::vector<int> sphereOrder, planeOrder, boxOrder;
+};
+
+Bounds sphereBounds(const Sphere &sphere);
+Bounds planeBounds(const Plane &plane);
+Bounds boxBounds(const Box &box);
+
+// A choice of kinds of object: those the hierarchy holds (the others are the shader's
+// brute-force loops' job), or those packed for the loops.
+struct ObjectKinds {
+    bool spheres = true, planes = true, boxes = true;
+};
+
+SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds = {}, int leafSize = sceneLeafSize);
+
+} // namespace rt

@@ -1,0 +1,150 @@
+// The bounding volume hierarchy (app/hierarchy, packed by app/gl/SceneBuffers): the
+// nearest hit and the shadow rays' any hit, without testing every object.
+//
+// Stackless: nodes are in depth-first order with a skip link each, so a ray that enters
+// an inner node goes on to the next node, and one that misses a node, or has tested a
+// leaf's objects, follows the skip link. On llvmpipe a per-lane stack would live in
+// memory and be reached by scatters and gathers, the queue's old cost (docs/performance.md);
+// here a step is one node read, one slab test and a leaf's few objects. A walk visits
+// each node once at most, so the node count bounds its steps; written as that bounded
+// loop rather than `while (node >= 0)`, the same walk ran 20x faster on llvmpipe
+// (docs/performance.md, "The bounding hierarchy").
+//
+// Leaves hold objects of one kind (the kinds' subtrees are chained), each tested by that
+// kind's routine from geometry.glsl / boxes.glsl, so the image is that of the brute-force
+// loops of nearest_surface.glsl (tested: tests/test_ray_renderer.cpp). Only the kinds
+// with many objects are in it (HIERARCHY_SPHERES, _PLANES, _BOXES): a kind's test runs
+// for every leaf slot whatever the leaf's kind (llvmpipe's rules), so a scene's few
+// walls and floors stay in the loops.
+
+#ifdef FEATURE_HIERARCHY
+// std430 packs each int into its vec3's fourth word: 32 bytes a node.
+struct GpuNode {
+    vec3 lo;        // lower corner, rounded outward
+    int skip;       // the next node once this one is missed or done; -1: the end
+    vec3 hi;        // upper corner, rounded outward
+    int leaf;       // first << 6 | count << 2 | kind; count 0: an inner node
+};
+layout(std430, binding = 0) readonly restrict buffer HierarchyNodes { GpuNode nodes[]; };
+layout(std430, binding = 1) readonly restrict buffer HierarchySpheres { GpuSphere leaf_spheres[]; };
+layout(std430, binding = 2) readonly restrict buffer HierarchyPlanes { GpuPlane leaf_planes[]; };
+layout(std430, binding = 3) readonly restrict buffer HierarchyBoxes { GpuBox leaf_boxes[]; };
+// The nodes come in 8 layouts, one per octant of ray directions (bit k: component k < 0),
+// each with the nearer child first at every node (app/hierarchy: orderedForOctant), so
+// the walk meets near objects first and the nearest hit so far prunes what lies behind.
+uniform int hierarchy_node_count; // nodes per layout; 0: no object in the hierarchy
+
+int octant_base(in vec3 direction)
+{
+    int octant = (direction.x < 0.0 ? 1 : 0) | (direction.y < 0.0 ? 2 : 0) | (direction.z < 0.0 ? 4 : 0);
+    return octant * hierarchy_node_count;
+}
+
+const int LEAF_SPHERES = 0;
+const int LEAF_PLANES = 1;
+const int LEAF_BOXES = 2;
+
+// The nearest object along the ray, closer than `nearest`: as next_intersection's
+// loops find it (hit_kind 1 sphere, 2 plane, 3 box), with the hit object's data.
+void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, inout int hit_kind,
+                       inout sphere hit_sphere, inout plane hit_plane, inout GpuBox hit_box, inout int hit_face)
+{
+    vec3 inv_direction = slab_inverse(direction);
+    int base = octant_base(direction);
+    int node = hierarchy_node_count > 0 ? 0 : -1;
+    for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
+        GpuNode n = nodes[base + node];
+        int leaf = n.leaf;
+        int count = (leaf >> 2) & 15;
+        bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, nearest);
+        int first = leaf >> 6;
+        int kind = leaf & 3;
+        int tests = entered ? count : 0;
+        for (int k = 0; k < tests; ++k) {
+            float dist;
+#ifdef HIERARCHY_SPHERES
+            if (kind == LEAF_SPHERES) {
+                GpuSphere g = leaf_spheres[first + k];
+                sphere s = sphere(g.center_radius.xyz, g.center_radius.w, g.material_index.x);
+                if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
+                    nearest = dist;
+                    hit_kind = 1;
+                    hit_sphere = s;
+                }
+            }
+#endif
+#ifdef HIERARCHY_PLANES
+            if (kind == LEAF_PLANES) {
+                GpuPlane g = leaf_planes[first + k];
+                plane p = plane(g.point_material.xyz, g.normal.xyz, g.width.xyz, g.height.xyz, int(g.point_material.w));
+                if (line_plane_intersection(origin, direction, p, dist) && dist < nearest) {
+                    nearest = dist;
+                    hit_kind = 2;
+                    hit_plane = p;
+                }
+            }
+#endif
+#ifdef HIERARCHY_BOXES
+            if (kind == LEAF_BOXES) {
+                GpuBox b = leaf_boxes[first + k];
+                int face;
+                if (line_box_intersection(origin, inv_direction, b.min_material.xyz, b.max.xyz, dist, face)
+                    && dist < nearest) {
+                    nearest = dist;
+                    hit_kind = 3;
+                    hit_box = b;
+                    hit_face = face;
+                }
+            }
+#endif
+        }
+        node = entered && count == 0 ? node + 1 : n.skip;
+    }
+}
+
+// The design document's light_intersection through the hierarchy: any object between
+// origin and light_distance; the walk ends at the first one found.
+bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distance)
+{
+    vec3 inv_direction = slab_inverse(direction);
+    int base = octant_base(direction);
+    bool blocked = false;
+    int node = hierarchy_node_count > 0 ? 0 : -1;
+    for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
+        GpuNode n = nodes[base + node];
+        int leaf = n.leaf;
+        int count = (leaf >> 2) & 15;
+        bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, light_distance);
+        int first = leaf >> 6;
+        int kind = leaf & 3;
+        int tests = entered ? count : 0;
+        for (int k = 0; k < tests; ++k) {
+            float dist;
+            bool hit = false;
+#ifdef HIERARCHY_SPHERES
+            if (kind == LEAF_SPHERES) {
+                GpuSphere g = leaf_spheres[first + k];
+                hit = line_sphere_intersection(origin, direction, sphere(g.center_radius.xyz, g.center_radius.w, 0), dist);
+            }
+#endif
+#ifdef HIERARCHY_PLANES
+            if (kind == LEAF_PLANES) {
+                GpuPlane g = leaf_planes[first + k];
+                hit = line_plane_intersection(origin, direction,
+                                              plane(g.point_material.xyz, g.normal.xyz, g.width.xyz, g.height.xyz, 0), dist);
+            }
+#endif
+#ifdef HIERARCHY_BOXES
+            if (kind == LEAF_BOXES) {
+                GpuBox b = leaf_boxes[first + k];
+                int face;
+                hit = line_box_intersection(origin, inv_direction, b.min_material.xyz, b.max.xyz, dist, face);
+            }
+#endif
+            blocked = blocked || (hit && dist < light_distance);
+        }
+        node = blocked ? -1 : (entered && count == 0 ? node + 1 : n.skip);
+    }
+    return blocked;
+}
+#endif // FEATURE_HIERARCHY

@@ -1,0 +1,185 @@
+// The bounding hierarchy's build (app/hierarchy): its invariants on random and degenerate
+// inputs, and the stackless layouts' walks. The traversal itself is checked against brute
+// force in both tracers by test_ray_renderer and test_shader_numerics.
+#include "hierarchy/BoundingHierarchy.h"
+#include "hierarchy/SceneHierarchy.h"
+
+#include <QtTest>
+
+#include <random>
+#include <vector>
+
+using namespace rt;
+
+namespace {
+
+std::vector<Bounds> randomSpheres(int count, unsigned seed)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> position(-50.0, 50.0), radius(0.01, 2.0);
+    std::vector<Bounds> result;
+    for (int i = 0; i < count; ++i)
+        result.push_back(sphereBounds({{position(random), position(random), position(random)}, radius(random), 0}));
+    return result;
+}
+
+// Every invariant of a built hierarchy over `primitives`, or the first one broken.
+QString brokenInvariant(const BoundingHierarchy &h, const std::vector<Bounds> &primitives, int maxLeafSize)
+{
+    if (primitives.empty())
+        return h.nodes.empty() ? QString() : QStringLiteral("nodes for no primitives");
+    std::vector<int> leafOf(primitives.size(), 0);
+    const int n = static_cast<int>(h.nodes.size());
+    for (int i = 0; i < n; ++i) {
+        const HierarchyNode &node = h.nodes[static_cast<std::size_t>(i)];
+        if (node.skip != -1 && (node.skip <= i || node.skip > n))
+            return QStringLiteral("node %1: skip %2 does not lead forward").arg(i).arg(node.skip);
+        if (node.count == 0) {
+            // Inner: its children are i + 1 and the first child's skip, both inside it.
+            const int lower = i + 1, upper = h.nodes[static_cast<std::size_t>(lower)].skip;
+            if (lower >= n || upper <= lower || upper >= n)
+                return QStringLiteral("node %1: children %2, %3 not in the layout").arg(i).arg(lower).arg(upper);
+            if (h.nodes[static_cast<std::size_t>(upper)].skip != node.skip)
+                return QStringLiteral("node %1: second child does not end where it ends").arg(i);
+            for (int child : {lower, upper}) {
+                if (!node.bounds.contains(h.nodes[static_cast<std::size_t>(child)].bounds))
+                    return QStringLiteral("node %1 does not contain child %2").arg(i).arg(child);
+            }
+            continue;
+        }
+        if (node.count > maxLeafSize)
+            return QStringLiteral("leaf %1 holds %2 > %3").arg(i).arg(node.count).arg(maxLeafSize);
+        for (int k = node.first; k < node.first + node.count; ++k) {
+            const int primitive = h.order[static_cast<std::size_t>(k)];
+            ++leafOf[static_cast<std::size_t>(primitive)];
+            if (!node.bounds.contains(primitives[static_cast<std::size_t>(primitive)]))
+                return QStringLiteral("leaf %1 does not contain primitive %2").arg(i).arg(primitive);
+        }
+    }
+    for (std::size_t p = 0; p < primitives.size(); ++p) {
+        if (leafOf[p] != 1)
+            return QStringLiteral("primitive %1 is in %2 leaves").arg(p).arg(leafOf[p]);
+    }
+    return {};
+}
+
+// The nodes a walk that enters every node visits, in order (the shader's loop with every
+// slab test passing): each node exactly once, or an empty list when it loops or jumps off.
+std::vector<int> walkEnteringEverything(const std::vector<HierarchyNode> &nodes)
+{
+    std::vector<int> visited;
+    for (int node = nodes.empty() ? -1 : 0; node >= 0;) {
+        if (node >= static_cast<int>(nodes.size()) || visited.size() > nodes.size())
+            return {};
+        visited.push_back(node);
+        node = nodes[static_cast<std::size_t>(node)].count == 0 ? node + 1 : nodes[static_cast<std::size_t>(node)].skip;
+    }
+    return visited;
+}
+
+} // namespace
+
+class BoundingHierarchyTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void randomSpheresGiveAValidHierarchy()
+    {
+        for (int leafSize : {1, 4, 15}) {
+            for (int count : {1, 2, 3, 17, 1000, 20000}) {
+                const std::vector<Bounds> primitives = randomSpheres(count, static_cast<unsigned>(count + leafSize));
+                const BoundingHierarchy h = buildHierarchy(primitives, leafSize);
+                const QString broken = brokenInvariant(h, primitives, leafSize);
+                QVERIFY2(broken.isEmpty(),
+                    qPrintable(QStringLiteral("%1 spheres, leaves of %2: %3").arg(count).arg(leafSize).arg(broken)));
+            }
+        }
+    }
+
+    void objectsAllAtOnePointStillMakeSmallLeaves()
+    {
+        const std::vector<Bounds> primitives(5000, sphereBounds({{3.0, -2.0, 7.0}, 0.5, 0}));
+        const BoundingHierarchy h = buildHierarchy(primitives, 4);
+        const QString broken = brokenInvariant(h, primitives, 4);
+        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+        qInfo("5000 identical spheres: %zu nodes", h.nodes.size());
+    }
+
+    void oneHugeObjectAmongTinyOnesStaysValid()
+    {
+        std::vector<Bounds> primitives = randomSpheres(3000, 7);
+        primitives.push_back(sphereBounds({{0.0, -1e6, 0.0}, 1e6, 0})); // a ground sphere
+        primitives.push_back(sphereBounds({{1e-3, 0.0, 0.0}, 1e-9, 0}));
+        const BoundingHierarchy h = buildHierarchy(primitives, 4);
+        const QString broken = brokenInvariant(h, primitives, 4);
+        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+    }
+
+    void emptyAndFlatInputsAreHandled()
+    {
+        QVERIFY(buildHierarchy({}, 4).nodes.empty());
+        // Zero-volume bounds (planes in a coordinate plane), all in one plane.
+        std::vector<Bounds> flat;
+        for (int i = 0; i < 300; ++i)
+            flat.push_back(planeBounds({{i * 1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0}));
+        const BoundingHierarchy h = buildHierarchy(flat, 2);
+        QVERIFY2(brokenInvariant(h, flat, 2).isEmpty(), qPrintable(brokenInvariant(h, flat, 2)));
+    }
+
+    void leafSizeOutsideTheGpuEncodingIsRefused()
+    {
+        QVERIFY_EXCEPTION_THROWN(buildHierarchy(randomSpheres(10, 1), 0), std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(buildHierarchy(randomSpheres(10, 1), maxHierarchyLeafSize + 1), std::invalid_argument);
+    }
+
+    void everyOctantLayoutVisitsEachNodeOnceAndKeepsTheTree()
+    {
+        Scene scene;
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> position(-20.0, 20.0);
+        for (int i = 0; i < 700; ++i)
+            scene.spheres.push_back({{position(random), position(random), position(random)}, 0.3, 0});
+        for (int i = 0; i < 90; ++i) {
+            const glm::dvec3 p(position(random), position(random), position(random));
+            scene.boxes.push_back({p, p + glm::dvec3(0.5), 0});
+        }
+        scene.planes.push_back({{0.0, -21.0, 0.0}, {40.0, 0.0, 0.0}, {0.0, 0.0, -40.0}, 0});
+        const SceneHierarchy h = buildSceneHierarchy(scene);
+        QCOMPARE(h.sphereOrder.size(), scene.spheres.size());
+        QCOMPARE(h.planeOrder.size(), scene.planes.size());
+        QCOMPARE(h.boxOrder.size(), scene.boxes.size());
+        for (int octant = 0; octant < directionOctants; ++octant) {
+            const std::vector<HierarchyNode> layout = orderedForOctant(h.nodes, octant);
+            QCOMPARE(layout.size(), h.nodes.size());
+            const std::vector<int> visited = walkEnteringEverything(layout);
+            QCOMPARE(visited.size(), layout.size());
+            // The same leaves, each once, with its kind's objects.
+            int sphereSlots = 0, boxSlots = 0, planeSlots = 0;
+            for (const HierarchyNode &node : layout) {
+                if (node.count == 0)
+                    continue;
+                (node.kind == static_cast<int>(PrimitiveKind::Sphere)       ? sphereSlots
+                        : node.kind == static_cast<int>(PrimitiveKind::Box) ? boxSlots
+                                                                            : planeSlots)
+                    += node.count;
+            }
+            QCOMPARE(sphereSlots, 700);
+            QCOMPARE(boxSlots, 90);
+            QCOMPARE(planeSlots, 1);
+        }
+    }
+
+    void buildOfAHundredThousandSpheresIsQuick()
+    {
+        // Not a timed test: prints the build time for the note; checks the result.
+        const std::vector<Bounds> primitives = randomSpheres(100000, 3);
+        QElapsedTimer timer;
+        timer.start();
+        const BoundingHierarchy h = buildHierarchy(primitives, sceneLeafSize);
+        qInfo("100 000 spheres: %zu nodes in %lld ms", h.nodes.size(), static_cast<long long>(timer.elapsed()));
+        QVERIFY2(brokenInvariant(h, primitives, sceneLeafSize).isEmpty(), "invariant");
+    }
+};
+
+QTEST_APPLESS_MAIN(BoundingHierarchyTest)
+#include "test_bounding_hierarchy.moc"
