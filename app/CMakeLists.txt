@@ -10,9 +10,10 @@
 #   shader/    scene features -> shader defines, glsl.frag source assembly
 #   reference/ CPU reference tracer in double precision
 #   cli/       the command-line contract (render, reference, stats)
+#   ui/        what both windows draw over their frame: key table with F1 help, overlay text, UI language
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene context glcore shader gl reference cli window bench)
+foreach(module program image skybox scene context glcore shader gl reference cli ui window bench)
   add_subdirectory(${module})
 endforeach()
 

@@ -72,5 +72,5 @@ int main(int argc, char **argv)
     }
     if (!hasDisplay())
         return renderWithoutDisplay(options);
-    return rt::runWindow(options, argc, argv);
+    return rt::runWindow({options.scenePath, options.language}, argc, argv);
 }

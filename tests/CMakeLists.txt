@@ -56,11 +56,16 @@ rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_cont
 rt_add_test(test_skybox_loader SOURCES test_skybox_loader.cpp LIBS rt_skybox)
 rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skygen rt_skybox)
 
-# --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher
+# --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher,
+# scene browser
 rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
 rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS rt_window)
 rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
 rt_add_test(test_background_scene_loader SOURCES test_background_scene_loader.cpp LIBS rt_window)
+rt_add_test(test_scene_browser SOURCES test_scene_browser.cpp LIBS rt_window)
+
+# --- what both windows draw over their frame (app/ui): the key table and its F1 help
+rt_add_test(test_key_bindings SOURCES test_key_bindings.cpp LIBS rt_ui)
 
 # --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
 rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)

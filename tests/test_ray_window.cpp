@@ -4,11 +4,11 @@
 // Fails, never skips, when X, the window manager or GL is missing: a skip would pass
 // in ctest and hide a broken machine. Run twice by ctest: at scale 1 and, as
 // test_ray_window_hidpi, at QT_SCALE_FACTOR=2.
-#include "cli/BuiltinScene.h"
 #include "context/HeadlessContext.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageCompare.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 #include "window/RayWindow.h"
@@ -176,6 +176,76 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_R);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
         QVERIFY(m_window->accumulatedPasses() < RayWindow::convergedPasses);
+    }
+
+    void repaintsOfAConvergedViewTraceNoMorePasses()
+    {
+        // A repaint after convergence (the overlay turned on and off, a message, an
+        // expose) shows the converged picture again: the count stays at the target and
+        // the frame stays the same.
+        QImage converged;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (converged.isNull() && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        const int frames = m_window->framesPainted();
+        QTest::keyClick(m_window.get(), Qt::Key_I);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+        QTest::keyClick(m_window.get(), Qt::Key_I);
+        for (int i = 0; i < 3; ++i) {
+            m_window->update();
+            QTest::qWait(100);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() >= frames + 2, frameTimeoutMs);
+        QTest::qWait(300);
+        qInfo("%d repaints after convergence, %d passes", m_window->framesPainted() - frames,
+            m_window->accumulatedPasses());
+        QCOMPARE(m_window->accumulatedPasses(), RayWindow::convergedPasses);
+        QVERIFY(m_window->isConverged());
+        const QImage again = m_window->grabFramebuffer();
+        QCOMPARE(again, converged);
+        m_window->setOverlayVisible(true);
+        const QString passText = QStringLiteral("pass %1/%1").arg(RayWindow::convergedPasses);
+        QVERIFY2(m_window->infoLines().join(QLatin1Char('\n')).contains(passText),
+            qPrintable(m_window->infoLines().join(QLatin1Char('\n'))));
+    }
+
+    void helpIsOneLinePerRowOfTheKeyTable()
+    {
+        // F1 is written from the table the keys are handled by: every row is a line, in
+        // order, and every key of a row that acts on a press is handled by the window.
+        openWindow(m_scene, QString(), m_testSize);
+        const KeyBindings &keys = m_window->keyBindings();
+        const QStringList help = m_window->helpLines();
+        QCOMPARE(help.size(), static_cast<int>(keys.rows().size()) + 1);
+        for (std::size_t i = 0; i < keys.rows().size(); ++i)
+            QCOMPARE(help[static_cast<int>(i) + 1], keys.helpLine(keys.rows()[i]));
+        for (const int key : {Qt::Key_R, Qt::Key_N, Qt::Key_F1, Qt::Key_I, Qt::Key_P})
+            QVERIFY2(std::any_of(keys.rows().begin(), keys.rows().end(),
+                         [key](const KeyBindings::Row &row) {
+                             return row.onPress && std::find(row.keys.begin(), row.keys.end(), key) != row.keys.end();
+                         }),
+                qPrintable(QString::number(key, 16)));
+        QVERIFY(keys.isHeld(Qt::Key_W));
+    }
+
+    void galleryShowsTheScenesTitleAndDescription()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("gallery.json"));
+        QByteArray json = reloadJson();
+        json.replace(R"("version": 1,)",
+            R"("version": 1, "extra": { "title": "Lake glass", "description": "One glass ball." },)");
+        writeFile(path, json);
+        openWindow(loadSceneFile(path.toStdString()), path, m_testSize);
+        const QStringList info = m_window->infoLines();
+        QCOMPARE(info.value(0), QStringLiteral("Lake glass (gallery.json)"));
+        QCOMPARE(info.value(1), QStringLiteral("One glass ball."));
+        // The built-in scene has its own.
+        m_window.reset();
+        openWindow(m_scene, QString(), m_testSize);
+        QVERIFY(m_window->infoLines().value(0).startsWith(QString::fromStdString(m_scene.title)));
     }
 
     void horizontalDragOrbitsAtConstantDistance()

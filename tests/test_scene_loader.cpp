@@ -288,6 +288,14 @@ private slots:
         QCOMPARE(QString::fromStdString(s.materials[0].name), QStringLiteral("red"));
         QCOMPARE(s.spheres.size(), std::size_t(1));
         QVERIFY(s.render.shading == Shading::RayTrace);
+        // The top-level title is kept for the window's gallery; a title of another type
+        // is no title.
+        QCOMPARE(QString::fromStdString(s.title), QStringLiteral("t"));
+        QVERIFY(s.description.empty());
+        const Scene numbered = parseScene(
+            minimalScene(R"("extra": { "title": 7, "description": "d" })"), "extra.json", fixturesDir().toStdString());
+        QVERIFY(numbered.title.empty());
+        QCOMPARE(QString::fromStdString(numbered.description), QStringLiteral("d"));
     }
 
     void materialsAreIndexedInNameOrder()
@@ -351,6 +359,30 @@ private slots:
             QString::fromStdString(e->jsonPath()), QStringLiteral("materials.t%1.texture").arg(limits::maxTextures));
         QVERIFY2(QString::fromStdString(e->problem()).contains(QStringLiteral("more than 16 distinct texture files")),
             e->what());
+    }
+
+    void skyboxValueOutsideAFileGoesThroughTheSameRule()
+    {
+        // The window's skybox key: loadSceneSkybox, the "skybox" key's rule and refusal.
+        const QByteArray saved = qgetenv("RAYTRACE_SKYBOX_DIR");
+        qputenv("RAYTRACE_SKYBOX_DIR", (fixturesDir() + QStringLiteral("/skyboxes")).toUtf8());
+        std::optional<CubeMap> sky;
+        std::optional<SceneError> unknown;
+        try {
+            sky = loadSceneSkybox("tiny", "window.json", badScenesDir().toStdString());
+            loadSceneSkybox("lake_typo", "window.json", badScenesDir().toStdString());
+        } catch (const SceneError &e) {
+            unknown = e;
+        }
+        if (saved.isNull())
+            qunsetenv("RAYTRACE_SKYBOX_DIR");
+        else
+            qputenv("RAYTRACE_SKYBOX_DIR", saved);
+        QVERIFY(sky);
+        QCOMPARE(sky->size(), 4);
+        QVERIFY(unknown);
+        QCOMPARE(QString::fromStdString(unknown->file()), QStringLiteral("window.json"));
+        QCOMPARE(QString::fromStdString(unknown->jsonPath()), QStringLiteral("skybox"));
     }
 
     void skyboxIsFoundByItsBundledName()
@@ -486,6 +518,10 @@ private slots:
         const QJsonObject extra = QJsonDocument::fromJson(f.readAll()).object().value("extra").toObject();
         QVERIFY2(!extra.value("title").toString().isEmpty(), "a sample scene has a title for people");
         QVERIFY2(!extra.value("description").toString().isEmpty(), "a sample scene has a description for people");
+        // What the window's gallery shows is the file's own text.
+        const Scene s = loadSceneFile(path.toStdString());
+        QCOMPARE(QString::fromStdString(s.title), extra.value("title").toString());
+        QCOMPARE(QString::fromStdString(s.description), extra.value("description").toString());
     }
 };
 

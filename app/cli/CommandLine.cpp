@@ -1,7 +1,7 @@
 #include "cli/CommandLine.h"
 
-#include "cli/BuiltinScene.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
 #include "scene/Scene.h"
 #include "skybox/SkyboxLoader.h"
 

@@ -28,6 +28,7 @@ struct CliOptions {
     bool stats = false;
     bool specialize = true; // --no-specialize compiles every effect in (the baseline)
     int threads = 0; // CPU reference: 0 = all cores
+    std::string language; // --lang zh_CN|en: the window's language; empty: the locale's
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
     std::vector<std::string> benchScenes;

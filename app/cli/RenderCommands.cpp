@@ -1,10 +1,10 @@
 #include "cli/RenderCommands.h"
 
-#include "cli/BuiltinScene.h"
 #include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
 #include "reference/ReferenceTracer.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "shader/ShaderSource.h"
 
@@ -50,15 +50,6 @@ int fail(int status, const std::string &message)
     std::cerr << "raytrace: " << message << std::endl;
     return status;
 }
-
-} // namespace
-
-Scene loadSceneOrBuiltin(const std::string &path)
-{
-    return path.empty() ? loadBuiltinScene() : loadSceneFile(path);
-}
-
-namespace {
 
 struct TracedFrames {
     Image image; // the last frame

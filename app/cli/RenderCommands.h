@@ -4,15 +4,10 @@
 #pragma once
 
 #include "cli/CommandLine.h"
-#include "scene/Scene.h"
 
 namespace rt {
 
 int runRender(const CliOptions &options);
 int runReference(const CliOptions &options);
-
-// The scene named on the command line, or the built-in one for an empty path.
-// Throws SceneError.
-Scene loadSceneOrBuiltin(const std::string &path);
 
 } // namespace rt

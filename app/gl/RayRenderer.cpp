@@ -322,13 +322,24 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     }
     gl.glDisable(GL_BLEND);
     ++m_passes;
-    // Show it, scaled (bilinear) when the internal resolution is below the window's.
-    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation);
+    showAccumulation(framebuffer, width, height);
+}
+
+bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height)
+{
+    const std::optional<Framebuffer> &accumulation = m_gl->accumulation;
+    if (!accumulation || m_passes == 0)
+        return false;
+    // Scaled (bilinear) when the internal resolution is below the window's.
+    const GlFunctions &gl = m_gl->gl;
+    const int renderWidth = accumulation->width(), renderHeight = accumulation->height();
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation->name());
     gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     gl.glBlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
         renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.check("showing the accumulated frame");
+    return true;
 }
 
 } // namespace rt

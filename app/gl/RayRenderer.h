@@ -48,6 +48,9 @@ public:
     // soft-shadow samples, so the mean converges to the anti-aliased picture.
     // Changing the scene, the camera or the render size restarts the accumulation.
     void drawProgressive(unsigned framebuffer, int width, int height, int renderWidth, int renderHeight);
+    // Shows the mean of the passes so far again, without tracing another (a converged
+    // window repainting its overlay). False when nothing is accumulated.
+    bool showAccumulation(unsigned framebuffer, int width, int height);
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
 

@@ -108,6 +108,9 @@ struct RenderSettings {
 
 struct Scene {
     std::string fileName; // as given by the user, for messages
+    // The top-level extra.title and extra.description when they are strings, else empty:
+    // what the window's scene gallery shows. They never change the picture.
+    std::string title, description;
     Camera camera;
     std::optional<CubeMap> skybox; // empty: black background
     glm::dvec3 ambient {0.0};

@@ -1,6 +1,7 @@
 #include "scene/SceneLoader.h"
 
 #include "image/ImageFile.h"
+#include "scene/RenderSettingRanges.h"
 #include "skybox/SkyboxLoader.h"
 
 #include <QDir>
@@ -318,6 +319,8 @@ public:
     }
 
     Scene read(const QByteArray &json);
+    // The "skybox" key's value: a folder next to the scene, else a bundled skybox.
+    CubeMap loadSkybox(const QString &name);
 
 private:
     // A material's texture, read once every cheap check has passed.
@@ -355,7 +358,6 @@ private:
     void checkExtra(const QJsonValue &value, const std::string &path) const;
     std::optional<QString> readSkyboxName(const QJsonObject &root) const;
     std::vector<Image> loadTextures(std::vector<Material> &materials);
-    CubeMap loadSkybox(const QString &name);
 
     std::string m_file;
     std::string m_baseDir;
@@ -544,7 +546,8 @@ Light SceneReader::readLight(const QJsonValue &value, const std::string &path) c
             fail(memberPath(path, "radius"), "must be >= 0, got " + formatNumber(light.radius));
     }
     if (o.contains("samples"))
-        light.samples = integer(o.value("samples"), memberPath(path, "samples"), 1, limits::maxLightSamples);
+        light.samples = integer(o.value("samples"), memberPath(path, "samples"), renderRange::lightSamples.min,
+            renderRange::lightSamples.max);
     return light;
 }
 
@@ -651,17 +654,19 @@ RenderSettings SceneReader::readRender(const QJsonValue &value, const std::strin
     checkKeys(o, path, {"max_depth", "queue_size", "min_power", "samples_per_pixel", "shading"});
     RenderSettings r;
     if (o.contains("max_depth"))
-        r.maxDepth = integer(o.value("max_depth"), memberPath(path, "max_depth"), 0, limits::maxDepth);
+        r.maxDepth = integer(
+            o.value("max_depth"), memberPath(path, "max_depth"), renderRange::maxDepth.min, renderRange::maxDepth.max);
     if (o.contains("queue_size"))
-        r.queueSize = integer(o.value("queue_size"), memberPath(path, "queue_size"), 1, limits::maxQueueSize);
+        r.queueSize = integer(o.value("queue_size"), memberPath(path, "queue_size"), renderRange::queueSize.min,
+            renderRange::queueSize.max);
     if (o.contains("min_power")) {
         r.minPower = number(o.value("min_power"), memberPath(path, "min_power"));
         if (r.minPower < 0.0)
             fail(memberPath(path, "min_power"), "must be >= 0, got " + formatNumber(r.minPower));
     }
     if (o.contains("samples_per_pixel"))
-        r.samplesPerPixel = integer(
-            o.value("samples_per_pixel"), memberPath(path, "samples_per_pixel"), 1, limits::maxSamplesPerPixel);
+        r.samplesPerPixel = integer(o.value("samples_per_pixel"), memberPath(path, "samples_per_pixel"),
+            renderRange::samplesPerPixel.min, renderRange::samplesPerPixel.max);
     if (o.contains("shading")) {
         const QString shading = text(o.value("shading"), memberPath(path, "shading"));
         if (shading == QLatin1String("raytrace"))
@@ -744,6 +749,9 @@ Scene SceneReader::read(const QByteArray &json)
     Scene scene;
     scene.fileName = m_file;
     scene.camera = readCamera(required(root, "camera", ""), "camera");
+    const QJsonObject extra = root.value("extra").toObject();
+    scene.title = extra.value("title").toString().toStdString();
+    scene.description = extra.value("description").toString().toStdString();
     const std::optional<QString> skyboxName = readSkyboxName(root);
     if (root.contains("ambient"))
         scene.ambient = color(root.value("ambient"), "ambient");
@@ -828,6 +836,11 @@ Scene loadSceneFile(const std::string &path)
 Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir)
 {
     return SceneReader(fileName, baseDir).read(json);
+}
+
+CubeMap loadSceneSkybox(const std::string &value, const std::string &fileName, const std::string &baseDir)
+{
+    return SceneReader(fileName, baseDir).loadSkybox(QString::fromStdString(value));
 }
 
 } // namespace rt

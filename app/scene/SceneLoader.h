@@ -43,4 +43,9 @@ Scene loadSceneFile(const std::string &path);
 // messages, baseDir resolves relative skybox and texture paths. Throws SceneError.
 Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir);
 
+// The skybox a scene file's "skybox": value names (a folder relative to baseDir, else a
+// bundled skybox), under the same rules and image budget as a scene load: the window's
+// skybox key goes through here. Throws SceneError naming fileName and "skybox".
+CubeMap loadSceneSkybox(const std::string &value, const std::string &fileName, const std::string &baseDir);
+
 } // namespace rt

@@ -1,8 +1,9 @@
 #include "window/RayWindow.h"
 
-#include "cli/BuiltinScene.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
+#include "scene/RenderSettingRanges.h"
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
 
@@ -43,122 +44,18 @@ QString absolutePath(const QString &path)
     return path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
 }
 
-QString sceneDisplayName(const QString &path)
-{
-    return path.isEmpty() ? QStringLiteral("built-in scene") : QFileInfo(path).fileName();
-}
-
-// The sample scenes next/previous steps through, by file name.
-QStringList sampleScenes()
-{
-    const QDir dir(QString::fromStdString(sampleSceneDir()));
-    QStringList paths;
-    for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
-        paths << dir.absoluteFilePath(name);
-    return paths;
-}
-
-struct HelpLine {
-    const char *keys;
-    const char *action;
-};
-
-// The F1 overlay; docs/ray-window.md has the same table.
-constexpr HelpLine helpLines[] = {
-    {"left click", "track: the mouse orbits the view (click again to leave)"},
-    {"left drag", "orbit the view around the target"},
-    {"right click, F11", "fullscreen on / off"},
-    {"wheel", "closer / farther"},
-    {"W S, Up Down", "fly forward / back"},
-    {"A D, Left Right", "fly left / right"},
-    {"Q E", "fly down / up"},
-    {"R", "reset the view to the scene's camera"},
-    {"T", "ray tracing / Phong only"},
-    {"+ -", "max depth up / down"},
-    {"] [", "samples per pixel up / down"},
-    {"N, Shift+N", "next / previous scene in scenes/"},
-    {"K, Shift+K", "next / previous skybox"},
-    {"P", "screenshot (PNG, the traced frame)"},
-    {"I", "info overlay on / off"},
-    {"F1", "this help"},
-    {"Esc", "leave tracking, then fullscreen, then quit"},
-};
-
-// Breaks text into lines no wider than width: after a space or a slash where one fits
-// (messages carry long file paths), anywhere otherwise.
-QStringList wrapped(const QFontMetrics &metrics, const QString &text, int width)
-{
-    QStringList lines;
-    QString rest = text;
-    while (metrics.horizontalAdvance(rest) > width && rest.size() > 1) {
-        int fits = 1;
-        while (fits < rest.size() && metrics.horizontalAdvance(rest.left(fits + 1)) <= width)
-            ++fits;
-        int cut = fits;
-        for (int i = fits; i > fits / 2; --i)
-            if (rest[i - 1] == QLatin1Char(' ') || rest[i - 1] == QLatin1Char('/')) {
-                cut = i;
-                break;
-            }
-        lines << rest.left(cut);
-        rest = rest.mid(cut);
-    }
-    lines << rest;
-    return lines;
-}
-
-// A translucent panel of text lines in a corner of bounds. A line "keys\taction" is
-// set in two columns; other lines wrap at the width of bounds.
-void drawPanel(
-    QPainter &painter, const QRect &bounds, Qt::Alignment corner, const QStringList &text, const QColor &textColor)
-{
-    const QFontMetrics metrics = painter.fontMetrics();
-    const int margin = 6, gap = 16;
-    QStringList lines;
-    for (const QString &line : text)
-        lines << (line.contains(QLatin1Char('\t')) ? QStringList {line}
-                                                   : wrapped(metrics, line, bounds.width() - 2 * margin));
-    int firstColumn = 0;
-    for (const QString &line : lines)
-        if (line.contains(QLatin1Char('\t')))
-            firstColumn = std::max(firstColumn, metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 0, 0)));
-    int width = 0;
-    for (const QString &line : lines) {
-        const bool twoColumns = line.contains(QLatin1Char('\t'));
-        width = std::max(width,
-            twoColumns ? firstColumn + gap + metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 1))
-                       : metrics.horizontalAdvance(line));
-    }
-    const QSize size(width + 2 * margin, static_cast<int>(lines.size()) * metrics.height() + 2 * margin);
-    QRect panel(QPoint(0, 0), size);
-    if (corner & Qt::AlignBottom)
-        panel.moveBottomLeft(bounds.bottomLeft());
-    else
-        panel.moveTopLeft(bounds.topLeft());
-    painter.fillRect(panel, QColor(0, 0, 0, 170));
-    painter.setPen(textColor);
-    const int x = panel.left() + margin;
-    int y = panel.top() + margin + metrics.ascent();
-    for (const QString &line : lines) {
-        if (line.contains(QLatin1Char('\t'))) {
-            painter.drawText(x, y, line.section(QLatin1Char('\t'), 0, 0));
-            painter.drawText(x + firstColumn + gap, y, line.section(QLatin1Char('\t'), 1));
-        } else {
-            painter.drawText(x, y, line);
-        }
-        y += metrics.height();
-    }
-}
-
 } // namespace
 
 RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
     : QOpenGLWindow(QOpenGLWindow::PartialUpdateBlit)
     , m_scene(scene)
     , m_scenePath(absolutePath(scenePath))
-    , m_browsePath(m_scenePath)
+    , m_browser(QString::fromStdString(sampleSceneDir()))
+    , m_keys("rt::RayWindow")
     , m_camera(scene.camera)
 {
+    m_browser.setCurrent(m_scenePath);
+    bindKeys();
     // PartialUpdateBlit: the frame lives in an FBO that outlasts the swap, so
     // grabFramebuffer() returns what was drawn, not an undefined back buffer.
     setFormat(requiredFormat());
@@ -195,7 +92,7 @@ void RayWindow::releaseGL()
 
 QString RayWindow::sceneName() const
 {
-    return sceneDisplayName(m_scenePath);
+    return m_scenePath.isEmpty() ? tr("built-in scene") : QFileInfo(m_scenePath).fileName();
 }
 
 int RayWindow::accumulatedPasses() const
@@ -218,7 +115,7 @@ void RayWindow::initializeGL()
         m_renderer = std::move(renderer);
     } catch (const std::exception &e) {
         m_glFailed = true;
-        showError(QStringLiteral("cannot trace in this window: ") + QString::fromStdString(e.what()));
+        showError(tr("cannot trace in this window: %1").arg(QString::fromStdString(e.what())));
     }
     m_cameraChanged = false;
     m_timeNextFrame = false;
@@ -247,6 +144,18 @@ void RayWindow::paintGL()
         gl->glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
         gl->glClear(GL_COLOR_BUFFER_BIT);
         paintOverlay();
+        return;
+    }
+    // A converged picture is shown again as it is: a repaint for the overlay (a message,
+    // a key that changes no view) must not trace pass 33, 34, ... of the same view.
+    if (isConverged()) {
+        try {
+            m_renderer->showAccumulation(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height());
+        } catch (const std::exception &e) {
+            showError(QString::fromStdString(e.what()));
+        }
+        paintOverlay();
+        ++m_framesPainted;
         return;
     }
     const bool moving = isMoving();
@@ -285,6 +194,12 @@ void RayWindow::paintGL()
 void RayWindow::renderLater()
 {
     update();
+}
+
+bool RayWindow::isConverged() const
+{
+    return m_renderer && !m_cameraChanged && !isMoving() && accumulatedPasses() >= convergedPasses
+        && m_renderSize == m_deviceSize && m_deviceSize == size() * devicePixelRatio();
 }
 
 bool RayWindow::isMoving() const
@@ -346,29 +261,25 @@ void RayWindow::loadScene(const QString &path, const QString &refusalContext)
 void RayWindow::reloadScene(const QString &path)
 {
     // A refused save keeps the last good scene on screen, with the reason over it.
-    loadScene(path, QStringLiteral("reload refused, still showing the last good scene:\n"));
+    loadScene(path, tr("reload refused, still showing the last good scene:") + QLatin1Char('\n'));
 }
 
-void RayWindow::stepScene(int direction)
+void RayWindow::stepScene(bool backwards)
 {
-    const QStringList scenes = sampleScenes();
-    if (scenes.isEmpty()) {
-        showError(QStringLiteral("no scenes in ") + QString::fromStdString(sampleSceneDir()));
+    const QString next = m_browser.step(backwards ? -1 : +1);
+    if (next.isEmpty()) {
+        showError(tr("no scenes in %1").arg(m_browser.folder()));
         return;
     }
-    const int current = static_cast<int>(scenes.indexOf(QFileInfo(m_browsePath).absoluteFilePath()));
-    const int count = static_cast<int>(scenes.size());
-    const int next = current < 0 ? (direction > 0 ? 0 : count - 1) : (current + direction + count) % count;
-    // Remembered even if refused, so the next step goes past a broken scene.
-    m_browsePath = scenes[next];
-    loadScene(m_browsePath, QString());
+    loadScene(next, QString());
 }
 
-void RayWindow::stepSkybox(int direction)
+void RayWindow::stepSkybox(bool backwards)
 {
+    const int direction = backwards ? -1 : +1;
     const std::vector<std::string> names = bundledSkyboxNames();
     if (names.empty()) {
-        showError(QStringLiteral("no bundled skyboxes in ") + QString::fromStdString(bundledSkyboxRoot()));
+        showError(tr("no bundled skyboxes in %1").arg(QString::fromStdString(bundledSkyboxRoot())));
         return;
     }
     const int count = static_cast<int>(names.size());
@@ -385,29 +296,26 @@ void RayWindow::stepSkybox(int direction)
     const std::string &name = names[static_cast<std::size_t>(next)];
     Scene changed = m_scene;
     try {
-        const auto folder = findSkyboxFolder(name, std::string());
-        if (!folder)
-            throw ImageError("skybox " + name + " is not in " + bundledSkyboxRoot());
-        changed.skybox = loadCubeMap(*folder, limits::maxImageSide);
-    } catch (const ImageError &e) {
+        // The scene format's own rule and budget for a "skybox" value.
+        changed.skybox = loadSceneSkybox(name, m_scene.fileName, bundledSkyboxRoot());
+    } catch (const SceneError &e) {
         showError(QString::fromStdString(e.what()));
         return;
     }
     if (showScene(changed, m_scenePath, QString()))
-        showMessage(QStringLiteral("skybox ") + QString::fromStdString(name));
+        showMessage(tr("skybox %1").arg(QString::fromStdString(name)));
 }
 
 void RayWindow::changeQuality(int depthChange, int samplesFactorLog2)
 {
     Scene changed = m_scene;
     RenderSettings &render = changed.render;
-    render.maxDepth = std::clamp(render.maxDepth + depthChange, 0, limits::maxDepth);
+    render.maxDepth = renderRange::maxDepth.clamp(render.maxDepth + depthChange);
     const int samples = samplesFactorLog2 >= 0 ? render.samplesPerPixel << samplesFactorLog2
                                                : render.samplesPerPixel >> -samplesFactorLog2;
-    render.samplesPerPixel = std::clamp(samples, 1, limits::maxSamplesPerPixel);
+    render.samplesPerPixel = renderRange::samplesPerPixel.clamp(samples);
     if (showScene(changed, m_scenePath, QString()))
-        showMessage(
-            QStringLiteral("max depth %1, %2 samples per pixel").arg(render.maxDepth).arg(render.samplesPerPixel));
+        showMessage(tr("max depth %1, %2 samples per pixel").arg(render.maxDepth).arg(render.samplesPerPixel));
 }
 
 void RayWindow::toggleShading()
@@ -416,7 +324,7 @@ void RayWindow::toggleShading()
     const bool toPhong = changed.render.shading == Shading::RayTrace;
     changed.render.shading = toPhong ? Shading::Phong : Shading::RayTrace;
     if (showScene(changed, m_scenePath, QString()))
-        showMessage(toPhong ? QStringLiteral("Phong only") : QStringLiteral("ray tracing"));
+        showMessage(toPhong ? tr("Phong only") : tr("ray tracing"));
 }
 
 void RayWindow::resetView()
@@ -580,133 +488,7 @@ void RayWindow::focusOutEvent(QFocusEvent *ev)
     QOpenGLWindow::focusOutEvent(ev);
 }
 
-// ---- keys and motion ----------------------------------------------------------------
-
-namespace {
-
-// The view-frame direction one held key flies in (x right, y up, z forward).
-glm::dvec3 keyDirection(int key)
-{
-    switch (key) {
-    case Qt::Key_W:
-    case Qt::Key_Up:
-        return {0, 0, 1};
-    case Qt::Key_S:
-    case Qt::Key_Down:
-        return {0, 0, -1};
-    case Qt::Key_D:
-    case Qt::Key_Right:
-        return {1, 0, 0};
-    case Qt::Key_A:
-    case Qt::Key_Left:
-        return {-1, 0, 0};
-    case Qt::Key_E:
-        return {0, 1, 0};
-    case Qt::Key_Q:
-        return {0, -1, 0};
-    default:
-        return {0, 0, 0};
-    }
-}
-
-bool isFlyKey(int key)
-{
-    return keyDirection(key) != glm::dvec3(0.0);
-}
-
-} // namespace
-
-glm::dvec3 RayWindow::flyDirection() const
-{
-    glm::dvec3 direction(0.0);
-    for (int key : m_heldKeys)
-        direction += keyDirection(key);
-    return direction;
-}
-
-void RayWindow::keyPressEvent(QKeyEvent *ev)
-{
-    // Held keys fly by the motion clock, not by the system's key repeat; and no other
-    // action wants repeating (each may recompile the shader).
-    if (ev->isAutoRepeat()) {
-        ev->accept();
-        return;
-    }
-    const int key = ev->key();
-    const bool shift = ev->modifiers() & Qt::ShiftModifier;
-    if (isFlyKey(key)) {
-        if (!m_heldKeys.contains(key)) {
-            advanceMotion();
-            m_heldKeys.insert(key);
-            startMotion();
-        }
-        ev->accept();
-        return;
-    }
-    switch (key) {
-    case Qt::Key_Escape:
-        leaveOrQuit();
-        break;
-    case Qt::Key_F11:
-        toggleFullScreen();
-        break;
-    case Qt::Key_F1:
-        m_helpVisible = !m_helpVisible;
-        renderLater();
-        break;
-    case Qt::Key_I:
-        setOverlayVisible(!m_overlayVisible);
-        break;
-    case Qt::Key_R:
-        resetView();
-        break;
-    case Qt::Key_T:
-        toggleShading();
-        break;
-    case Qt::Key_Plus:
-    case Qt::Key_Equal:
-        changeQuality(+1, 0);
-        break;
-    case Qt::Key_Minus:
-        changeQuality(-1, 0);
-        break;
-    case Qt::Key_BracketRight:
-        changeQuality(0, +1);
-        break;
-    case Qt::Key_BracketLeft:
-        changeQuality(0, -1);
-        break;
-    case Qt::Key_N:
-        stepScene(shift ? -1 : +1);
-        break;
-    case Qt::Key_K:
-        stepSkybox(shift ? -1 : +1);
-        break;
-    case Qt::Key_P:
-        saveScreenshot();
-        break;
-    default:
-        QOpenGLWindow::keyPressEvent(ev);
-        return;
-    }
-    ev->accept();
-}
-
-void RayWindow::keyReleaseEvent(QKeyEvent *ev)
-{
-    if (ev->isAutoRepeat()) {
-        ev->accept();
-        return;
-    }
-    if (m_heldKeys.contains(ev->key())) {
-        // Fly up to this moment with the key still held, so a hold of T ms flies T ms.
-        advanceMotion();
-        m_heldKeys.remove(ev->key());
-        ev->accept();
-        return;
-    }
-    QOpenGLWindow::keyReleaseEvent(ev);
-}
+// ---- motion -----------------------------------------------------------------------
 
 void RayWindow::startMotion()
 {
@@ -765,24 +547,18 @@ void RayWindow::saveScreenshot()
         image = m_renderer->renderImage(device.width(), device.height());
     } catch (const std::exception &e) {
         doneCurrent();
-        showError(QStringLiteral("screenshot failed: ") + QString::fromStdString(e.what()));
+        showError(tr("screenshot failed: %1").arg(QString::fromStdString(e.what())));
         return;
     }
     doneCurrent();
     try {
         writeImage(path.toStdString(), image);
     } catch (const ImageError &e) {
-        showError(QStringLiteral("screenshot failed: ") + QString::fromStdString(e.what()));
+        showError(tr("screenshot failed: %1").arg(QString::fromStdString(e.what())));
         return;
     }
-    showMessage(QStringLiteral("saved ") + path);
+    showMessage(tr("saved %1").arg(path));
     emit screenshotSaved(path);
-}
-
-void RayWindow::setOverlayVisible(bool visible)
-{
-    m_overlayVisible = visible;
-    renderLater();
 }
 
 void RayWindow::showMessage(const QString &message)
@@ -801,70 +577,9 @@ void RayWindow::showError(const QString &message)
     renderLater();
 }
 
-void RayWindow::paintOverlay()
-{
-    if (!m_overlayVisible && !m_helpVisible && m_error.isEmpty() && m_message.isEmpty())
-        return;
-    // The renderer uploads tightly packed images (unpack alignment 1); QPainter's glyph
-    // cache uploads rows padded to 4 bytes and assumes GL's default, or text comes out
-    // sheared.
-    context()->functions()->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    QPainter painter(this);
-    QFont font = painter.font();
-    font.setPixelSize(13);
-    painter.setFont(font);
-    const QRect bounds = QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8);
-    if (m_helpVisible) {
-        QStringList lines {QStringLiteral("Controls")};
-        for (const HelpLine &line : helpLines)
-            lines << QString::fromUtf8(line.keys) + QLatin1Char('\t') + QString::fromUtf8(line.action);
-        drawPanel(painter, bounds, Qt::AlignTop, lines, Qt::white);
-    } else if (m_overlayVisible) {
-        QStringList features;
-        if (m_renderer)
-            for (const std::string &name : m_renderer->features().names())
-                features << QString::fromStdString(name);
-        const RenderSettings &render = m_scene.render;
-        const QString state = isMoving()             ? QStringLiteral("moving")
-            : accumulatedPasses() >= convergedPasses ? QStringLiteral("converged, idle")
-                                                     : QStringLiteral("refining");
-        const QStringList lines {
-            QStringLiteral("%1   %2 ms/frame   pass %3/%4 (%5)")
-                .arg(sceneName())
-                .arg(m_lastFrameMs, 0, 'f', 1)
-                .arg(accumulatedPasses())
-                .arg(convergedPasses)
-                .arg(state),
-            QStringLiteral("traced %1x%2 of %3x%4 (scale %5), budget %6 ms while moving")
-                .arg(m_renderSize.width())
-                .arg(m_renderSize.height())
-                .arg(m_deviceSize.width())
-                .arg(m_deviceSize.height())
-                .arg(m_renderScale, 0, 'f', 2)
-                .arg(m_governor.budgetMs(), 0, 'f', 0),
-            QStringLiteral("%1, max depth %2, %3 spp")
-                .arg(render.shading == Shading::Phong ? QStringLiteral("Phong only") : QStringLiteral("ray tracing"))
-                .arg(render.maxDepth)
-                .arg(render.samplesPerPixel),
-            QStringLiteral("shader: ") + features.join(QLatin1Char(' ')),
-            QStringLiteral("F1 help"),
-        };
-        drawPanel(painter, bounds, Qt::AlignTop, lines, Qt::white);
-    }
-    QStringList bottom;
-    if (!m_message.isEmpty())
-        bottom << m_message;
-    if (!m_error.isEmpty())
-        bottom << m_error.split(QLatin1Char('\n'));
-    if (!bottom.isEmpty())
-        drawPanel(
-            painter, bounds, Qt::AlignBottom, bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100));
-}
-
 void RayWindow::updateTitle()
 {
-    const QString title
-        = sceneName() + (m_error.isEmpty() ? QString() : QStringLiteral(" (error)")) + QStringLiteral(" - raytrace");
+    const QString title = (m_error.isEmpty() ? tr("%1 - raytrace") : tr("%1 (error) - raytrace")).arg(sceneName());
     if (title != m_title) {
         m_title = title;
         setTitle(title);

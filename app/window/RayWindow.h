@@ -10,6 +10,12 @@
 //                 stops rendering)
 //   setTrack      enters or leaves tracking: the captured cursor steers the view
 //
+// The class is written in three files by concern: RayWindow.cpp (GL, scene, mouse,
+// motion), RayWindowKeys.cpp (the one key table, ui/KeyBindings, that also writes the
+// F1 help) and RayWindowOverlay.cpp (what the info overlay says, section by section,
+// laid out by ui/OverlayPainter). A new key is a row in bindKeys(); a new block of
+// overlay text is a section in infoLines().
+//
 // Rendering is progressive and governed: while the view moves, frames are traced at
 // the resolution the ResolutionGovernor says fits the frame-time budget; at rest
 // passes accumulate at full resolution until convergedPasses, and then the window
@@ -20,9 +26,11 @@
 #pragma once
 
 #include "scene/Scene.h"
+#include "ui/KeyBindings.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
+#include "window/SceneBrowser.h"
 #include "window/SceneWatcher.h"
 
 #include <QBasicTimer>
@@ -83,6 +91,12 @@ public:
     void setOverlayVisible(bool visible);
     bool isOverlayVisible() const { return m_overlayVisible; }
     bool isHelpVisible() const { return m_helpVisible; }
+    // The text of the overlay's panels as drawn (translated), for tests.
+    QStringList infoLines() const;
+    QStringList helpLines() const { return m_keys.helpLines(); }
+    const KeyBindings &keyBindings() const { return m_keys; }
+    // Whether the picture has all its passes: paintGL then shows it without tracing.
+    bool isConverged() const;
 
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
@@ -119,8 +133,8 @@ private:
     // Starts loading path on the loader's thread; the result is shown when it is read.
     void loadScene(const QString &path, const QString &refusalContext);
     void reloadScene(const QString &path);
-    void stepScene(int direction);
-    void stepSkybox(int direction);
+    void stepScene(bool backwards);
+    void stepSkybox(bool backwards);
     void changeQuality(int depthChange, int samplesFactorLog2);
     void toggleShading();
     void resetView();
@@ -136,14 +150,21 @@ private:
     void showMessage(const QString &message);
     void showError(const QString &message);
 
+    void bindKeys();
+
     void saveScreenshot();
     void paintOverlay();
+    // The info overlay's sections, top to bottom (RayWindowOverlay.cpp).
+    QStringList gallerySection() const;
+    QStringList frameSection() const;
+    QStringList settingsSection() const;
     void updateTitle();
 
     std::unique_ptr<RayRenderer> m_renderer;
     Scene m_scene; // the last good scene, its camera as in the file
     QString m_scenePath;
-    QString m_browsePath; // the scene last tried by next/previous, shown or not
+    SceneBrowser m_browser; // next/previous over the sample scenes
+    KeyBindings m_keys; // every key, and the F1 help
     OrbitCamera m_camera;
     bool m_sceneChanged = true, m_cameraChanged = true;
     SceneWatcher m_watcher;

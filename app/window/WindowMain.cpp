@@ -1,6 +1,6 @@
 #include "window/WindowMain.h"
 
-#include "cli/RenderCommands.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "window/RayWindow.h"
 
@@ -11,7 +11,7 @@
 
 namespace rt {
 
-int runWindow(const CliOptions &options, int argc, char **argv)
+int runWindow(const WindowOptions &options, int argc, char **argv)
 {
     // Device pixels follow the screen's scale (HiDPI); fractional scales are kept, not
     // rounded, so a 1.5x screen gets a sharp 1.5x frame.

@@ -13,4 +13,8 @@ Scene loadBuiltinScene();
 // directory (installed share/raytrace, or the source tree: program/DataDirectory.h).
 std::string sampleSceneDir();
 
+// The scene named on the command line, or the built-in one for an empty path.
+// Throws SceneError.
+Scene loadSceneOrBuiltin(const std::string &path);
+
 } // namespace rt

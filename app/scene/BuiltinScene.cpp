@@ -1,4 +1,4 @@
-#include "cli/BuiltinScene.h"
+#include "scene/BuiltinScene.h"
 
 #include "program/DataDirectory.h"
 #include "scene/SceneLoader.h"
@@ -29,6 +29,11 @@ Scene loadBuiltinScene()
         throw SceneError("(built-in scene)", "", "is not compiled into the program");
     // Its skybox is bundled and its textures sit beside the sample scenes.
     return parseScene(file.readAll(), "(built-in scene)", sampleSceneDir());
+}
+
+Scene loadSceneOrBuiltin(const std::string &path)
+{
+    return path.empty() ? loadBuiltinScene() : loadSceneFile(path);
 }
 
 } // namespace rt

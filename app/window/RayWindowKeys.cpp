@@ -1,0 +1,138 @@
+// The RayWindow's keys: one table (bindKeys) that both handles them and writes the F1
+// help, and the held keys that fly the view. docs/ray-window.md describes each control.
+#include "window/RayWindow.h"
+
+#include <QKeyEvent>
+
+namespace rt {
+
+namespace {
+
+// The view-frame direction one held key flies in (x right, y up, z forward). The keys
+// are the table's held rows (bindKeys).
+glm::dvec3 keyDirection(int key)
+{
+    switch (key) {
+    case Qt::Key_W:
+    case Qt::Key_Up:
+        return {0, 0, 1};
+    case Qt::Key_S:
+    case Qt::Key_Down:
+        return {0, 0, -1};
+    case Qt::Key_D:
+    case Qt::Key_Right:
+        return {1, 0, 0};
+    case Qt::Key_A:
+    case Qt::Key_Left:
+        return {-1, 0, 0};
+    case Qt::Key_E:
+        return {0, 1, 0};
+    case Qt::Key_Q:
+        return {0, -1, 0};
+    default:
+        return {0, 0, 0};
+    }
+}
+
+} // namespace
+
+// The table, in the order F1 lists it. The labels are translated in the context
+// "rt::RayWindow" (app/translations/).
+void RayWindow::bindKeys()
+{
+    KeyBindings &k = m_keys;
+    k.addMouse(QT_TRANSLATE_NOOP("rt::RayWindow", "left click"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "track: the mouse orbits the view (click again to leave)"));
+    k.addMouse(QT_TRANSLATE_NOOP("rt::RayWindow", "left drag"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "orbit the view around the target"));
+    k.addPress({Qt::Key_F11}, QT_TRANSLATE_NOOP("rt::RayWindow", "right click, F11"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "fullscreen on / off"), [this](bool) { toggleFullScreen(); });
+    k.addMouse(QT_TRANSLATE_NOOP("rt::RayWindow", "wheel"), QT_TRANSLATE_NOOP("rt::RayWindow", "closer / farther"));
+    k.addHeld({Qt::Key_W, Qt::Key_S, Qt::Key_Up, Qt::Key_Down}, QT_TRANSLATE_NOOP("rt::RayWindow", "W S, Up Down"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "fly forward / back"));
+    k.addHeld({Qt::Key_A, Qt::Key_D, Qt::Key_Left, Qt::Key_Right},
+        QT_TRANSLATE_NOOP("rt::RayWindow", "A D, Left Right"), QT_TRANSLATE_NOOP("rt::RayWindow", "fly left / right"));
+    k.addHeld({Qt::Key_Q, Qt::Key_E}, QT_TRANSLATE_NOOP("rt::RayWindow", "Q E"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "fly down / up"));
+    k.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::RayWindow", "R"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"), [this](bool) { resetView(); });
+    k.addPress({Qt::Key_T}, QT_TRANSLATE_NOOP("rt::RayWindow", "T"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](bool) { toggleShading(); });
+    k.addPress({Qt::Key_Plus, Qt::Key_Equal}, QT_TRANSLATE_NOOP("rt::RayWindow", "+"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth up"), [this](bool) { changeQuality(+1, 0); });
+    k.addPress({Qt::Key_Minus}, QT_TRANSLATE_NOOP("rt::RayWindow", "-"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth down"), [this](bool) { changeQuality(-1, 0); });
+    k.addPress({Qt::Key_BracketRight}, QT_TRANSLATE_NOOP("rt::RayWindow", "]"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](bool) { changeQuality(0, +1); });
+    k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](bool) { changeQuality(0, -1); });
+    k.addPress({Qt::Key_N}, QT_TRANSLATE_NOOP("rt::RayWindow", "N, Shift+N"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous scene in scenes/"),
+        [this](bool shifted) { stepScene(shifted); });
+    k.addPress({Qt::Key_K}, QT_TRANSLATE_NOOP("rt::RayWindow", "K, Shift+K"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"), [this](bool shifted) { stepSkybox(shifted); });
+    k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](bool) { saveScreenshot(); });
+    k.addPress({Qt::Key_I}, QT_TRANSLATE_NOOP("rt::RayWindow", "I"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "info overlay on / off"),
+        [this](bool) { setOverlayVisible(!m_overlayVisible); });
+    k.addPress({Qt::Key_F1}, QT_TRANSLATE_NOOP("rt::RayWindow", "F1"), QT_TRANSLATE_NOOP("rt::RayWindow", "this help"),
+        [this](bool) {
+            m_helpVisible = !m_helpVisible;
+            renderLater();
+        });
+    k.addPress({Qt::Key_Escape}, QT_TRANSLATE_NOOP("rt::RayWindow", "Esc"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "leave tracking, then fullscreen, then quit"),
+        [this](bool) { leaveOrQuit(); });
+}
+
+glm::dvec3 RayWindow::flyDirection() const
+{
+    glm::dvec3 direction(0.0);
+    for (int key : m_heldKeys)
+        direction += keyDirection(key);
+    return direction;
+}
+
+void RayWindow::keyPressEvent(QKeyEvent *ev)
+{
+    // Held keys fly by the motion clock, not by the system's key repeat; and no other
+    // action wants repeating (each may recompile the shader).
+    if (ev->isAutoRepeat()) {
+        ev->accept();
+        return;
+    }
+    const int key = ev->key();
+    if (m_keys.isHeld(key)) {
+        if (!m_heldKeys.contains(key)) {
+            advanceMotion();
+            m_heldKeys.insert(key);
+            startMotion();
+        }
+        ev->accept();
+        return;
+    }
+    if (!m_keys.press(key, ev->modifiers() & Qt::ShiftModifier)) {
+        QOpenGLWindow::keyPressEvent(ev);
+        return;
+    }
+    ev->accept();
+}
+
+void RayWindow::keyReleaseEvent(QKeyEvent *ev)
+{
+    if (ev->isAutoRepeat()) {
+        ev->accept();
+        return;
+    }
+    if (m_heldKeys.contains(ev->key())) {
+        // Fly up to this moment with the key still held, so a hold of T ms flies T ms.
+        advanceMotion();
+        m_heldKeys.remove(ev->key());
+        ev->accept();
+        return;
+    }
+    QOpenGLWindow::keyReleaseEvent(ev);
+}
+
+} // namespace rt

@@ -1,0 +1,94 @@
+// What the RayWindow's overlays say: the info overlay, section by section, the F1 help
+// (from the key table) and the messages at the bottom. The layout is ui/OverlayPainter's.
+#include "window/RayWindow.h"
+
+#include "gl/RayRenderer.h"
+#include "ui/OverlayPainter.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
+
+namespace rt {
+
+void RayWindow::setOverlayVisible(bool visible)
+{
+    m_overlayVisible = visible;
+    renderLater();
+}
+
+// The scene gallery: the sample's own title and description (its extra object), under
+// the file name.
+QStringList RayWindow::gallerySection() const
+{
+    QStringList lines;
+    const QString title = QString::fromStdString(m_scene.title);
+    lines << (title.isEmpty() ? sceneName() : tr("%1 (%2)").arg(title, sceneName()));
+    if (!m_scene.description.empty())
+        lines << QString::fromStdString(m_scene.description);
+    return lines;
+}
+
+QStringList RayWindow::frameSection() const
+{
+    const QString state = isMoving() ? tr("moving") : isConverged() ? tr("converged, idle") : tr("refining");
+    return {
+        tr("%1 ms/frame   pass %2/%3 (%4)")
+            .arg(m_lastFrameMs, 0, 'f', 1)
+            .arg(accumulatedPasses())
+            .arg(convergedPasses)
+            .arg(state),
+        tr("traced %1x%2 of %3x%4 (scale %5), budget %6 ms while moving")
+            .arg(m_renderSize.width())
+            .arg(m_renderSize.height())
+            .arg(m_deviceSize.width())
+            .arg(m_deviceSize.height())
+            .arg(m_renderScale, 0, 'f', 2)
+            .arg(m_governor.budgetMs(), 0, 'f', 0),
+    };
+}
+
+QStringList RayWindow::settingsSection() const
+{
+    QStringList features;
+    if (m_renderer)
+        for (const std::string &name : m_renderer->features().names())
+            features << QString::fromStdString(name);
+    const RenderSettings &render = m_scene.render;
+    return {
+        tr("%1, max depth %2, %3 spp")
+            .arg(render.shading == Shading::Phong ? tr("Phong only") : tr("ray tracing"))
+            .arg(render.maxDepth)
+            .arg(render.samplesPerPixel),
+        tr("shader: %1").arg(features.join(QLatin1Char(' '))),
+    };
+}
+
+QStringList RayWindow::infoLines() const
+{
+    return gallerySection() + frameSection() + settingsSection() + QStringList {tr("F1 help")};
+}
+
+void RayWindow::paintOverlay()
+{
+    if (!m_overlayVisible && !m_helpVisible && m_error.isEmpty() && m_message.isEmpty())
+        return;
+    // The renderer uploads tightly packed images (unpack alignment 1); QPainter's glyph
+    // cache uploads rows padded to 4 bytes and assumes GL's default, or text comes out
+    // sheared.
+    context()->functions()->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    QPainter painter(this);
+    OverlayPainter overlay(painter, QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8));
+    if (m_helpVisible)
+        overlay.addTop(helpLines());
+    else if (m_overlayVisible)
+        overlay.addTop(infoLines());
+    QStringList bottom;
+    if (!m_message.isEmpty())
+        bottom << m_message;
+    if (!m_error.isEmpty())
+        bottom << m_error.split(QLatin1Char('\n'));
+    overlay.addBottom(bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100));
+}
+
+} // namespace rt
