@@ -14,7 +14,7 @@ endif()
 
 option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test LinguistTools)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)

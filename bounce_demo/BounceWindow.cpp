@@ -3,11 +3,14 @@
 #include "Materials.h"
 
 #include "glcore/Readback.h"
+#include "ui/OverlayPainter.h"
 
 #include <QCursor>
 #include <QFileInfo>
 #include <QKeyEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimerEvent>
 
@@ -38,9 +41,56 @@ QSurfaceFormat fixedFunctionFormat()
 
 BounceWindow::BounceWindow(const SceneOptions &options)
     : m_scene(options)
+    , m_keys("rt::bounce::BounceWindow")
 {
     setFormat(fixedFunctionFormat());
+    bindKeys();
     updateTitle();
+}
+
+// The table, in the order F1 lists it. Each row hands the scene the GLUT character or
+// special key of the document's KeyboardFunc / SpecialKeyFunc; rows match Qt's key(),
+// not the typed text, so Caps Lock (an upper-case S) changes nothing.
+void BounceWindow::bindKeys()
+{
+    const auto keyboard = [this](unsigned char key) {
+        return [this, key](const KeyBindings::KeyPress &) {
+            const QPoint mouse = mapFromGlobal(QCursor::pos());
+            m_scene.KeyboardFunc(key, mouse.x(), mouse.y());
+        };
+    };
+    const auto special = [this](int key) {
+        return [this, key](const KeyBindings::KeyPress &) {
+            const QPoint mouse = mapFromGlobal(QCursor::pos());
+            m_scene.SpecialKeyFunc(key, mouse.x(), mouse.y());
+        };
+    };
+    m_keys.addPress({Qt::Key_Space}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Space"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "pause / resume"), keyboard(' '));
+    m_keys.addPress({Qt::Key_1, Qt::Key_2, Qt::Key_3, Qt::Key_4, Qt::Key_5},
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "1 - 5"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "material: chrome, brass, bronze, obsidian, cyan-magenta-yellow"),
+        [keyboard](const KeyBindings::KeyPress &press) {
+            keyboard(static_cast<unsigned char>('1' + (press.key - Qt::Key_1)))(press);
+        });
+    // Holding an arrow keeps the light moving: auto-repeats count.
+    m_keys.addRepeating({Qt::Key_Left}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Left"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "light around the ball, one way"), special(GLUT_KEY_LEFT));
+    m_keys.addRepeating({Qt::Key_Right}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Right"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "light around the ball, the other way"),
+        special(GLUT_KEY_RIGHT));
+    m_keys.addPress({Qt::Key_S}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "S"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "next skybox"), keyboard('s'));
+    m_keys.addPress({Qt::Key_E}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "E"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "endless bouncing on / off"), keyboard('e'));
+    m_keys.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "R"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "drop the ball again"), keyboard('r'));
+    m_keys.addPress({Qt::Key_F1}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "F1"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "this help"), [this](const KeyBindings::KeyPress &) {
+            m_helpVisible = !m_helpVisible;
+        });
+    m_keys.addPress({Qt::Key_Escape}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Esc"),
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "quit"), keyboard(27));
 }
 
 BounceWindow::~BounceWindow()
@@ -81,6 +131,7 @@ void BounceWindow::initializeGL()
         return;
     }
     m_clock.start();
+    m_sinceStart.start();
     m_timer.start(timerIntervalMs, Qt::PreciseTimer, this);
 }
 
@@ -91,9 +142,15 @@ void BounceWindow::paintGL()
     const int width = static_cast<int>(this->width() * devicePixelRatio());
     const int height = static_cast<int>(this->height() * devicePixelRatio());
     try {
+        m_frameRate.addFrame(static_cast<double>(m_sinceStart.nsecsElapsed()) * 1e-9);
         m_scene.display(width, height);
-        if (m_framesToCapture == 0) {
+        const bool capture = m_framesToCapture == 0;
+        if (capture && m_captureWhat == Capture::Scene)
             m_capturedFrame = readColorBuffer(*m_gl, width, height);
+        paintOverlay();
+        if (capture && m_captureWhat == Capture::WithOverlay)
+            m_capturedFrame = readColorBuffer(*m_gl, width, height);
+        if (capture) {
             m_framesToCapture = -1;
             emit frameCaptured();
         } else if (m_framesToCapture > 0) {
@@ -104,9 +161,38 @@ void BounceWindow::paintGL()
     }
 }
 
-void BounceWindow::requestFrameCapture(int framesToSkip)
+QStringList BounceWindow::overlayLines() const
+{
+    QStringList lines {tr("%1 frames/s   F1 help").arg(m_frameRate.framesPerSecond(), 0, 'f', 0)};
+    if (m_helpVisible)
+        lines << m_keys.helpLines();
+    return lines;
+}
+
+void BounceWindow::paintOverlay()
+{
+    // The glyph cache uploads rows padded to 4 bytes.
+    QOpenGLFunctions *gl = context()->functions();
+    gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    {
+        QPainter painter(this);
+        OverlayPainter overlay(painter, QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8));
+        const QStringList lines = overlayLines();
+        overlay.addTop(lines.mid(0, 1));
+        overlay.addTop(lines.mid(1));
+    }
+    // QPainter draws with shaders and buffers of its own; the fixed-function scene
+    // needs no program bound (display() sets the rest of its state each frame).
+    gl->glUseProgram(0);
+    gl->glBindBuffer(GL_ARRAY_BUFFER, 0);
+    gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    gl->glActiveTexture(GL_TEXTURE0);
+}
+
+void BounceWindow::requestFrameCapture(int framesToSkip, Capture what)
 {
     m_framesToCapture = framesToSkip;
+    m_captureWhat = what;
     update();
 }
 
@@ -114,20 +200,8 @@ void BounceWindow::keyPressEvent(QKeyEvent *event)
 {
     // Time up to the key press first, so space pauses and resumes at this very moment.
     tick();
-    const QPoint mouse = mapFromGlobal(QCursor::pos());
-    const bool arrow = event->key() == Qt::Key_Left || event->key() == Qt::Key_Right || event->key() == Qt::Key_Up
-        || event->key() == Qt::Key_Down;
-    if (arrow) {
-        // Holding an arrow keeps the light moving: auto-repeats count.
-        const int key = event->key() == Qt::Key_Left ? GLUT_KEY_LEFT
-            : event->key() == Qt::Key_Right          ? GLUT_KEY_RIGHT
-            : event->key() == Qt::Key_Up             ? GLUT_KEY_UP
-                                                     : GLUT_KEY_DOWN;
-        m_scene.SpecialKeyFunc(key, mouse.x(), mouse.y());
-    } else if (!event->isAutoRepeat() && event->text().size() == 1 && event->text().at(0).unicode() < 128) {
-        // A held space must not toggle pause on and off.
-        m_scene.KeyboardFunc(static_cast<unsigned char>(event->text().at(0).unicode()), mouse.x(), mouse.y());
-    } else {
+    // A held space must not toggle pause on and off: only the arrows' rows repeat.
+    if (!m_keys.press(event->key(), event->modifiers() & Qt::ShiftModifier, event->isAutoRepeat())) {
         QOpenGLWindow::keyPressEvent(event);
         return;
     }
@@ -163,11 +237,11 @@ void BounceWindow::tick()
 void BounceWindow::updateTitle()
 {
     const QString sky = QFileInfo(QString::fromStdString(m_scene.skyboxFolder())).fileName();
-    QString title = QStringLiteral("bounce_demo: %1").arg(QString::fromLatin1(materialNames[m_scene.material()]));
+    QString title = tr("bounce_demo: %1").arg(QString::fromLatin1(materialNames[m_scene.material()]));
     if (!sky.isEmpty())
-        title += QStringLiteral(", sky %1").arg(sky);
+        title += tr(", sky %1").arg(sky);
     if (m_scene.paused())
-        title += QStringLiteral(" (paused)");
+        title += tr(" (paused)");
     setTitle(title);
 }
 

@@ -1,12 +1,16 @@
 // The bounce demo's window: Qt in the place of GLUT. Key presses go to the scene's
-// KeyboardFunc / SpecialKeyFunc, a QBasicTimer calls its TimerFunc with the wall time
-// measured by a QElapsedTimer, and paintGL() calls its display().
+// KeyboardFunc / SpecialKeyFunc through one key table (ui/KeyBindings, which also writes
+// the F1 help), a QBasicTimer calls its TimerFunc with the wall time measured by a
+// QElapsedTimer, and paintGL() calls its display() and then draws the overlay: the
+// frame rate, and the help while F1 is on (ui/OverlayPainter, as the RayWindow's).
 #pragma once
 
 #include "BounceScene.h"
 #include "FixedFunctionGl.h"
 
 #include "image/Image.h"
+#include "ui/FrameRateMeter.h"
+#include "ui/KeyBindings.h"
 
 #include <QBasicTimer>
 #include <QElapsedTimer>
@@ -27,10 +31,19 @@ public:
 
     const BounceScene &scene() const { return m_scene; }
 
+    // What a capture reads: the scene as display() drew it, or the frame as shown,
+    // with the overlay over it.
+    enum class Capture { Scene, WithOverlay };
     // Reads back the frame painted after `framesToSkip` more frames, from the window's
     // own back buffer before the swap, and emits frameCaptured().
-    void requestFrameCapture(int framesToSkip = 0);
+    void requestFrameCapture(int framesToSkip = 0, Capture what = Capture::Scene);
     const Image &capturedFrame() const { return m_capturedFrame; }
+
+    const KeyBindings &keyBindings() const { return m_keys; }
+    bool isHelpVisible() const { return m_helpVisible; }
+    // The overlay's text as drawn (translated): the frame-rate line, then the help.
+    QStringList overlayLines() const;
+    double framesPerSecond() const { return m_frameRate.framesPerSecond(); }
 
 signals:
     void frameCaptured();
@@ -44,6 +57,8 @@ protected:
     void timerEvent(QTimerEvent *event) override;
 
 private:
+    void bindKeys();
+    void paintOverlay();
     void releaseGl();
     void tick();
     void updateTitle();
@@ -53,7 +68,12 @@ private:
     std::unique_ptr<FixedFunctionGl> m_gl;
     QBasicTimer m_timer;
     QElapsedTimer m_clock;
+    KeyBindings m_keys;
+    bool m_helpVisible = false;
+    FrameRateMeter m_frameRate;
+    QElapsedTimer m_sinceStart; // the frame rate's clock
     int m_framesToCapture = -1; // frames still to paint before the capture; -1: none asked
+    Capture m_captureWhat = Capture::Scene;
     Image m_capturedFrame;
 };
 

@@ -14,7 +14,7 @@ add_library(rt_bounce STATIC
   SkyBox.cpp
   SphereMesh.cpp)
 target_include_directories(rt_bounce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rt_bounce PUBLIC rt_glcore rt_context rt_skybox rt_image Qt5::Gui glm::glm PRIVATE rt_warnings)
+target_link_libraries(rt_bounce PUBLIC rt_glcore rt_context rt_skybox rt_image rt_ui Qt5::Gui glm::glm PRIVATE rt_warnings)
 
 add_executable(bounce_demo main.cpp)
 target_link_libraries(bounce_demo PRIVATE rt_bounce rt_program rt_warnings)

@@ -12,6 +12,7 @@
 #include "image/ImageFile.h"
 #include "program/Version.h"
 #include "skybox/SkyboxLoader.h"
+#include "ui/Translations.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -41,6 +42,7 @@ struct Arguments {
     std::optional<QString> renderPath;
     std::optional<QString> screenshotPath;
     int screenshotFrames = 30;
+    std::string language; // --lang; empty: the system locale's
     FrameRequest request;
 };
 
@@ -104,6 +106,9 @@ Arguments parseArguments(QCommandLineParser &parser, const QStringList &argv)
         QStringLiteral("Bundled skybox name or folder of px nx py ny pz nz faces."), QStringLiteral("NAME"));
     const QCommandLineOption backend(QStringLiteral("backend"),
         QStringLiteral("Headless GL for --render: egl (default) or osmesa."), QStringLiteral("egl|osmesa"));
+    const QCommandLineOption lang(QStringLiteral("lang"),
+        QStringLiteral("The window's language: zh_CN (Chinese) or en (default: the system locale's)."),
+        QStringLiteral("zh_CN|en"));
     QCommandLineOption screenshot(QStringLiteral("screenshot"),
         QStringLiteral("Save the window's frame to FILE and exit."), QStringLiteral("FILE"));
     QCommandLineOption frames(
@@ -114,10 +119,10 @@ Arguments parseArguments(QCommandLineParser &parser, const QStringList &argv)
     parser.setApplicationDescription(
         QStringLiteral("The bouncing ball with five materials, floor reflection, shadow, movable light and a "
                        "skybox.\nKeys: space pause, 1-5 material, left/right light, s skybox, e endless "
-                       "bounce, r restart, Esc quit."));
+                       "bounce, r restart, F1 help, Esc quit."));
     parser.addHelpOption();
     parser.addOption(QCommandLineOption(QStringLiteral("version"), QStringLiteral("Show the program's version.")));
-    parser.addOptions({render, size, time, material, lightAngle, skybox, backend, screenshot, frames});
+    parser.addOptions({render, size, time, material, lightAngle, skybox, backend, lang, screenshot, frames});
     if (!parser.parse(argv))
         throw BadArguments(parser.errorText().toStdString());
     if (!parser.positionalArguments().isEmpty())
@@ -163,6 +168,13 @@ Arguments parseArguments(QCommandLineParser &parser, const QStringList &argv)
         if (!ok || args.screenshotFrames < 1)
             throw BadArguments("--frames wants a positive count");
     }
+    if (parser.isSet(lang)) {
+        if (args.renderPath)
+            throw BadArguments("--lang is the window's language; --render writes no text");
+        if (!isUiLanguage(parser.value(lang)))
+            throw BadArguments("--lang wants zh_CN or en, not '" + parser.value(lang).toStdString() + "'");
+        args.language = parser.value(lang).toStdString();
+    }
     chooseSkybox(parser.value(skybox), request.scene);
     return args;
 }
@@ -176,6 +188,9 @@ int renderHeadless(const Arguments &args)
 int runWindow(int argc, char **argv, const Arguments &args)
 {
     QGuiApplication app(argc, argv);
+    const QString language = chooseUiLanguage(args.language);
+    if (!installUiTranslation(language))
+        std::fprintf(stderr, "bounce_demo: the %s translation is not built in; showing English\n", qPrintable(language));
     BounceWindow window(args.request.scene);
     int status = 0;
     QObject::connect(&window, &BounceWindow::failed, [&](const QString &message) {

@@ -64,8 +64,14 @@ rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
 rt_add_test(test_background_scene_loader SOURCES test_background_scene_loader.cpp LIBS rt_window)
 rt_add_test(test_scene_browser SOURCES test_scene_browser.cpp LIBS rt_window)
 
-# --- what both windows draw over their frame (app/ui): the key table and its F1 help
+# --- what both windows draw over their frame (app/ui): the key table and its F1 help,
+# the frame rate, the Chinese translation
 rt_add_test(test_key_bindings SOURCES test_key_bindings.cpp LIBS rt_ui)
+rt_add_test(test_frame_rate_meter SOURCES test_frame_rate_meter.cpp LIBS rt_ui)
+rt_add_test(test_translations SOURCES test_translations.cpp LIBS rt_ui)
+string(JOIN "|" rt_translated_dirs ${RT_TRANSLATED_DIRS})
+target_compile_definitions(test_translations PRIVATE RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  RT_LUPDATE="$<TARGET_FILE:Qt5::lupdate>" RT_TRANSLATED_DIRS="${rt_translated_dirs}")
 
 # --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
 rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)

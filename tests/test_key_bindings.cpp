@@ -14,7 +14,7 @@ private slots:
         KeyBindings keys("KeyBindingsTest");
         int forward = 0, backward = 0;
         keys.addPress(
-            {Qt::Key_N}, "N, Shift+N", "next / previous", [&](bool shifted) { ++(shifted ? backward : forward); });
+            {Qt::Key_N}, "N, Shift+N", "next / previous", [&](const KeyBindings::KeyPress &press) { ++(press.shifted ? backward : forward); });
         QVERIFY(keys.press(Qt::Key_N, false));
         QVERIFY(keys.press(Qt::Key_N, true));
         QVERIFY(keys.press(Qt::Key_N, true));
@@ -26,10 +26,24 @@ private slots:
     {
         KeyBindings keys("KeyBindingsTest");
         int presses = 0;
-        keys.addPress({Qt::Key_Plus, Qt::Key_Equal}, "+", "more", [&](bool) { ++presses; });
+        keys.addPress({Qt::Key_Plus, Qt::Key_Equal}, "+", "more", [&](const KeyBindings::KeyPress &press) { presses += press.key == Qt::Key_Plus ? 1 : 10; });
         QVERIFY(keys.press(Qt::Key_Plus, false));
         QVERIFY(keys.press(Qt::Key_Equal, false));
-        QCOMPARE(presses, 2);
+        QCOMPARE(presses, 11); // the action is told which key it was
+    }
+
+    void autoRepeatPressesOnlyRepeatingRows()
+    {
+        KeyBindings keys("KeyBindingsTest");
+        int toggles = 0, steps = 0;
+        keys.addPress({Qt::Key_Space}, "Space", "pause", [&](const KeyBindings::KeyPress &) { ++toggles; });
+        keys.addRepeating({Qt::Key_Left}, "Left", "light", [&](const KeyBindings::KeyPress &) { ++steps; });
+        for (const bool repeat : {false, true, true}) {
+            QVERIFY(keys.press(Qt::Key_Space, false, repeat));
+            QVERIFY(keys.press(Qt::Key_Left, false, repeat));
+        }
+        QCOMPARE(toggles, 1);
+        QCOMPARE(steps, 3);
     }
 
     void unboundHeldAndMouseRowsRunNothing()
@@ -49,10 +63,10 @@ private slots:
         KeyBindings keys("KeyBindingsTest");
         keys.addMouse("wheel", "closer / farther");
         keys.addHeld({Qt::Key_W}, "W", "fly forward");
-        keys.addPress({Qt::Key_F1}, "F1", "this help", [](bool) {});
+        keys.addPress({Qt::Key_F1}, "F1", "this help", [](const KeyBindings::KeyPress &) {});
         QCOMPARE(
             keys.helpLines(), (QStringList {"Controls", "wheel\tcloser / farther", "W\tfly forward", "F1\tthis help"}));
-        keys.addPress({Qt::Key_H}, "H", "a new view", [](bool) {});
+        keys.addPress({Qt::Key_H}, "H", "a new view", [](const KeyBindings::KeyPress &) {});
         QCOMPARE(keys.helpLines().size(), 5);
         QCOMPARE(keys.helpLines().last(), QStringLiteral("H\ta new view"));
     }

@@ -11,16 +11,19 @@
 #include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
+#include "ui/Translations.h"
 #include "window/RayWindow.h"
 
 #include <QDir>
 #include <QFile>
+#include <QFontDatabase>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QProcess>
 #include <QScreen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -496,15 +499,71 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_F1);
         QTest::keyClick(m_window.get(), Qt::Key_R);
         QTRY_VERIFY_WITH_TIMEOUT(!help.isNull(), 60000);
-        QVERIFY(info != plain);
-        QVERIFY(help != info);
-        // The overlay sits in the top-left corner; the rest of the frame is the scene.
-        QCOMPARE(info.copy(0, 400, 640, 80), plain.copy(0, 400, 640, 80));
-        QVERIFY(info.copy(0, 0, 200, 40) != plain.copy(0, 0, 200, 40));
         for (const auto &[name, image] :
             {std::pair {"window_default", plain}, {"window_info", info}, {"window_help", help}})
             QVERIFY(image.save(test::outputDir() + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
         qInfo("overlay screenshots in %s", qPrintable(test::outputDir()));
+        QVERIFY(info != plain);
+        QVERIFY(help != info);
+        // The overlay sits in the top-left corner, within the window's 8-pixel margin; the
+        // rest of the frame is the scene. (At a device pixel ratio of 2 the window is 320x240
+        // logical pixels and the panels reach its bottom: only the margin is checked there.)
+        const int margin = static_cast<int>(8 * m_dpr);
+        QCOMPARE(info.copy(640 - margin, 0, margin, 480), plain.copy(640 - margin, 0, margin, 480));
+        if (m_dpr == 1.0)
+            QCOMPARE(info.copy(0, 400, 640, 80), plain.copy(0, 400, 640, 80));
+        QVERIFY(info.copy(0, 0, 200, 40) != plain.copy(0, 0, 200, 40));
+    }
+
+    void chineseOverlayAndHelpRenderChineseText()
+    {
+        // The zh_CN translation on the rendered frame: the help and info panels say what
+        // the .ts file says, and the pixels differ from the English panels. A font with
+        // CJK glyphs must be there, or Chinese comes out as boxes.
+        QVERIFY2(!QFontDatabase().families(QFontDatabase::SimplifiedChinese).isEmpty(),
+            "no font with Chinese glyphs (fc-list :lang=zh): apt-get install fonts-wqy-microhei");
+        std::unique_ptr<QTranslator> chinese = loadUiTranslation(QStringLiteral("zh_CN"));
+        QVERIFY(chinese);
+        openWindow(m_scene, QString(), logical(QSize(640, 480)));
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->isConverged(), 60000);
+        m_window->setOverlayVisible(true);
+        // A converged window repaints without tracing: the frames differ in text only.
+        const auto frame = [this](QImage &grabbed) {
+            const int frames = m_window->framesPainted();
+            m_window->update();
+            QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+            grabbed = m_window->grabFramebuffer();
+        };
+        QImage englishInfo, englishHelpFrame, chineseHelpFrame, chineseInfo;
+        frame(englishInfo);
+        const QStringList englishHelp = m_window->helpLines();
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        frame(englishHelpFrame);
+        QVERIFY(QCoreApplication::installTranslator(chinese.get()));
+        frame(chineseHelpFrame);
+        const QStringList chineseHelp = m_window->helpLines();
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        frame(chineseInfo);
+        const QStringList chineseInfoLines = m_window->infoLines();
+        QCoreApplication::removeTranslator(chinese.get());
+        for (const QImage *image : {&englishInfo, &englishHelpFrame, &chineseHelpFrame, &chineseInfo})
+            QVERIFY(!image->isNull());
+        for (const auto &[name, image] :
+            {std::pair {"window_info_zh_CN", chineseInfo}, {"window_help_zh_CN", chineseHelpFrame}})
+            QVERIFY(image.save(test::outputDir() + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
+        qInfo("%s", qPrintable(chineseHelp.join(QLatin1Char('\n'))));
+
+        QCOMPARE(chineseHelp.size(), englishHelp.size());
+        QCOMPARE(chineseHelp.first(), QStringLiteral("操作说明"));
+        QVERIFY(chineseHelp.contains(QStringLiteral("T\t光线追踪 / 仅 Phong 模型")));
+        QVERIFY(chineseInfoLines.join(QLatin1Char('\n')).contains(QStringLiteral("光线追踪，最大深度")));
+        QVERIFY(chineseHelpFrame != englishHelpFrame);
+        QVERIFY(chineseInfo != englishInfo);
+        // Only the panels changed: outside the window's margin the frame is the same picture.
+        const int margin = static_cast<int>(8 * m_dpr);
+        QCOMPARE(chineseInfo.copy(640 - margin, 0, margin, 480), englishInfo.copy(640 - margin, 0, margin, 480));
+        // And back in English after the translator is removed.
+        QCOMPARE(m_window->helpLines(), englishHelp);
     }
 
     void hotReloadShowsValidEditsAndKeepsTheLastGoodScene()

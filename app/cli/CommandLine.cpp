@@ -2,6 +2,7 @@
 
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
+#include "ui/Translations.h"
 #include "scene/Scene.h"
 #include "skybox/SkyboxLoader.h"
 
@@ -36,6 +37,9 @@ struct Parser {
         QStringLiteral("no-specialize"), QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
+    QCommandLineOption lang {QStringLiteral("lang"),
+        QStringLiteral("The window's language: zh_CN (Chinese) or en (default: the system locale's)."),
+        QStringLiteral("zh_CN|en")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -53,7 +57,7 @@ struct Parser {
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions(
-            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
+            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, help, version});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -95,7 +99,7 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads})
+    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -182,8 +186,16 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.mode = CliOptions::Mode::Window;
         options.scenePath = positional.isEmpty() ? std::string() : positional.first().toStdString();
         options.specialize = !p.parser.isSet(p.noSpecialize);
+        if (p.parser.isSet(p.lang)) {
+            const QString language = p.parser.value(p.lang);
+            if (!isUiLanguage(language))
+                throw UsageError("--lang is zh_CN or en, got \"" + language.toStdString() + "\"");
+            options.language = language.toStdString();
+        }
         return options;
     }
+    if (p.parser.isSet(p.lang))
+        throw UsageError("--lang is the window's language; --render and --reference write no text");
 
     options.mode = render ? CliOptions::Mode::Render : CliOptions::Mode::Reference;
     options.scenePath = p.parser.value(render ? p.render : p.reference).toStdString();

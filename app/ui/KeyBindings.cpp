@@ -14,17 +14,22 @@ KeyBindings::KeyBindings(const char *translationContext)
 
 void KeyBindings::addPress(std::vector<int> keys, const char *controls, const char *action, Action onPress)
 {
-    m_rows.push_back(Row {std::move(keys), controls, action, std::move(onPress), false});
+    m_rows.push_back(Row {std::move(keys), controls, action, std::move(onPress), false, false});
+}
+
+void KeyBindings::addRepeating(std::vector<int> keys, const char *controls, const char *action, Action onPress)
+{
+    m_rows.push_back(Row {std::move(keys), controls, action, std::move(onPress), false, true});
 }
 
 void KeyBindings::addHeld(std::vector<int> keys, const char *controls, const char *action)
 {
-    m_rows.push_back(Row {std::move(keys), controls, action, Action(), true});
+    m_rows.push_back(Row {std::move(keys), controls, action, Action(), true, false});
 }
 
 void KeyBindings::addMouse(const char *controls, const char *action)
 {
-    m_rows.push_back(Row {{}, controls, action, Action(), false});
+    m_rows.push_back(Row {{}, controls, action, Action(), false, false});
 }
 
 const KeyBindings::Row *KeyBindings::rowFor(int key) const
@@ -35,12 +40,13 @@ const KeyBindings::Row *KeyBindings::rowFor(int key) const
     return nullptr;
 }
 
-bool KeyBindings::press(int key, bool shifted) const
+bool KeyBindings::press(int key, bool shifted, bool autoRepeat) const
 {
     const Row *row = rowFor(key);
     if (!row || !row->onPress)
         return false;
-    row->onPress(shifted);
+    if (!autoRepeat || row->repeats)
+        row->onPress(KeyPress {key, shifted});
     return true;
 }
 

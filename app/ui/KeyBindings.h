@@ -17,10 +17,15 @@ namespace rt {
 
 class KeyBindings {
 public:
-    // What a pressed key does; shifted is whether Shift was held (N steps forward,
-    // Shift+N back). Caps Lock is not Shift: Qt reports a letter's key the same with
-    // Caps Lock on or off, so a table row matches either way.
-    using Action = std::function<void(bool shifted)>;
+    // One press: the key (a row may bind several: 1-5) and whether Shift was held (N
+    // steps forward, Shift+N back). Caps Lock is not Shift: Qt reports a letter's key()
+    // the same with Caps Lock on or off (only text() changes case), so a row matches
+    // either way.
+    struct KeyPress {
+        int key;
+        bool shifted;
+    };
+    using Action = std::function<void(const KeyPress &)>;
 
     struct Row {
         std::vector<int> keys; // Qt::Key values; empty for a mouse control
@@ -28,20 +33,24 @@ public:
         const char *action; // e.g. "next / previous scene in scenes/"
         Action onPress; // empty for held keys and mouse controls
         bool held; // acts while held (the window tracks it), not once per press
+        bool repeats; // the system's auto-repeat presses it again (moving a light)
     };
 
     // translationContext names the lupdate context of every label of this table.
     explicit KeyBindings(const char *translationContext);
 
-    // A key that acts once per press (auto-repeat is the window's to filter).
+    // A key that acts once per press; auto-repeats of it are ignored.
     void addPress(std::vector<int> keys, const char *controls, const char *action, Action onPress);
+    // A key that acts on each press and on each auto-repeat while it is held down.
+    void addRepeating(std::vector<int> keys, const char *controls, const char *action, Action onPress);
     // A key that acts while it is held (flying): the window asks isHeld() and tracks it.
     void addHeld(std::vector<int> keys, const char *controls, const char *action);
     // A mouse control: a line in the help, no key.
     void addMouse(const char *controls, const char *action);
 
-    // Runs the action bound to key; false if key has none (or is a held key).
-    bool press(int key, bool shifted) const;
+    // Runs the action bound to key, unless autoRepeat and the row does not repeat;
+    // false if key has no action (none bound, or a held key).
+    bool press(int key, bool shifted, bool autoRepeat = false) const;
     bool isHeld(int key) const;
     const std::vector<Row> &rows() const { return m_rows; }
 

@@ -31,11 +31,11 @@ OverlayPainter::OverlayPainter(QPainter &painter, const QRect &bounds)
     painter.setFont(font);
 }
 
-void OverlayPainter::addTop(const QStringList &lines, const QColor &textColor)
+void OverlayPainter::addTop(const QStringList &lines, const QColor &textColor, int maxLinesEach)
 {
     if (lines.isEmpty())
         return;
-    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_topY), false, lines, textColor);
+    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_topY), false, lines, textColor, maxLinesEach);
     m_topY = panel.bottom() + 1 + panelGap;
 }
 
@@ -43,7 +43,7 @@ void OverlayPainter::addBottom(const QStringList &lines, const QColor &textColor
 {
     if (lines.isEmpty())
         return;
-    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_bottomY), true, lines, textColor);
+    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_bottomY), true, lines, textColor, 0);
     m_bottomY = panel.top() - 1 - panelGap;
 }
 
@@ -68,12 +68,29 @@ QStringList OverlayPainter::wrapped(const QFontMetrics &metrics, const QString &
     return lines;
 }
 
-QRect OverlayPainter::drawPanel(const QPoint &corner, bool fromBottom, const QStringList &text, const QColor &textColor)
+QStringList OverlayPainter::wrapped(const QFontMetrics &metrics, const QString &text, int width, int maxLines)
+{
+    QStringList lines = wrapped(metrics, text, width);
+    if (maxLines <= 0 || lines.size() <= maxLines)
+        return lines;
+    lines = lines.mid(0, maxLines);
+    // The last line gives up characters until the ellipsis fits after it.
+    const QString ellipsis(QChar(0x2026));
+    QString &last = lines.last();
+    while (!last.isEmpty() && metrics.horizontalAdvance(last + ellipsis) > width)
+        last.chop(1);
+    last = last.trimmed() + ellipsis;
+    return lines;
+}
+
+QRect OverlayPainter::drawPanel(
+    const QPoint &corner, bool fromBottom, const QStringList &text, const QColor &textColor, int maxLinesEach)
 {
     const QFontMetrics metrics = m_painter.fontMetrics();
     QStringList lines;
     for (const QString &line : text)
-        lines << (isTwoColumns(line) ? QStringList {line} : wrapped(metrics, line, m_bounds.width() - 2 * margin));
+        lines << (isTwoColumns(line) ? QStringList {line}
+                                     : wrapped(metrics, line, m_bounds.width() - 2 * margin, maxLinesEach));
     int firstColumn = 0;
     for (const QString &line : lines)
         if (isTwoColumns(line))

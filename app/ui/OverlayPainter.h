@@ -25,17 +25,23 @@ public:
     // Draws on painter (its font is set to the overlay's) within bounds.
     OverlayPainter(QPainter &painter, const QRect &bounds);
 
-    // One more panel below the top panels drawn so far.
-    void addTop(const QStringList &lines, const QColor &textColor = Qt::white);
+    // One more panel below the top panels drawn so far. With maxLinesEach > 0 a line
+    // wraps to at most that many, the last cut short with an ellipsis (a scene's long
+    // description must not cover the view).
+    void addTop(const QStringList &lines, const QColor &textColor = Qt::white, int maxLinesEach = 0);
     // One more panel above the bottom panels drawn so far.
     void addBottom(const QStringList &lines, const QColor &textColor = Qt::white);
 
     // Breaks text into lines no wider than width (see the file comment).
     static QStringList wrapped(const QFontMetrics &metrics, const QString &text, int width);
+    // wrapped(), kept to maxLines lines (maxLines > 0), the last ending in an ellipsis
+    // when text was cut.
+    static QStringList wrapped(const QFontMetrics &metrics, const QString &text, int width, int maxLines);
 
 private:
     // Lays out and draws one panel with its top-left (or bottom-left) at corner.
-    QRect drawPanel(const QPoint &corner, bool fromBottom, const QStringList &text, const QColor &textColor);
+    QRect drawPanel(
+        const QPoint &corner, bool fromBottom, const QStringList &text, const QColor &textColor, int maxLinesEach);
 
     QPainter &m_painter;
     QRect m_bounds;

@@ -6,6 +6,8 @@
 
 namespace rt {
 
+using KeyPress = KeyBindings::KeyPress;
+
 namespace {
 
 // The view-frame direction one held key flies in (x right, y up, z forward). The keys
@@ -46,7 +48,7 @@ void RayWindow::bindKeys()
     k.addMouse(QT_TRANSLATE_NOOP("rt::RayWindow", "left drag"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "orbit the view around the target"));
     k.addPress({Qt::Key_F11}, QT_TRANSLATE_NOOP("rt::RayWindow", "right click, F11"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "fullscreen on / off"), [this](bool) { toggleFullScreen(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "fullscreen on / off"), [this](const KeyPress &) { toggleFullScreen(); });
     k.addMouse(QT_TRANSLATE_NOOP("rt::RayWindow", "wheel"), QT_TRANSLATE_NOOP("rt::RayWindow", "closer / farther"));
     k.addHeld({Qt::Key_W, Qt::Key_S, Qt::Key_Up, Qt::Key_Down}, QT_TRANSLATE_NOOP("rt::RayWindow", "W S, Up Down"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "fly forward / back"));
@@ -55,35 +57,35 @@ void RayWindow::bindKeys()
     k.addHeld({Qt::Key_Q, Qt::Key_E}, QT_TRANSLATE_NOOP("rt::RayWindow", "Q E"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "fly down / up"));
     k.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::RayWindow", "R"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"), [this](bool) { resetView(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"), [this](const KeyPress &) { resetView(); });
     k.addPress({Qt::Key_T}, QT_TRANSLATE_NOOP("rt::RayWindow", "T"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](bool) { toggleShading(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](const KeyPress &) { toggleShading(); });
     k.addPress({Qt::Key_Plus, Qt::Key_Equal}, QT_TRANSLATE_NOOP("rt::RayWindow", "+"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth up"), [this](bool) { changeQuality(+1, 0); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth up"), [this](const KeyPress &) { changeQuality(+1, 0); });
     k.addPress({Qt::Key_Minus}, QT_TRANSLATE_NOOP("rt::RayWindow", "-"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth down"), [this](bool) { changeQuality(-1, 0); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth down"), [this](const KeyPress &) { changeQuality(-1, 0); });
     k.addPress({Qt::Key_BracketRight}, QT_TRANSLATE_NOOP("rt::RayWindow", "]"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](bool) { changeQuality(0, +1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](const KeyPress &) { changeQuality(0, +1); });
     k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](bool) { changeQuality(0, -1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](const KeyPress &) { changeQuality(0, -1); });
     k.addPress({Qt::Key_N}, QT_TRANSLATE_NOOP("rt::RayWindow", "N, Shift+N"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous scene in scenes/"),
-        [this](bool shifted) { stepScene(shifted); });
+        [this](const KeyPress &press) { stepScene(press.shifted); });
     k.addPress({Qt::Key_K}, QT_TRANSLATE_NOOP("rt::RayWindow", "K, Shift+K"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"), [this](bool shifted) { stepSkybox(shifted); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"), [this](const KeyPress &press) { stepSkybox(press.shifted); });
     k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](bool) { saveScreenshot(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](const KeyPress &) { saveScreenshot(); });
     k.addPress({Qt::Key_I}, QT_TRANSLATE_NOOP("rt::RayWindow", "I"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "info overlay on / off"),
-        [this](bool) { setOverlayVisible(!m_overlayVisible); });
+        [this](const KeyPress &) { setOverlayVisible(!m_overlayVisible); });
     k.addPress({Qt::Key_F1}, QT_TRANSLATE_NOOP("rt::RayWindow", "F1"), QT_TRANSLATE_NOOP("rt::RayWindow", "this help"),
-        [this](bool) {
+        [this](const KeyPress &) {
             m_helpVisible = !m_helpVisible;
             renderLater();
         });
     k.addPress({Qt::Key_Escape}, QT_TRANSLATE_NOOP("rt::RayWindow", "Esc"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "leave tracking, then fullscreen, then quit"),
-        [this](bool) { leaveOrQuit(); });
+        [this](const KeyPress &) { leaveOrQuit(); });
 }
 
 glm::dvec3 RayWindow::flyDirection() const

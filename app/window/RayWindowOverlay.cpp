@@ -17,7 +17,14 @@ void RayWindow::setOverlayVisible(bool visible)
     renderLater();
 }
 
-// The scene gallery: the sample's own title and description (its extra object), under
+namespace {
+
+// Lines a scene's description may wrap to on screen (infoLines() has it whole).
+constexpr int descriptionLines = 3;
+
+} // namespace
+
+// The scene gallery: the sample's own title and description (its extra object), with
 // the file name.
 QStringList RayWindow::gallerySection() const
 {
@@ -64,6 +71,7 @@ QStringList RayWindow::settingsSection() const
     };
 }
 
+// The panels paintOverlay draws, in its order.
 QStringList RayWindow::infoLines() const
 {
     return gallerySection() + frameSection() + settingsSection() + QStringList {tr("F1 help")};
@@ -81,8 +89,10 @@ void RayWindow::paintOverlay()
     OverlayPainter overlay(painter, QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8));
     if (m_helpVisible)
         overlay.addTop(helpLines());
-    else if (m_overlayVisible)
-        overlay.addTop(infoLines());
+    else if (m_overlayVisible) {
+        overlay.addTop(gallerySection(), Qt::white, descriptionLines);
+        overlay.addTop(frameSection() + settingsSection() + QStringList {tr("F1 help")});
+    }
     QStringList bottom;
     if (!m_message.isEmpty())
         bottom << m_message;

@@ -2,6 +2,7 @@
 
 #include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
+#include "ui/Translations.h"
 #include "window/RayWindow.h"
 
 #include <QGuiApplication>
@@ -19,6 +20,10 @@ int runWindow(const WindowOptions &options, int argc, char **argv)
     QGuiApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("raytrace"));
+    const QString language = chooseUiLanguage(options.language);
+    if (!installUiTranslation(language))
+        std::cerr << "raytrace: the " << language.toStdString() << " translation is not built in; showing English"
+                  << std::endl;
 
     Scene scene;
     try {

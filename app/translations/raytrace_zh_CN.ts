@@ -1,0 +1,345 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>KeyBindings</name>
+    <message>
+        <source>Controls</source>
+        <translation>操作说明</translation>
+    </message>
+</context>
+<context>
+    <name>rt::RayWindow</name>
+    <message>
+        <source>built-in scene</source>
+        <translation>内置场景</translation>
+    </message>
+    <message>
+        <source>cannot trace in this window: %1</source>
+        <translation>无法在此窗口中进行光线追踪：%1</translation>
+    </message>
+    <message>
+        <source>reload refused, still showing the last good scene:</source>
+        <translation>重新加载被拒绝，仍显示上一个有效场景：</translation>
+    </message>
+    <message>
+        <source>no scenes in %1</source>
+        <translation>%1 中没有场景</translation>
+    </message>
+    <message>
+        <source>no bundled skyboxes in %1</source>
+        <translation>%1 中没有自带的天空盒</translation>
+    </message>
+    <message>
+        <source>skybox %1</source>
+        <translation>天空盒 %1</translation>
+    </message>
+    <message>
+        <source>max depth %1, %2 samples per pixel</source>
+        <translation>最大深度 %1，每像素 %2 次采样</translation>
+    </message>
+    <message>
+        <source>Phong only</source>
+        <translation>仅 Phong 模型</translation>
+    </message>
+    <message>
+        <source>ray tracing</source>
+        <translation>光线追踪</translation>
+    </message>
+    <message>
+        <source>screenshot failed: %1</source>
+        <translation>截图失败：%1</translation>
+    </message>
+    <message>
+        <source>saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <source>%1 - raytrace</source>
+        <translation>%1 - 光线追踪</translation>
+    </message>
+    <message>
+        <source>%1 (error) - raytrace</source>
+        <translation>%1（出错）- 光线追踪</translation>
+    </message>
+    <message>
+        <source>left click</source>
+        <translation>单击左键</translation>
+    </message>
+    <message>
+        <source>track: the mouse orbits the view (click again to leave)</source>
+        <translation>跟踪：鼠标移动绕目标旋转视点（再次单击退出）</translation>
+    </message>
+    <message>
+        <source>left drag</source>
+        <translation>左键拖动</translation>
+    </message>
+    <message>
+        <source>orbit the view around the target</source>
+        <translation>视点绕目标旋转</translation>
+    </message>
+    <message>
+        <source>right click, F11</source>
+        <translation>单击右键、F11</translation>
+    </message>
+    <message>
+        <source>fullscreen on / off</source>
+        <translation>切换全屏</translation>
+    </message>
+    <message>
+        <source>wheel</source>
+        <translation>鼠标滚轴</translation>
+    </message>
+    <message>
+        <source>closer / farther</source>
+        <translation>视点拉近 / 拉远</translation>
+    </message>
+    <message>
+        <source>W S, Up Down</source>
+        <translation>W S、上 下</translation>
+    </message>
+    <message>
+        <source>fly forward / back</source>
+        <translation>向前 / 向后移动</translation>
+    </message>
+    <message>
+        <source>A D, Left Right</source>
+        <translation>A D、左 右</translation>
+    </message>
+    <message>
+        <source>fly left / right</source>
+        <translation>向左 / 向右移动</translation>
+    </message>
+    <message>
+        <source>Q E</source>
+        <translation>Q E</translation>
+    </message>
+    <message>
+        <source>fly down / up</source>
+        <translation>向下 / 向上移动</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>reset the view to the scene&apos;s camera</source>
+        <translation>视点复位到场景文件中的相机</translation>
+    </message>
+    <message>
+        <source>T</source>
+        <translation>T</translation>
+    </message>
+    <message>
+        <source>ray tracing / Phong only</source>
+        <translation>光线追踪 / 仅 Phong 模型</translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation>+</translation>
+    </message>
+    <message>
+        <source>max depth up</source>
+        <translation>最大深度加一</translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation>-</translation>
+    </message>
+    <message>
+        <source>max depth down</source>
+        <translation>最大深度减一</translation>
+    </message>
+    <message>
+        <source>]</source>
+        <translation>]</translation>
+    </message>
+    <message>
+        <source>samples per pixel up</source>
+        <translation>每像素采样数加倍</translation>
+    </message>
+    <message>
+        <source>[</source>
+        <translation>[</translation>
+    </message>
+    <message>
+        <source>samples per pixel down</source>
+        <translation>每像素采样数减半</translation>
+    </message>
+    <message>
+        <source>N, Shift+N</source>
+        <translation>N、Shift+N</translation>
+    </message>
+    <message>
+        <source>next / previous scene in scenes/</source>
+        <translation>scenes/ 中的下一个 / 上一个场景</translation>
+    </message>
+    <message>
+        <source>K, Shift+K</source>
+        <translation>K、Shift+K</translation>
+    </message>
+    <message>
+        <source>next / previous skybox</source>
+        <translation>下一个 / 上一个天空盒</translation>
+    </message>
+    <message>
+        <source>P</source>
+        <translation>P</translation>
+    </message>
+    <message>
+        <source>screenshot (PNG, the traced frame)</source>
+        <translation>截图（PNG，光线追踪的画面）</translation>
+    </message>
+    <message>
+        <source>I</source>
+        <translation>I</translation>
+    </message>
+    <message>
+        <source>info overlay on / off</source>
+        <translation>显示 / 隐藏信息</translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <source>this help</source>
+        <translation>本帮助</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>leave tracking, then fullscreen, then quit</source>
+        <translation>退出跟踪，再退出全屏，再退出程序</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1（%2）</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>移动中</translation>
+    </message>
+    <message>
+        <source>converged, idle</source>
+        <translation>已收敛，停止绘制</translation>
+    </message>
+    <message>
+        <source>refining</source>
+        <translation>逐步细化中</translation>
+    </message>
+    <message>
+        <source>%1 ms/frame   pass %2/%3 (%4)</source>
+        <translation>每帧 %1 毫秒   第 %2/%3 遍（%4）</translation>
+    </message>
+    <message>
+        <source>traced %1x%2 of %3x%4 (scale %5), budget %6 ms while moving</source>
+        <translation>追踪分辨率 %1x%2，窗口 %3x%4（比例 %5），移动时每帧预算 %6 毫秒</translation>
+    </message>
+    <message>
+        <source>%1, max depth %2, %3 spp</source>
+        <translation>%1，最大深度 %2，每像素 %3 次采样</translation>
+    </message>
+    <message>
+        <source>shader: %1</source>
+        <translation>着色器：%1</translation>
+    </message>
+    <message>
+        <source>F1 help</source>
+        <translation>F1 帮助</translation>
+    </message>
+</context>
+<context>
+    <name>rt::bounce::BounceWindow</name>
+    <message>
+        <source>Space</source>
+        <translation>空格</translation>
+    </message>
+    <message>
+        <source>pause / resume</source>
+        <translation>暂停 / 继续</translation>
+    </message>
+    <message>
+        <source>1 - 5</source>
+        <translation>1 - 5</translation>
+    </message>
+    <message>
+        <source>material: chrome, brass, bronze, obsidian, cyan-magenta-yellow</source>
+        <translation>材质：铬、黄铜、青铜、黑曜石、青-品红-黄</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>左</translation>
+    </message>
+    <message>
+        <source>light around the ball, one way</source>
+        <translation>光源绕小球转动（一个方向）</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>右</translation>
+    </message>
+    <message>
+        <source>light around the ball, the other way</source>
+        <translation>光源绕小球转动（另一个方向）</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>next skybox</source>
+        <translation>下一个天空盒</translation>
+    </message>
+    <message>
+        <source>E</source>
+        <translation>E</translation>
+    </message>
+    <message>
+        <source>endless bouncing on / off</source>
+        <translation>开启 / 关闭无休止反弹</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>drop the ball again</source>
+        <translation>重新放下小球</translation>
+    </message>
+    <message>
+        <source>F1</source>
+        <translation>F1</translation>
+    </message>
+    <message>
+        <source>this help</source>
+        <translation>本帮助</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>quit</source>
+        <translation>退出程序</translation>
+    </message>
+    <message>
+        <source>%1 frames/s   F1 help</source>
+        <translation>每秒 %1 帧   F1 帮助</translation>
+    </message>
+    <message>
+        <source>bounce_demo: %1</source>
+        <translation>小球反弹演示：%1</translation>
+    </message>
+    <message>
+        <source>, sky %1</source>
+        <translation>，天空盒 %1</translation>
+    </message>
+    <message>
+        <source> (paused)</source>
+        <translation>（已暂停）</translation>
+    </message>
+</context>
+</TS>
