@@ -77,8 +77,7 @@ void BounceWindow::bindKeys()
     m_keys.addRepeating({Qt::Key_Left}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Left"),
         QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "light around the ball, one way"), special(GLUT_KEY_LEFT));
     m_keys.addRepeating({Qt::Key_Right}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Right"),
-        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "light around the ball, the other way"),
-        special(GLUT_KEY_RIGHT));
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "light around the ball, the other way"), special(GLUT_KEY_RIGHT));
     m_keys.addPress({Qt::Key_S}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "S"),
         QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "next skybox"), keyboard('s'));
     m_keys.addPress({Qt::Key_E}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "E"),
@@ -86,9 +85,8 @@ void BounceWindow::bindKeys()
     m_keys.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "R"),
         QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "drop the ball again"), keyboard('r'));
     m_keys.addPress({Qt::Key_F1}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "F1"),
-        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "this help"), [this](const KeyBindings::KeyPress &) {
-            m_helpVisible = !m_helpVisible;
-        });
+        QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "this help"),
+        [this](const KeyBindings::KeyPress &) { m_helpVisible = !m_helpVisible; });
     m_keys.addPress({Qt::Key_Escape}, QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "Esc"),
         QT_TRANSLATE_NOOP("rt::bounce::BounceWindow", "quit"), keyboard(27));
 }

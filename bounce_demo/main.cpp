@@ -190,7 +190,8 @@ int runWindow(int argc, char **argv, const Arguments &args)
     QGuiApplication app(argc, argv);
     const QString language = chooseUiLanguage(args.language);
     if (!installUiTranslation(language))
-        std::fprintf(stderr, "bounce_demo: the %s translation is not built in; showing English\n", qPrintable(language));
+        std::fprintf(
+            stderr, "bounce_demo: the %s translation is not built in; showing English\n", qPrintable(language));
     BounceWindow window(args.request.scene);
     int status = 0;
     QObject::connect(&window, &BounceWindow::failed, [&](const QString &message) {

@@ -32,10 +32,10 @@ class BounceWindowTest : public QObject {
     std::unique_ptr<BounceWindow> m_window;
     QString m_failure;
 
-    Image capture()
+    Image capture(BounceWindow::Capture what = BounceWindow::Capture::Scene)
     {
         QSignalSpy captured(m_window.get(), &BounceWindow::frameCaptured);
-        m_window->requestFrameCapture();
+        m_window->requestFrameCapture(0, what);
         if (!captured.wait(5000))
             return Image();
         return m_window->capturedFrame();
@@ -146,6 +146,63 @@ private slots:
             }
         }
         QTest::keyClick(m_window.get(), Qt::Key_1);
+    }
+
+    void lettersWorkWithCapsLockOn()
+    {
+        // With Caps Lock on X sends the letter's key with upper-case text ("E", not "e")
+        // and no Shift: the key table matches the key, so E and R act as e and r do.
+        const bool endless = m_window->scene().endless();
+        QTest::keyClick(m_window.get(), 'E');
+        QCOMPARE(m_window->scene().endless(), !endless);
+        QTest::keyClick(m_window.get(), 'e');
+        QCOMPARE(m_window->scene().endless(), endless);
+        if (m_window->scene().paused())
+            QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QTest::qWait(200);
+        QVERIFY(m_window->scene().ball().time() > 0.1);
+        QTest::keyClick(m_window.get(), 'R');
+        qInfo("ball time %.4f s after R", m_window->scene().ball().time());
+        QVERIFY(m_window->scene().ball().time() < 0.1);
+        QTest::keyClick(m_window.get(), 'S'); // one skybox here: it stays, and nothing fails
+        QVERIFY2(m_failure.isEmpty(), qPrintable(m_failure));
+    }
+
+    void f1ShowsTheKeysAndTheFrameRateOnScreen()
+    {
+        // The help is the key table, one line per row; the frame rate is on screen always.
+        // Paused, frames differ in the overlay only.
+        if (!m_window->scene().paused())
+            QTest::keyClick(m_window.get(), Qt::Key_Space);
+        const KeyBindings &keys = m_window->keyBindings();
+        QCOMPARE(m_window->keyBindings().helpLines().size(), static_cast<int>(keys.rows().size()) + 1);
+        QVERIFY(!m_window->isHelpVisible());
+        const Image plain = capture(BounceWindow::Capture::WithOverlay);
+        const Image scene = capture(BounceWindow::Capture::Scene);
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        QVERIFY(m_window->isHelpVisible());
+        const Image help = capture(BounceWindow::Capture::WithOverlay);
+        keepImage(plain, QStringLiteral("overlay"));
+        keepImage(help, QStringLiteral("help"));
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        QVERIFY(!m_window->isHelpVisible());
+        const QStringList lines = m_window->overlayLines();
+        qInfo("%s", qPrintable(lines.join(QLatin1Char('\n'))));
+        QCOMPARE(lines.size(), 1);
+        QVERIFY(lines.first().contains(QLatin1String("frames/s")));
+        QVERIFY2(m_window->framesPerSecond() > 1.0, qPrintable(QString::number(m_window->framesPerSecond())));
+        // The frame-rate panel covers the top-left corner of the scene; the help is below it.
+        QVERIFY(!plain.empty() && !help.empty() && !scene.empty());
+        const auto differs = [](const Image &a, const Image &b, int x0, int y0, int x1, int y1) {
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    if (glm::length(pixel(a, x, y) - pixel(b, x, y)) > 0.05)
+                        return true;
+            return false;
+        };
+        QVERIFY(differs(plain, scene, 8, 8, 60, 24));
+        QVERIFY(differs(help, plain, 8, 40, 200, 200));
+        QVERIFY(!differs(help, plain, 0, 230, 320, 240));
     }
 
     void arrowsMoveTheLight()
