@@ -73,6 +73,8 @@ private slots:
         QTest::newRow("skybox") << QStringList {"--render", out, "--skybox", "/nonexistent/sky"} << "--skybox";
         QTest::newRow("unknown option") << QStringList {"--render", out, "--frobnicate"} << "frobnicate";
         QTest::newRow("size without render") << QStringList {"--size", "10x10"} << "--render";
+        QTest::newRow("language") << QStringList {"--lang", "fr"} << "--lang";
+        QTest::newRow("language for a render") << QStringList {"--render", out, "--lang", "zh_CN"} << "--lang";
         QTest::newRow("stray argument") << QStringList {"--render", out, "extra"} << "extra";
     }
     void badArgumentsExitWith2AndOneMessage()

@@ -133,6 +133,12 @@ private slots:
             output(QStringLiteral("x.unknownformat")), QStringLiteral("--size"), QStringLiteral("8x8")};
         QTest::newRow("both modes") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("--reference"),
             scene, QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("unknown language") << QStringList {QStringLiteral("--lang"), QStringLiteral("fr")};
+        QTest::newRow("language for a headless render")
+            << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png, QStringLiteral("--size"),
+                   QStringLiteral("8x8"), QStringLiteral("--lang"), QStringLiteral("zh_CN")};
+        QTest::newRow("language for the bench")
+            << QStringList {QStringLiteral("--bench"), scene, QStringLiteral("--lang"), QStringLiteral("en")};
         QTest::newRow("missing scene file")
             << QStringList {QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"), QStringLiteral("-o"),
                    png, QStringLiteral("--size"), QStringLiteral("8x8")};

@@ -13,8 +13,8 @@ private slots:
     {
         KeyBindings keys("KeyBindingsTest");
         int forward = 0, backward = 0;
-        keys.addPress(
-            {Qt::Key_N}, "N, Shift+N", "next / previous", [&](const KeyBindings::KeyPress &press) { ++(press.shifted ? backward : forward); });
+        keys.addPress({Qt::Key_N}, "N, Shift+N", "next / previous",
+            [&](const KeyBindings::KeyPress &press) { ++(press.shifted ? backward : forward); });
         QVERIFY(keys.press(Qt::Key_N, false));
         QVERIFY(keys.press(Qt::Key_N, true));
         QVERIFY(keys.press(Qt::Key_N, true));
@@ -26,7 +26,8 @@ private slots:
     {
         KeyBindings keys("KeyBindingsTest");
         int presses = 0;
-        keys.addPress({Qt::Key_Plus, Qt::Key_Equal}, "+", "more", [&](const KeyBindings::KeyPress &press) { presses += press.key == Qt::Key_Plus ? 1 : 10; });
+        keys.addPress({Qt::Key_Plus, Qt::Key_Equal}, "+", "more",
+            [&](const KeyBindings::KeyPress &press) { presses += press.key == Qt::Key_Plus ? 1 : 10; });
         QVERIFY(keys.press(Qt::Key_Plus, false));
         QVERIFY(keys.press(Qt::Key_Equal, false));
         QCOMPARE(presses, 11); // the action is told which key it was

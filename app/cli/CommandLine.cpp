@@ -2,9 +2,9 @@
 
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
-#include "ui/Translations.h"
 #include "scene/Scene.h"
 #include "skybox/SkyboxLoader.h"
+#include "ui/Translations.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

@@ -57,7 +57,8 @@ void RayWindow::bindKeys()
     k.addHeld({Qt::Key_Q, Qt::Key_E}, QT_TRANSLATE_NOOP("rt::RayWindow", "Q E"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "fly down / up"));
     k.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::RayWindow", "R"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"), [this](const KeyPress &) { resetView(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"),
+        [this](const KeyPress &) { resetView(); });
     k.addPress({Qt::Key_T}, QT_TRANSLATE_NOOP("rt::RayWindow", "T"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](const KeyPress &) { toggleShading(); });
     k.addPress({Qt::Key_Plus, Qt::Key_Equal}, QT_TRANSLATE_NOOP("rt::RayWindow", "+"),
@@ -67,14 +68,17 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_BracketRight}, QT_TRANSLATE_NOOP("rt::RayWindow", "]"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](const KeyPress &) { changeQuality(0, +1); });
     k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](const KeyPress &) { changeQuality(0, -1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"),
+        [this](const KeyPress &) { changeQuality(0, -1); });
     k.addPress({Qt::Key_N}, QT_TRANSLATE_NOOP("rt::RayWindow", "N, Shift+N"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous scene in scenes/"),
         [this](const KeyPress &press) { stepScene(press.shifted); });
     k.addPress({Qt::Key_K}, QT_TRANSLATE_NOOP("rt::RayWindow", "K, Shift+K"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"), [this](const KeyPress &press) { stepSkybox(press.shifted); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"),
+        [this](const KeyPress &press) { stepSkybox(press.shifted); });
     k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](const KeyPress &) { saveScreenshot(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"),
+        [this](const KeyPress &) { saveScreenshot(); });
     k.addPress({Qt::Key_I}, QT_TRANSLATE_NOOP("rt::RayWindow", "I"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "info overlay on / off"),
         [this](const KeyPress &) { setOverlayVisible(!m_overlayVisible); });
