@@ -3,6 +3,8 @@
 //   raytrace --render SCENE ...      GLSL tracer, headless (EGL or OSMesa)
 //   raytrace --reference SCENE ...   CPU reference tracer
 //   raytrace --bench SCENE...        accuracy knobs against time (app/bench)
+//   raytrace --bench --scaling       time against the number of spheres, beside POV-Ray (app/bench)
+//   raytrace --ball-field N -o OUT   writes the generated ball-field sample scene (app/bench)
 #include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
 #include "cli/RenderCommands.h"
@@ -67,6 +69,8 @@ int main(int argc, char **argv)
         return rt::runReference(options);
     case rt::CliOptions::Mode::Bench:
         return rt::runBench(options);
+    case rt::CliOptions::Mode::BallField:
+        return rt::writeBallField(options);
     case rt::CliOptions::Mode::Window:
         break;
     }

@@ -4,6 +4,10 @@
 #include "bench/BenchPlot.h"
 #include "bench/BenchReport.h"
 #include "bench/BenchRunner.h"
+#include "bench/PovRayRun.h"
+#include "bench/ScalingScene.h"
+#include "bench/ScalingSweep.h"
+#include "cli/BuiltinScene.h"
 #include "image/ImageFile.h"
 #include "scene/SceneLoader.h"
 
@@ -11,6 +15,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <cstdio>
 #include <iostream>
@@ -76,10 +82,82 @@ std::unique_ptr<QGuiApplication> ensureGuiApplication()
     return std::make_unique<QGuiApplication>(argc, argv);
 }
 
+// "AMD EPYC, 2 cores, llvmpipe (...); load average 1.9 at the start, 2.1 at the end".
+std::string machineText(const std::string &glRenderer, const std::string &loadAtStart)
+{
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    return cpuModel() + ", " + std::to_string(cores) + " cores, " + glRenderer + "; load average " + loadAtStart
+        + " at the start, " + loadAverage() + " at the end";
+}
+
+QJsonObject showcaseDocument()
+{
+    return QJsonDocument::fromJson(builtinSceneJson()).object();
+}
+
+int runScalingBench(const CliOptions &options)
+{
+    try {
+        const std::unique_ptr<QGuiApplication> application = ensureGuiApplication();
+        const QString outDir = QString::fromStdString(options.benchOutDir);
+        if (!QDir().mkpath(outDir))
+            return fail(1, "cannot create the folder " + options.benchOutDir);
+        ScalingOptions scaling;
+        scaling.counts = options.scalingCounts;
+        scaling.width = options.width;
+        scaling.height = options.height;
+        scaling.rounds = options.benchRounds;
+        scaling.backend = options.backend;
+        scaling.outDir = options.benchOutDir;
+        if (options.povRay) {
+            scaling.povRay = findPovRay();
+            if (scaling.povRay.empty())
+                std::cerr << "raytrace: povray is not installed (Debian package povray): timing the tracer alone"
+                          << std::endl;
+        }
+        const std::string loadAtStart = loadAverage();
+        const ScalingResult result = runScalingSweep(showcaseDocument(), sampleSceneDir(), scaling,
+            [](const std::string &line) { std::cerr << line << std::endl; });
+        const std::string machine = machineText(result.glRenderer, loadAtStart);
+        const std::string base = QDir(outDir).filePath(QStringLiteral("scaling")).toStdString();
+        writeTextFile(base + ".csv", scalingCsv(result));
+        const std::string markdown = scalingMarkdown(result, machine);
+        writeTextFile(base + ".md", markdown);
+        writeImage(base + ".png", imageFromQImage(plotScaling(result, machine)));
+        std::cout << markdown << "raytrace: wrote " << base << ".csv, .md and .png" << std::endl;
+        return 0;
+    } catch (const GlContextError &e) {
+        return fail(1, std::string("no GL context: ") + e.what());
+    } catch (const SceneError &e) {
+        return fail(1, std::string("the generated scene was refused: ") + e.what());
+    } catch (const std::exception &e) {
+        return fail(1, e.what());
+    }
+}
+
 } // namespace
+
+int writeBallField(const CliOptions &options)
+{
+    try {
+        GeneratedScene field = ballField(showcaseDocument(), options.ballFieldBalls);
+        // The showcase's texture is named from the sample scenes' folder: name it from OUT's.
+        rebaseTexturePaths(field, sampleSceneDir(),
+            QFileInfo(QString::fromStdString(options.outputPath)).absolutePath().toStdString());
+        writeTextFile(options.outputPath, field.json().toStdString());
+        std::cout << "raytrace: wrote " << options.outputPath << " (" << options.ballFieldBalls + 3 << " balls)"
+                  << std::endl;
+        return 0;
+    } catch (const std::exception &e) {
+        return fail(1, e.what());
+    }
+}
 
 int runBench(const CliOptions &options)
 {
+    if (options.benchScaling)
+        return runScalingBench(options);
+
     std::vector<Knob> knobs;
     for (const std::string &name : options.benchKnobs) {
         const auto knob = parseKnob(name);
@@ -121,10 +199,8 @@ int runBench(const CliOptions &options)
             markParetoFront(results.back().points);
         }
 
-        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-        const std::string machine = cpuModel() + ", " + std::to_string(cores) + " cores, "
-            + (results.empty() ? std::string("no GL") : results.front().glRenderer) + "; load average " + loadAtStart
-            + " at the start, " + loadAverage() + " at the end";
+        const std::string machine
+            = machineText(results.empty() ? std::string("no GL") : results.front().glRenderer, loadAtStart);
         const std::string base = QDir(outDir).filePath(QStringLiteral("bench")).toStdString();
         writeTextFile(base + ".csv", benchCsv(results));
         writeTextFile(base + ".md", benchMarkdown(results, machine));

@@ -1,5 +1,7 @@
 // raytrace --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa]
+// raytrace --bench --scaling [--counts LIST] [--no-povray] [--out DIR] [--size WxH] [--rounds N] [--backend ...]
 //
+// With --scaling: the sweep of ScalingSweep.h, written to DIR/scaling.csv, .md and .png.
 // Sweeps each scene's accuracy knobs (BenchPlan.h), times and measures every variant
 // (BenchRunner.h), and writes DIR/bench.csv, DIR/bench.md and DIR/bench.png, with
 // progress on stderr. Returns the exit status: 0 done, 2 a refused scene or bad
@@ -11,5 +13,10 @@
 namespace rt {
 
 int runBench(const CliOptions &options);
+
+// raytrace --ball-field N -o OUT.json: writes the generated ball-field sample scene
+// (ScalingScene.h), its texture and skybox named as the sample scenes name them, so that
+// OUT belongs in scenes/. Returns the exit status (0, or 1 when OUT cannot be written).
+int writeBallField(const CliOptions &options);
 
 } // namespace rt

@@ -286,6 +286,154 @@ void drawPanel(QPainter &painter, const QRect &area, const SceneResult &result, 
     }
 }
 
+// One line of the scaling plot: its points (N, ms) and how it is drawn.
+struct Series {
+    QString name;
+    QColor colour;
+    Qt::PenStyle style;
+    std::vector<QPointF> points;
+};
+
+std::vector<Series> scalingSeries(const ScalingResult &result)
+{
+    std::vector<Series> series {
+        {QStringLiteral("raytrace, warm frame"), QColor(0, 114, 178), Qt::SolidLine, {}},
+        {QStringLiteral("raytrace, first frame (compile + upload)"), QColor(86, 180, 233), Qt::DashLine, {}},
+        {QStringLiteral("POV-Ray 3.7, trace time"), QColor(213, 94, 0), Qt::SolidLine, {}},
+    };
+    for (const ScalingRow &row : result.rows) {
+        if (!row.refusal) {
+            series[0].points.emplace_back(row.spheres, row.msMedian);
+            series[1].points.emplace_back(row.spheres, row.msFirstFrame);
+        }
+        if (row.povRayMs)
+            series[2].points.emplace_back(row.spheres, *row.povRayMs);
+    }
+    return series;
+}
+
+void drawScalingPanel(QPainter &painter, const QRect &area, const ScalingResult &result, const std::string &machine)
+{
+    painter.fillRect(area, Qt::white);
+    const QRect plot = area.adjusted(marginLeft, marginTop, -marginRight, -marginBottom);
+    painter.setPen(Qt::black);
+    painter.setFont(font(17, true));
+    painter.drawText(QRect(area.left(), area.top() + 8, area.width(), 24), Qt::AlignHCenter,
+        QStringLiteral("Time per frame against the number of spheres, %1x%2, depth 8")
+            .arg(result.options.width)
+            .arg(result.options.height));
+    painter.setFont(font(12));
+    painter.drawText(
+        QRect(area.left(), area.top() + 34, area.width(), 20), Qt::AlignHCenter, QString::fromStdString(machine));
+    if (result.rows.empty())
+        return;
+
+    const std::vector<Series> series = scalingSeries(result);
+    double nLow = std::numeric_limits<double>::max(), nHigh = 0.0;
+    for (const ScalingRow &row : result.rows) {
+        nLow = std::min(nLow, static_cast<double>(row.spheres));
+        nHigh = std::max(nHigh, static_cast<double>(row.spheres));
+    }
+    double msLow = std::numeric_limits<double>::max(), msHigh = 0.0;
+    for (const Series &line : series) {
+        for (const QPointF &p : line.points) {
+            msLow = std::min(msLow, p.y());
+            msHigh = std::max(msHigh, p.y());
+        }
+    }
+    if (msHigh <= 0.0)
+        msLow = 1.0, msHigh = 1000.0;
+    const LogAxis x = LogAxis::around(nLow, std::max(nHigh, nLow * 2.0));
+    const LogAxis y = LogAxis::around(msLow, msHigh);
+    auto at = [&](double n, double ms) {
+        return QPointF(plot.left() + x.fraction(n) * plot.width(), plot.bottom() - y.fraction(ms) * plot.height());
+    };
+
+    // Grid: a vertical line at every N of the sweep, the y axis's 1-2-5 ticks.
+    painter.setFont(font(12));
+    for (const ScalingRow &row : result.rows) {
+        const double px = at(row.spheres, y.low).x();
+        painter.setPen(QColor(225, 225, 225));
+        painter.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
+        painter.setPen(Qt::black);
+        painter.drawLine(QPointF(px, plot.bottom()), QPointF(px, plot.bottom() + 5));
+        painter.drawText(QRectF(px - 40, plot.bottom() + 7, 80, 18), Qt::AlignHCenter, QString::number(row.spheres));
+    }
+    for (const double ms : y.ticks()) {
+        const double py = at(x.low, ms).y();
+        painter.setPen(QColor(225, 225, 225));
+        painter.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
+        painter.setPen(Qt::black);
+        painter.drawLine(QPointF(plot.left() - 5, py), QPointF(plot.left(), py));
+        painter.drawText(
+            QRectF(area.left(), py - 9, marginLeft - 8, 18), Qt::AlignRight | Qt::AlignVCenter, tickLabel(ms));
+    }
+    painter.setPen(QPen(Qt::black, 1.5));
+    painter.drawRect(plot);
+    painter.setFont(font(13));
+    painter.drawText(QRect(plot.left(), plot.bottom() + 30, plot.width(), 20), Qt::AlignHCenter,
+        QStringLiteral("spheres N (log scale)"));
+    painter.save();
+    painter.translate(area.left() + 18, plot.center().y());
+    painter.rotate(-90);
+    painter.drawText(
+        QRect(-plot.height() / 2, -10, plot.height(), 20), Qt::AlignHCenter, QStringLiteral("ms (log scale)"));
+    painter.restore();
+
+    painter.save();
+    painter.setClipRect(plot);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setFont(font(11));
+    std::vector<QRectF> labels;
+    for (const Series &line : series) {
+        QPolygonF polyline;
+        for (const QPointF &p : line.points)
+            polyline << at(p.x(), p.y());
+        painter.setPen(QPen(line.colour, 2, line.style));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPolyline(polyline);
+        for (const QPointF &p : line.points) {
+            const QPointF point = at(p.x(), p.y());
+            painter.setPen(QPen(line.colour.darker(130), 1));
+            painter.setBrush(line.colour);
+            painter.drawEllipse(point, 4.5, 4.5);
+            drawLabel(painter, point, tickLabel(std::round(p.y())), line.colour.darker(150), labels);
+        }
+    }
+    // Sizes the loader refused: a cross on the raytrace line's level at the top edge.
+    painter.setPen(QPen(QColor(0, 114, 178), 2));
+    for (const ScalingRow &row : result.rows) {
+        if (!row.refusal)
+            continue;
+        const QPointF p(at(row.spheres, y.low).x(), plot.top() + 16);
+        painter.drawLine(p + QPointF(-6, -6), p + QPointF(6, 6));
+        painter.drawLine(p + QPointF(-6, 6), p + QPointF(6, -6));
+        painter.drawText(QRectF(p.x() - 40, p.y() + 8, 80, 16), Qt::AlignHCenter, QStringLiteral("refused"));
+    }
+    painter.restore();
+
+    // Legend, in the right margin.
+    const int legendLeft = plot.right() + 16;
+    int row = plot.top() + 8;
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setFont(font(12));
+    for (const Series &line : series) {
+        painter.setPen(QPen(line.colour, 2, line.style));
+        painter.drawLine(legendLeft, row, legendLeft + 26, row);
+        painter.setBrush(line.colour);
+        painter.drawEllipse(QPointF(legendLeft + 13, row), 4.0, 4.0);
+        painter.setPen(Qt::black);
+        painter.drawText(QRect(legendLeft + 34, row - 8, marginRight - 50, 40), Qt::TextWordWrap, line.name);
+        row += 44;
+    }
+    painter.setPen(QPen(QColor(0, 114, 178), 2));
+    painter.drawLine(legendLeft + 7, row - 6, legendLeft + 19, row + 6);
+    painter.drawLine(legendLeft + 7, row + 6, legendLeft + 19, row - 6);
+    painter.setPen(Qt::black);
+    painter.drawText(QRect(legendLeft + 34, row - 8, marginRight - 50, 40), Qt::TextWordWrap,
+        QStringLiteral("refused by the loader (more spheres than its limit)"));
+}
+
 } // namespace
 
 QImage plotBench(const std::vector<SceneResult> &results, const std::string &machine)
@@ -298,6 +446,15 @@ QImage plotBench(const std::vector<SceneResult> &results, const std::string &mac
         const QRect area(0, static_cast<int>(i) * plotPanelHeight, plotPanelWidth, plotPanelHeight);
         drawPanel(painter, area, results[i], machine);
     }
+    return image;
+}
+
+QImage plotScaling(const ScalingResult &result, const std::string &machine)
+{
+    QImage image(plotPanelWidth, plotPanelHeight, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    drawScalingPanel(painter, QRect(0, 0, plotPanelWidth, plotPanelHeight), result, machine);
     return image;
 }
 

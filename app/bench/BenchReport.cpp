@@ -23,7 +23,8 @@ std::string psnrText(double psnr, const char *pattern)
     return std::isfinite(psnr) ? format(pattern, psnr) : "inf";
 }
 
-// RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled.
+} // namespace
+
 std::string csvField(const std::string &text)
 {
     if (text.find_first_of(",\"\n\r") == std::string::npos)
@@ -36,8 +37,6 @@ std::string csvField(const std::string &text)
     }
     return quoted + "\"";
 }
-
-} // namespace
 
 void markParetoFront(std::vector<PointResult> &points)
 {

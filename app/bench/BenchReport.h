@@ -30,6 +30,9 @@ std::string benchCsv(const std::vector<SceneResult> &results);
 // speedup and the float-vs-double error. machine names the computer and GL renderer.
 std::string benchMarkdown(const std::vector<SceneResult> &results, const std::string &machine);
 
+// A CSV field (RFC 4180): one with a comma, quote or line break is quoted, its quotes doubled.
+std::string csvField(const std::string &text);
+
 // Throws std::runtime_error naming the file when it cannot be written.
 void writeTextFile(const std::string &path, const std::string &text);
 

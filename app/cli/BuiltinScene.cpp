@@ -21,14 +21,19 @@ std::string sampleSceneDir()
     return dataDirectory() + "/scenes";
 }
 
-Scene loadBuiltinScene()
+QByteArray builtinSceneJson()
 {
     registerSceneResources();
     QFile file(QStringLiteral(":/scenes/default.json"));
     if (!file.open(QIODevice::ReadOnly))
         throw SceneError("(built-in scene)", "", "is not compiled into the program");
+    return file.readAll();
+}
+
+Scene loadBuiltinScene()
+{
     // Its skybox is bundled and its textures sit beside the sample scenes.
-    return parseScene(file.readAll(), "(built-in scene)", sampleSceneDir());
+    return parseScene(builtinSceneJson(), "(built-in scene)", sampleSceneDir());
 }
 
 } // namespace rt

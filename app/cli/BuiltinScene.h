@@ -4,10 +4,15 @@
 
 #include "scene/Scene.h"
 
+#include <QByteArray>
+
 namespace rt {
 
 // Throws SceneError only if the built-in file itself is broken (a test guards that).
 Scene loadBuiltinScene();
+
+// The built-in scene's file as compiled in (the generated scenes of app/bench start from it).
+QByteArray builtinSceneJson();
 
 // The folder of sample scenes: $RAYTRACE_SCENE_DIR if set, else scenes/ in the data
 // directory (installed share/raytrace, or the source tree: program/DataDirectory.h).

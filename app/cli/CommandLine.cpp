@@ -48,17 +48,30 @@ struct Parser {
         QStringLiteral("--bench: timed frames per variant (default 5)."), QStringLiteral("N")};
     QCommandLineOption knobs {QStringLiteral("knobs"),
         QStringLiteral("--bench: only these knobs, e.g. max_depth,samples_per_pixel."), QStringLiteral("LIST")};
+    QCommandLineOption scaling {QStringLiteral("scaling"),
+        QStringLiteral("--bench: time per frame against the number of spheres, on generated scenes, beside POV-Ray.")};
+    QCommandLineOption counts {QStringLiteral("counts"),
+        QStringLiteral("--bench --scaling: the numbers of spheres (default 8,64,256,1024,4096,16384)."),
+        QStringLiteral("LIST")};
+    QCommandLineOption noPovRay {
+        QStringLiteral("no-povray"), QStringLiteral("--bench --scaling: do not time POV-Ray beside the tracer.")};
+    QCommandLineOption ballField {QStringLiteral("ball-field"),
+        QStringLiteral("Write the generated sample scene of N small balls around three large ones to -o OUT.json."),
+        QStringLiteral("N")};
 
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions(
             {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
-        parser.addOptions({bench, out, rounds, knobs});
+        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, ballField});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
     }
 };
+
+// The most spheres --counts and --ball-field generate: a scene file of about 7 MB.
+constexpr int maxGeneratedSpheres = 100000;
 
 int positiveInt(const QString &text, const char *option, int maximum)
 {
@@ -88,6 +101,43 @@ Backend parseBackendOption(const QString &text)
     return *backend;
 }
 
+// --bench --scaling [--counts LIST] [--no-povray]: generated scenes, no SCENE, no knobs.
+void parseScaling(const Parser &p, CliOptions &options)
+{
+    if (!options.benchScenes.empty())
+        throw UsageError("--scaling generates its scenes and takes no SCENE");
+    if (p.parser.isSet(p.knobs))
+        throw UsageError("--knobs does not apply to --scaling");
+    options.width = 640;
+    options.height = 480;
+    options.povRay = !p.parser.isSet(p.noPovRay);
+    if (p.parser.isSet(p.counts)) {
+        options.scalingCounts.clear();
+        for (const QString &count : p.parser.value(p.counts).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            options.scalingCounts.push_back(positiveInt(count.trimmed(), "counts", maxGeneratedSpheres));
+        if (options.scalingCounts.empty())
+            throw UsageError("--counts needs at least one number of spheres");
+    }
+}
+
+// --ball-field N -o OUT.json
+CliOptions parseBallField(const Parser &p)
+{
+    for (const auto *other : {&p.render, &p.reference, &p.size, &p.backend, &p.frames, &p.stats, &p.noSpecialize,
+             &p.threads, &p.scaling, &p.counts, &p.noPovRay})
+        if (p.parser.isSet(*other))
+            throw UsageError("--" + other->names().last().toStdString() + " does not apply to --ball-field");
+    if (!p.parser.positionalArguments().isEmpty())
+        throw UsageError("unexpected argument \"" + p.parser.positionalArguments().first().toStdString() + "\"");
+    CliOptions options;
+    options.mode = CliOptions::Mode::BallField;
+    options.ballFieldBalls = positiveInt(p.parser.value(p.ballField), "ball-field", maxGeneratedSpheres);
+    if (!p.parser.isSet(p.output))
+        throw UsageError("-o OUT.json is required with --ball-field");
+    options.outputPath = p.parser.value(p.output).toStdString();
+    return options;
+}
+
 // --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa].
 // The knob names are checked by the bench itself, which knows them.
 CliOptions parseBench(const Parser &p)
@@ -102,10 +152,18 @@ CliOptions parseBench(const Parser &p)
     options.mode = CliOptions::Mode::Bench;
     for (const QString &scene : p.parser.positionalArguments())
         options.benchScenes.push_back(scene.toStdString());
-    if (options.benchScenes.empty())
-        throw UsageError("--bench needs at least one SCENE");
-    options.width = 320;
-    options.height = 240;
+    options.benchScaling = p.parser.isSet(p.scaling);
+    if (options.benchScaling) {
+        parseScaling(p, options);
+    } else {
+        for (const auto *scalingOnly : {&p.counts, &p.noPovRay})
+            if (p.parser.isSet(*scalingOnly))
+                throw UsageError("--" + scalingOnly->names().last().toStdString() + " needs --scaling");
+        if (options.benchScenes.empty())
+            throw UsageError("--bench needs at least one SCENE");
+        options.width = 320;
+        options.height = 240;
+    }
     if (p.parser.isSet(p.size))
         parseSize(p.parser.value(p.size), options);
     if (p.parser.isSet(p.out)) {
@@ -163,9 +221,13 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.mode = CliOptions::Mode::Version;
         return options;
     }
+    if (p.parser.isSet(p.bench) && p.parser.isSet(p.ballField))
+        throw UsageError("--bench and --ball-field exclude each other");
     if (p.parser.isSet(p.bench))
         return parseBench(p);
-    for (const auto *benchOnly : {&p.out, &p.rounds, &p.knobs})
+    if (p.parser.isSet(p.ballField))
+        return parseBallField(p);
+    for (const auto *benchOnly : {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay})
         if (p.parser.isSet(*benchOnly))
             throw UsageError("--" + benchOnly->names().last().toStdString() + " needs --bench");
     const bool render = p.parser.isSet(p.render), reference = p.parser.isSet(p.reference);

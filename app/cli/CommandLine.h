@@ -18,7 +18,7 @@ public:
 };
 
 struct CliOptions {
-    enum class Mode { Window, Render, Reference, Bench, Help, Version };
+    enum class Mode { Window, Render, Reference, Bench, BallField, Help, Version };
     Mode mode = Mode::Window;
     std::string scenePath; // empty: the built-in scene
     std::string outputPath;
@@ -34,6 +34,14 @@ struct CliOptions {
     std::string benchOutDir = "bench-out"; // --out DIR
     int benchRounds = 5; // --rounds N: timed frames per variant, interleaved
     std::vector<std::string> benchKnobs; // --knobs a,b: empty = every knob
+    // --bench --scaling [--counts LIST] [--no-povray]: time against the number of spheres
+    // (app/bench/ScalingSweep.h); with --scaling, --size defaults to 640x480.
+    bool benchScaling = false;
+    std::vector<int> scalingCounts {8, 64, 256, 1024, 4096, 16384};
+    bool povRay = true; // --no-povray: leave POV-Ray out even where it is installed
+
+    // --ball-field N -o OUT.json: writes the generated sample scene (app/bench/ScalingScene.h).
+    int ballFieldBalls = 0;
 };
 
 // Throws UsageError for anything the contract does not allow.
