@@ -114,6 +114,15 @@ class PovRayExportTest : public QObject {
         return readImage(png, width);
     }
 
+    // QSKIP's variadic form trips clang's pedantic check; this is what it expands to.
+    bool skipWithoutPovRay()
+    {
+        if (!m_povRay.empty())
+            return false;
+        QTest::qSkip("povray is not installed (Debian package povray)", __FILE__, __LINE__);
+        return true;
+    }
+
 private slots:
     void initTestCase()
     {
@@ -150,8 +159,8 @@ private slots:
 
     void ballsSitWhereTheReferencePutsThem()
     {
-        if (m_povRay.empty())
-            QSKIP("povray is not installed (Debian package povray)");
+        if (skipWithoutPovRay())
+            return;
         const Scene scene = parse(twoBalls, "two_balls.json");
         const Image ours = renderReference(scene, width, height);
         writeImage((test::outputDir() + QStringLiteral("/two_balls-reference.png")).toStdString(), ours);
@@ -169,8 +178,8 @@ private slots:
 
     void skyAndFloorTextureMatchTheReference()
     {
-        if (m_povRay.empty())
-            QSKIP("povray is not installed (Debian package povray)");
+        if (skipWithoutPovRay())
+            return;
         const Scene scene = parse(skyAndFloor, "sky_and_floor.json");
         const Image ours = renderReference(scene, width, height);
         const Image theirs = renderWithPovRay(scene, QStringLiteral("sky_and_floor"));

@@ -15,8 +15,8 @@ namespace rt {
 int runBench(const CliOptions &options);
 
 // raytrace --ball-field N -o OUT.json: writes the generated ball-field sample scene
-// (ScalingScene.h), its texture and skybox named as the sample scenes name them, so that
-// OUT belongs in scenes/. Returns the exit status (0, or 1 when OUT cannot be written).
+// (ScalingScene.h), its texture path written relative to OUT's folder and its skybox the
+// bundled one. Returns the exit status (0, or 1 when OUT cannot be written).
 int writeBallField(const CliOptions &options);
 
 } // namespace rt

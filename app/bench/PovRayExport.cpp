@@ -222,7 +222,7 @@ std::string writePovRayScene(const PovRayScene &pov, const std::string &dir, con
     const QDir folder(QString::fromStdString(dir));
     for (const PovRayScene::ImageFile &image : pov.images)
         writeImage(folder.filePath(QString::fromStdString(image.fileName)).toStdString(), *image.image);
-    const std::string path = folder.filePath(QString::fromStdString(name + ".pov")).toStdString();
+    std::string path = folder.filePath(QString::fromStdString(name + ".pov")).toStdString();
     writeTextFile(path, pov.sdl);
     return path;
 }

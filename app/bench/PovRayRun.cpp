@@ -37,9 +37,11 @@ std::optional<double> parseTraceTimeMs(const std::string &statistics)
 
 std::string findPovRay()
 {
-    if (const char *program = std::getenv("RAYTRACE_POVRAY"); program && *program)
-        return program;
-    return QStandardPaths::findExecutable(QStringLiteral("povray")).toStdString();
+    // findExecutable takes an absolute path as it is where that file is executable.
+    const char *program = std::getenv("RAYTRACE_POVRAY");
+    return QStandardPaths::findExecutable(
+        program && *program ? QString::fromLocal8Bit(program) : QStringLiteral("povray"))
+        .toStdString();
 }
 
 PovRayResult runPovRay(const std::string &program, const std::string &povFile, const std::string &image, int width,

@@ -16,7 +16,8 @@ namespace rt {
 // text has no such line.
 std::optional<double> parseTraceTimeMs(const std::string &statistics);
 
-// The povray program on PATH ($RAYTRACE_POVRAY where that is set); empty when there is none.
+// The povray program on PATH ($RAYTRACE_POVRAY, a name or a path, where that is set);
+// empty when there is no such executable.
 std::string findPovRay();
 
 struct PovRayResult {
