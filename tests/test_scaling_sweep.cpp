@@ -3,7 +3,8 @@
 // the first is timed (first frame and warm frames), the second says "refused" with the
 // loader's own message; POV-Ray's column is filled where povray is installed (and says
 // so where it is not); the plot is a PNG of the documented size. The arguments that do
-// not go with --scaling are refused. Files stay in build/test-output/test_scaling_sweep/.
+// not go with --scaling are refused; the frames of both tracers are kept. Files stay in
+// build/test-output/test_scaling_sweep/.
 #include "bench/BenchCommand.h"
 #include "bench/BenchPlot.h"
 #include "bench/PovRayRun.h"
@@ -100,6 +101,14 @@ private slots:
         QCOMPARE(!row[3].isEmpty(), m_povRay);
         QVERIFY(m_markdown.contains(QStringLiteral("| raytrace | ")));
         QVERIFY(m_markdown.contains(QStringLiteral(" refused |")));
+    }
+
+    void framesOfBothTracersAreKeptForALook()
+    {
+        const QString images = sweepDir() + QStringLiteral("/images/");
+        QVERIFY(QFile::exists(images + QStringLiteral("scaling-4-raytrace.png")));
+        QVERIFY(!QFile::exists(images + QStringLiteral("scaling-%1-raytrace.png").arg(limits::maxSpheres + 1)));
+        QCOMPARE(QFile::exists(images + QStringLiteral("scaling-4-povray.png")), m_povRay);
     }
 
     void plotIsWritten()

@@ -6,6 +6,7 @@
 #include "bench/ScalingScene.h"
 #include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
+#include "image/ImageFile.h"
 #include "scene/SceneLoader.h"
 
 #include <QDir>
@@ -50,10 +51,11 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
     ScalingResult result;
     result.options = options;
     result.povRay = options.povRay;
-    const std::string povDir
-        = QDir(QString::fromStdString(options.outDir)).filePath(QStringLiteral("povray")).toStdString();
-    if (!options.povRay.empty() && !QDir().mkpath(QString::fromStdString(povDir)))
-        throw std::runtime_error("cannot create the folder " + povDir);
+    const QDir imageDir(QDir(QString::fromStdString(options.outDir)).filePath(QStringLiteral("images")));
+    if (!QDir().mkpath(imageDir.path()))
+        throw std::runtime_error("cannot create the folder " + imageDir.path().toStdString());
+    auto imagePath
+        = [&](const std::string &file) { return imageDir.filePath(QString::fromStdString(file)).toStdString(); };
 
     const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core45);
     std::optional<RayRenderer> renderer(std::in_place, context->resolver());
@@ -77,9 +79,9 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
         if (!options.povRay.empty()) {
             // POV-Ray has no sphere limit: it gets the scene the loader refused too.
             const Scene povScene = scene ? *scene : sceneBeyondLimits(generated, name + ".json", sceneDir);
-            povFile = writePovRayScene(povRayScene(povScene, options.width, options.height), povDir, name);
-            povImage
-                = QDir(QString::fromStdString(povDir)).filePath(QString::fromStdString(name + ".png")).toStdString();
+            povFile = writePovRayScene(
+                povRayScene(povScene, options.width, options.height), imageDir.path().toStdString(), name);
+            povImage = imagePath(name + "-povray.png");
         }
 
         if (scene) {
@@ -92,10 +94,11 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
         // Interleaved: a warm frame of the tracer, then a POV-Ray render, round after
         // round; once POV-Ray has failed, the tracer's rounds go on without it.
         std::vector<double> frames, povFrames;
+        Image image;
         for (int round = 0; round < options.rounds; ++round) {
             if (scene) {
                 const FrameClock::time_point start = FrameClock::now();
-                renderer->renderImage(options.width, options.height);
+                image = renderer->renderImage(options.width, options.height);
                 frames.push_back(millisecondsSince(start));
             }
             if (!povFile.empty() && row.povRayError.empty()) {
@@ -103,6 +106,8 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
                     povFrames.push_back(*ms);
             }
         }
+        if (!image.empty())
+            writeImage(imagePath(name + "-raytrace.png"), image);
         row.msMedian = median(frames);
         if (!povFrames.empty() && row.povRayError.empty())
             row.povRayMs = median(povFrames);

@@ -30,7 +30,9 @@ struct ScalingOptions {
     Backend backend = Backend::Egl;
     std::string povRay; // the povray program; empty: POV-Ray is not timed
     int povRayThreads = 2;
-    std::string outDir; // the .pov files and POV-Ray's images go to outDir/povray/
+    // outDir/images/ gets each N's last frame (scaling-N-raytrace.png), its .pov file with
+    // the images it reads, and POV-Ray's render of it (scaling-N-povray.png).
+    std::string outDir;
 };
 
 struct ScalingRow {
