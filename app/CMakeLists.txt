@@ -9,10 +9,11 @@
 #   gl/        the one GL renderer (scene buffers, the ray-tracing pass, accumulation)
 #   shader/    scene features -> shader defines, glsl.frag source assembly
 #   reference/ CPU reference tracer in double precision
+#   views/     the teaching views' data as pictures (heatmap ramp and totals, normals, depth, id)
 #   cli/       the command-line contract (render, reference, stats)
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene context glcore shader gl reference cli window bench)
+foreach(module program image skybox scene context glcore shader gl reference views cli window bench)
   add_subdirectory(${module})
 endforeach()
 

@@ -482,6 +482,113 @@ private slots:
         QCOMPARE(countNonFinite(rendered), 0LL);
     }
 
+    // The threadCountDoesNotChangeTheImage scene: glass, mirror, chalk and a soft light.
+    static Scene mixedScene()
+    {
+        Scene scene = skyScene();
+        scene.ambient = {0.2, 0.2, 0.2};
+        addUnitSphere(scene, addMaterial(scene, transport(1.5)));
+        scene.spheres.push_back({{1.6, 0.3, -0.5}, 0.5, addMaterial(scene, transport(0.0))});
+        scene.boxes.push_back({{-2.5, -0.5, -1}, {-1.5, 0.5, 0}, addMaterial(scene, chalk(0.6))});
+        scene.planes.push_back({{-10, -1, 10}, {20, 0, 0}, {0, 0, -20}, addMaterial(scene, chalk(1.0))});
+        Light light = pointLight({2, 4, 3}, {1, 1, 1});
+        light.radius = 0.3;
+        light.samples = 8;
+        scene.lights = {light};
+        return scene;
+    }
+
+    void effectsOffEqualTheirSceneEquivalents()
+    {
+        // scene/Effects.h: reflection off is max_depth 0; refraction off is every eta 0.
+        const Scene scene = mixedScene();
+        const int w = 32, h = 24;
+        Effects noReflection;
+        noReflection.reflection = false;
+        Scene shallow = scene;
+        shallow.render.maxDepth = 0;
+        QVERIFY(renderReferenceView(scene, FrameView::Shaded, w, h, 2, noReflection).pixels
+            == renderReference(shallow, w, h, 2).pixels);
+        Effects noRefraction;
+        noRefraction.refraction = false;
+        Scene mirrors = scene;
+        for (Material &m : mirrors.materials)
+            m.eta = 0.0;
+        QVERIFY(renderReferenceView(scene, FrameView::Shaded, w, h, 2, noRefraction).pixels
+            == renderReference(mirrors, w, h, 2).pixels);
+        // Every effect on is the plain image.
+        QVERIFY(renderReferenceView(scene, FrameView::Shaded, w, h, 2).pixels == renderReference(scene, w, h, 2).pixels);
+    }
+
+    void shadowsOffSeeEveryLightAndLocalOffAddsNothing()
+    {
+        // Under the occluder of pointUnderAnOccluderSeesOnlyAmbient: shadows off, the point
+        // is lit as "phong" shading lights it (V = 1); local off, it is black.
+        Scene scene = skyScene();
+        scene.camera.position = {0, 1, 6};
+        scene.ambient = {0.4, 0.4, 0.4};
+        const int ground = addMaterial(scene, chalk(1.0));
+        scene.planes.push_back({{-10, 0, 10}, {20, 0, 0}, {0, 0, -20}, ground});
+        scene.spheres.push_back({{0, 1, 0}, 0.5, addMaterial(scene, chalk(1.0))});
+        scene.lights = {pointLight({0, 3, 0}, {1, 1, 1})};
+        const int w = 33, h = 25;
+        Effects noShadows;
+        noShadows.shadows = false;
+        Scene phong = scene;
+        phong.render.shading = Shading::Phong;
+        QCOMPARE(renderReferenceView(scene, FrameView::Shaded, w, h, 1, noShadows).at(16, 12),
+            renderReference(phong, w, h, 1).at(16, 12));
+        Effects noLocal;
+        noLocal.local = false;
+        QCOMPARE(renderReferenceView(scene, FrameView::Shaded, w, h, 1, noLocal).at(16, 12), glm::vec3(0.0f));
+        // No shadow rays either way.
+        for (const Effects &effects : {noShadows, noLocal})
+            QCOMPARE(renderReferenceView(scene, FrameView::Heatmap, w, h, 1, effects).at(16, 12).g, 0.0f);
+    }
+
+    void heatmapCountsEachPixelsRays()
+    {
+        // A mirror ball before the sky: a pixel on it traces its primary and its reflected
+        // ray, one beside it the primary alone; a soft light of 8 samples over a chalk
+        // plane: 8 shadow rays where the plane faces it. The counts sum to the tracer's.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, transport(0.0)));
+        const int w = 33, h = 33;
+        const Image counts = renderReferenceView(scene, FrameView::Heatmap, w, h, 1);
+        QCOMPARE(counts.at(16, 16), glm::vec3(2, 0, 2));
+        QCOMPARE(counts.at(0, 0), glm::vec3(1, 0, 1));
+        ReferenceStats stats;
+        renderReference(scene, w, h, 1, &stats);
+        double sum = 0;
+        for (std::size_t i = 0; i < counts.pixels.size(); i += 3)
+            sum += counts.pixels[i];
+        QCOMPARE(static_cast<long long>(sum), stats.raysTraced);
+
+        Scene lit = skyScene();
+        lit.camera.position = {0, 1, 6};
+        lit.planes.push_back({{-10, 0, 10}, {20, 0, 0}, {0, 0, -20}, addMaterial(lit, chalk(1.0))});
+        Light light = pointLight({0, 3, 0}, {1, 1, 1});
+        light.radius = 0.3;
+        light.samples = 8;
+        lit.lights = {light};
+        QCOMPARE(renderReferenceView(lit, FrameView::Heatmap, 33, 25, 1).at(16, 12), glm::vec3(1, 8, 9));
+    }
+
+    void geometryViewsReportThePrimaryHit()
+    {
+        // The unit ball head-on: at the centre pixel normal +Z, distance |camera| - 1, the
+        // object number 1 (the first sphere); the corner sees the sky: zeros.
+        Scene scene = skyScene();
+        addUnitSphere(scene, addMaterial(scene, chalk(1.0)));
+        const int w = 33, h = 33;
+        const double distance = glm::length(scene.camera.position) - 1.0;
+        QVERIFY(near(pixel(renderReferenceView(scene, FrameView::Normals, w, h, 1), 16, 16), {0, 0, 1}));
+        QVERIFY(near(pixel(renderReferenceView(scene, FrameView::Depth, w, h, 1), 16, 16), glm::dvec3(distance)));
+        QCOMPARE(renderReferenceView(scene, FrameView::ObjectId, w, h, 1).at(16, 16), glm::vec3(1, 0, 0));
+        for (const FrameView view : {FrameView::Normals, FrameView::Depth, FrameView::ObjectId})
+            QCOMPARE(renderReferenceView(scene, view, w, h, 1).at(0, 0), glm::vec3(0.0f));
+    }
+
     void awkwardScenesStayFinite()
     {
         // The camera inside a glass ball inside a glass box, a light on a surface, extreme

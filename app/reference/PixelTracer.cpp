@@ -14,10 +14,12 @@
 
 namespace rt::reference {
 
-PixelTracer::PixelTracer(const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera)
+PixelTracer::PixelTracer(
+    const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera, const Effects &effects)
     : m_scene(scene)
     , m_intersector(intersector)
     , m_camera(camera)
+    , m_effects(effects)
     , m_queue(scene.render.queueSize)
 {
 }
@@ -26,10 +28,16 @@ glm::dvec3 PixelTracer::pixel(int i, int j)
 {
     // Plain mean of the conventions' sub-pixel samples.
     const int n = m_scene.render.samplesPerPixel;
+    m_pixelCost = {};
     glm::dvec3 sum(0.0);
     for (int k = 0; k < n; ++k)
         sum += traceSample(m_camera.ray(i, j, pixelSampleOffset(k, n)));
     return sum / static_cast<double>(n);
+}
+
+std::optional<SurfaceHit> PixelTracer::primaryHit(int i, int j) const
+{
+    return m_intersector.closestHit(m_camera.ray(i, j, PixelOffset {}));
 }
 
 glm::dvec3 PixelTracer::traceSample(const Ray &primary)
@@ -41,6 +49,7 @@ glm::dvec3 PixelTracer::traceSample(const Ray &primary)
     while (!m_queue.empty()) {
         const QueuedRay ray = m_queue.pop();
         ++m_stats.raysTraced;
+        ++m_pixelCost.queueRays;
         const std::optional<SurfaceHit> hit = m_intersector.closestHit(ray.ray);
         if (hit)
             color += shadeHit(ray, *hit);
@@ -59,9 +68,10 @@ glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hi
     const bool entering = glm::dot(arriving.ray.direction, hit.normal) < 0.0;
     const glm::dvec3 facingNormal = entering ? hit.normal : -hit.normal;
 
-    // Local term, where phong_factor > 0; "phong" shading has no shadow test (V = 1).
+    // Local term, where phong_factor > 0 (and the local term is on); "phong" shading and
+    // shadows switched off have no shadow test (V = 1).
     glm::dvec3 color(0.0);
-    if (material.phongFactor > 0.0) {
+    if (material.phongFactor > 0.0 && m_effects.local) {
         ShadingPoint point;
         point.position = hit.point;
         point.normal = facingNormal;
@@ -69,14 +79,15 @@ glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hi
         point.diffuse = material.texture >= 0
             ? textureLookup(m_scene.textures[static_cast<std::size_t>(material.texture)], hit.textureUv)
             : material.diffuse;
-        const bool shadowTest = m_scene.render.shading == Shading::RayTrace;
+        const bool shadowTest = m_scene.render.shading == Shading::RayTrace && m_effects.shadows;
         const LightVisibility visibility
             = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit.point, facingNormal) : 1.0; };
         color = arriving.power * material.phongFactor * localTerm(material, point, m_scene, visibility);
     }
 
-    // Transport, where phong_factor < 1; "phong" shading draws the first hit only.
-    if (material.phongFactor < 1.0 && m_scene.render.shading == Shading::RayTrace)
+    // Transport, where phong_factor < 1; "phong" shading draws the first hit only, and
+    // reflection switched off spawns nothing (as max_depth 0 would).
+    if (material.phongFactor < 1.0 && m_scene.render.shading == Shading::RayTrace && m_effects.reflection)
         spawnRays(arriving, hit, material, entering, facingNormal);
     return color;
 }
@@ -92,7 +103,8 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
     // Reflected ray: all of q for a mirror (eta 0), the Fresnel share kr for a dielectric,
     // whose relative index is eta entering and 1 / eta leaving (conventions, "Light transport").
     const glm::dvec3 reflected = reflect(direction, facingNormal);
-    const bool mirror = material.eta == 0.0;
+    // Refraction switched off: a dielectric hands everything on as a mirror does.
+    const bool mirror = material.eta == 0.0 || !m_effects.refraction;
     const Refraction fresnel = mirror
         ? Refraction {1.0, std::nullopt}
         : refraction(direction, facingNormal, entering ? material.eta : 1.0 / material.eta);
@@ -139,10 +151,11 @@ void PixelTracer::enqueue(const QueuedRay &ray)
     m_queue.push(ray);
 }
 
-double PixelTracer::lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const
+double PixelTracer::lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal)
 {
     // V: the share of the light's shadow rays that reach their target unblocked.
     const int count = shadowRayCount(light);
+    m_pixelCost.shadowRays += count;
     int unblocked = 0;
     for (int k = 0; k < count; ++k) {
         const glm::dvec3 target = lightSamplePoint(light, point, k);

@@ -12,17 +12,35 @@
 #include "reference/RayQueue.h"
 #include "reference/ReferenceTracer.h"
 #include "reference/SceneIntersector.h"
+#include "scene/Effects.h"
 
 namespace rt::reference {
+
+// The rays one pixel cost (the heatmap view, docs/views.md): queue rays are the primary
+// rays and every reflected or refracted ray taken from the queue; shadow rays one per
+// light sample tested. Both summed over the pixel's samples.
+struct PixelCost {
+    int queueRays = 0;
+    int shadowRays = 0;
+};
 
 // One per worker thread: the queue's storage is reused from pixel to pixel, and the
 // statistics add up over the pixels the worker traced.
 class PixelTracer {
 public:
-    PixelTracer(const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera);
+    // effects: what is switched off (scene/Effects.h says what "off" means).
+    PixelTracer(
+        const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera, const Effects &effects = {});
 
     // The mean of the pixel's samples_per_pixel samples, linear RGB.
     glm::dvec3 pixel(int i, int j);
+
+    // What the last pixel() call cost.
+    const PixelCost &lastPixelCost() const { return m_pixelCost; }
+
+    // The first surface the ray through the pixel's centre meets (the normals, depth and
+    // object-id views), or nothing.
+    std::optional<SurfaceHit> primaryHit(int i, int j) const;
 
     const ReferenceStats &stats() const { return m_stats; }
 
@@ -32,13 +50,15 @@ private:
     void spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
         const glm::dvec3 &facingNormal);
     void enqueue(const QueuedRay &ray);
-    double lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const;
+    double lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal);
 
     const Scene &m_scene;
     const SceneIntersector &m_intersector;
     const CameraRays &m_camera;
+    const Effects m_effects;
     RayQueue m_queue;
     ReferenceStats m_stats;
+    PixelCost m_pixelCost;
 };
 
 } // namespace rt::reference

@@ -6,6 +6,8 @@
 #pragma once
 
 #include "image/Image.h"
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 #include "scene/Scene.h"
 
 namespace rt {
@@ -21,5 +23,11 @@ struct ReferenceStats {
 // Renders scene at width x height, top row first, linear RGB, using `threads` worker threads
 // (0: std::thread::hardware_concurrency()). Deterministic: same image whatever the thread count.
 Image renderReference(const Scene &scene, int width, int height, int threads = 0, ReferenceStats *stats = nullptr);
+
+// The raw data of a view (scene/FrameView.h, docs/views.md), as glsl.frag writes it under
+// its VIEW_* define, with the effects switched off that `effects` says (scene/Effects.h);
+// FrameView::Shaded with every effect on is renderReference's image.
+Image renderReferenceView(
+    const Scene &scene, FrameView view, int width, int height, int threads = 0, const Effects &effects = {});
 
 } // namespace rt

@@ -13,14 +13,17 @@ SceneIntersector::SceneIntersector(const Scene &scene)
     : m_spheres(scene.spheres)
 {
     // Boxes are their faces: one list of planes serves both.
-    const auto addPlane = [this](const Plane &plane) {
-        m_planes.push_back({plane, glm::normalize(glm::cross(plane.width, plane.height))});
+    int object = static_cast<int>(scene.spheres.size());
+    const auto addPlane = [this](const Plane &plane, int planeObject) {
+        m_planes.push_back({plane, glm::normalize(glm::cross(plane.width, plane.height)), planeObject});
     };
     for (const Plane &plane : scene.planes)
-        addPlane(plane);
-    for (const Box &box : scene.boxes)
+        addPlane(plane, object++);
+    for (const Box &box : scene.boxes) {
         for (const Plane &face : boxFaces(box))
-            addPlane(face);
+            addPlane(face, object);
+        ++object;
+    }
 }
 
 std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
@@ -57,10 +60,12 @@ std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
     if (nearestPlane) {
         hit.normal = nearestPlane->normal;
         hit.material = nearestPlane->plane.material;
+        hit.object = nearestPlane->object;
         hit.textureUv = {planeHit.u, planeHit.v};
     } else {
         hit.normal = (hit.point - nearestSphere->center) / nearestSphere->radius;
         hit.material = nearestSphere->material;
+        hit.object = static_cast<int>(nearestSphere - m_spheres.data());
         hit.textureUv = sphereTextureCoords(hit.normal);
     }
     return hit;

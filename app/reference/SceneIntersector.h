@@ -18,6 +18,7 @@ struct SurfaceHit {
     glm::dvec3 point {0.0}; // ray.at(t)
     glm::dvec3 normal {0.0}; // unit outward geometric normal, not yet turned against the ray
     int material = 0; // index into Scene::materials
+    int object = 0; // spheres, then planes, then boxes, in file order (the object-id view)
     TextureCoords textureUv; // where the surface's texture is read
 };
 
@@ -37,6 +38,7 @@ private:
     struct PlaneSurface {
         Plane plane;
         glm::dvec3 normal; // normalize(width x height)
+        int object; // SurfaceHit::object of the plane or of the face's box
     };
 
     const std::vector<Sphere> &m_spheres;
