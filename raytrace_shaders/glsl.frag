@@ -21,6 +21,8 @@
 //   FEATURE_SKYBOX         a skybox, else black
 //   FEATURE_SUPERSAMPLING  samples_per_pixel > 1
 //   SHADING_PHONG          render.shading "phong": local term of the first hit only
+// and at most one teaching view instead of the picture (views.glsl): VIEW_HEATMAP,
+// VIEW_NORMALS, VIEW_DEPTH, VIEW_OBJECT_ID (app/shader/ViewDefines).
 
 // One module a job, in the order each needs the last:
 #include "geometry.glsl"
@@ -28,6 +30,7 @@
 #include "texels.glsl"
 #include "boxes.glsl"
 #include "scene_buffers.glsl"
+#include "views.glsl"
 #include "surface_texels.glsl"
 #include "nearest_surface.glsl"
 #include "lights.glsl"
@@ -53,6 +56,7 @@ vec3 primary_direction(vec2 pixel, vec2 o)
 // term and, for a mirror or dielectric, the reflected and refracted rays it spawns.
 vec3 shade_ray(in ray r)
 {
+    VIEW_COUNT_QUEUE_RAY();
     vec3 hit = r.origin;
     vec3 normal;
     material mat;
@@ -104,6 +108,7 @@ vec3 trace(in vec3 primary)
 #ifdef SHADING_PHONG
     // The document's comparison mode (section 5.6): the local term of the first hit, no
     // shadows, the skybox where the primary ray meets nothing.
+    VIEW_COUNT_QUEUE_RAY();
     vec3 origin = vec3(0.0);
     vec3 normal;
     material mat;
@@ -134,6 +139,27 @@ vec3 trace(in vec3 primary)
 #endif
 }
 
+#ifdef VIEW_OF_PRIMARY_HIT
+// The normals, depth and object-id views: what the ray through the pixel's centre meets
+// first (the camera is at the origin of the packed scene), 0 where it meets nothing.
+vec3 primary_hit_view(in vec2 pixel)
+{
+    vec3 origin = vec3(0.0);
+    vec3 normal;
+    material mat;
+    vec2 uv;
+    if (!next_intersection(origin, primary_direction(pixel, vec2(0.5)), normal, mat, uv))
+        return vec3(0.0);
+#if defined(VIEW_NORMALS)
+    return normal;
+#elif defined(VIEW_DEPTH)
+    return vec3(length(origin));
+#else
+    return vec3(float(view_hit_object + 1), 0.0, 0.0);
+#endif
+}
+#endif
+
 void main()
 {
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
@@ -141,7 +167,9 @@ void main()
 #endif
     // Pixel (i, j) with j = 0 the top row; GL's rows count from the bottom.
     vec2 pixel = vec2(floor(gl_FragCoord.x), image_size.y - 1.0 - floor(gl_FragCoord.y));
-#ifdef FEATURE_SUPERSAMPLING
+#if defined(VIEW_OF_PRIMARY_HIT)
+    frag_color = vec4(primary_hit_view(pixel), 1.0);
+#elif defined(FEATURE_SUPERSAMPLING)
     // Rank-1 lattice with the golden ratio (conventions doc): evenly spread for any n.
     vec3 sum = vec3(0.0);
     for (int k = 0; k < samples_per_pixel; ++k) {
@@ -152,7 +180,10 @@ void main()
 #else
     frag_color = vec4(trace(primary_direction(pixel, fract(vec2(0.5) + pass_shift()))), 1.0);
 #endif
-#if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
+#ifdef VIEW_HEATMAP
+    frag_color = vec4(float(view_queue_rays), float(view_shadow_rays), float(view_queue_rays + view_shadow_rays), 1.0);
+#endif
+#if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG) && !defined(VIEW_OF_PRIMARY_HIT)
     if (queue_overflowed)
         atomicCounterIncrement(queue_overflows);
 #endif

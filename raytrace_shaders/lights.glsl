@@ -91,8 +91,10 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
             continue; // the light is behind the surface: neither term
         float visibility = 1.0;
 #ifdef FEATURE_SHADOWS
-        if (test_shadows)
+        if (test_shadows) {
             visibility = light_visibility(hit, n, shadow_origin, light);
+            VIEW_COUNT_SHADOW_RAYS(light);
+        }
 #endif
         if (visibility == 0.0)
             continue;

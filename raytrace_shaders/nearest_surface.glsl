@@ -24,6 +24,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
             nearest = dist;
             hit_kind = 1;
             hit_sphere = s;
+            VIEW_RECORD_OBJECT(i);
         }
     }
 #endif
@@ -35,6 +36,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
             nearest = dist;
             hit_kind = 2;
             hit_plane = p;
+            VIEW_RECORD_OBJECT(SPHERE_COUNT + i);
         }
     }
 #endif
@@ -50,6 +52,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
             hit_kind = 3;
             hit_box = boxes[b];
             hit_face = face;
+            VIEW_RECORD_OBJECT(SPHERE_COUNT + PLANE_COUNT + b);
         }
     }
 #endif

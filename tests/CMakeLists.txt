@@ -43,6 +43,10 @@ rt_add_test(test_glcore SOURCES test_glcore.cpp LIBS rt_glcore rt_context)
 
 # --- the GL renderer (app/gl), analytic checks
 rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene)
+# the teaching views (heatmap, normals, depth, object id): GLSL data against the CPU reference's
+rt_add_test(test_frame_views SOURCES test_frame_views.cpp LIBS rt_gl rt_context rt_reference rt_views rt_scene)
+# the effect toggles (reflection, refraction, shadows, local term off): GLSL against the CPU reference
+rt_add_test(test_effect_toggles SOURCES test_effect_toggles.cpp LIBS rt_gl rt_context rt_reference rt_shader rt_scene)
 
 # --- the command line (app/cli), run as a separate process
 rt_add_test(test_cli SOURCES test_cli.cpp)

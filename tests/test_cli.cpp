@@ -133,6 +133,13 @@ private slots:
             output(QStringLiteral("x.unknownformat")), QStringLiteral("--size"), QStringLiteral("8x8")};
         QTest::newRow("both modes") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("--reference"),
             scene, QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
+        QTest::newRow("unknown view") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("8x8"), QStringLiteral("--view"), QStringLiteral("xray")};
+        QTest::newRow("unknown effect") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png,
+            QStringLiteral("--size"), QStringLiteral("8x8"), QStringLiteral("--effects-off"),
+            QStringLiteral("shadows,fog")};
+        QTest::newRow("view without a headless mode")
+            << QStringList {QStringLiteral("--view"), QStringLiteral("depth")};
         QTest::newRow("missing scene file")
             << QStringList {QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"), QStringLiteral("-o"),
                    png, QStringLiteral("--size"), QStringLiteral("8x8")};
@@ -192,6 +199,36 @@ private slots:
         const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
         QCOMPARE(stats.value(QStringLiteral("backend")).toString(), QStringLiteral("cpu-reference"));
         QCOMPARE(readImage(out.toStdString(), 64).width, 32);
+    }
+
+    void heatmapViewWritesTheFramesTotalsAndAgreesWithTheReference()
+    {
+        // The same counts from both tracers (docs/views.md): the same totals in --stats and
+        // the same picture, glass_ball without its refraction (a mirror ball then).
+        QJsonObject totals[2];
+        Image pictures[2];
+        const QString modes[2] = {QStringLiteral("--render"), QStringLiteral("--reference")};
+        for (int k = 0; k < 2; ++k) {
+            const QString out = output(QStringLiteral("heatmap%1.png").arg(k));
+            const Run run = raytrace({modes[k], test::scenesDir() + QStringLiteral("/glass_ball.json"),
+                QStringLiteral("-o"), out, QStringLiteral("--size"), QStringLiteral("40x30"), QStringLiteral("--view"),
+                QStringLiteral("heatmap"), QStringLiteral("--effects-off"), QStringLiteral("refraction"),
+                QStringLiteral("--stats")});
+            QVERIFY2(run.status == 0, qPrintable(run.err));
+            totals[k] = QJsonDocument::fromJson(run.out.toUtf8()).object();
+            pictures[k] = readImage(out.toStdString(), 64);
+            QCOMPARE(totals[k].value(QStringLiteral("view")).toString(), QStringLiteral("heatmap"));
+            QCOMPARE(
+                totals[k].value(QStringLiteral("effects_off")).toArray(), QJsonArray {QStringLiteral("refraction")});
+            QVERIFY(!totals[k].value(QStringLiteral("features")).toArray().contains(QStringLiteral("refraction")));
+        }
+        // A primary ray per pixel, and the reflected ray of each pixel on the ball.
+        const double queueRays = totals[0].value(QStringLiteral("queue_rays")).toDouble();
+        QVERIFY(queueRays > 40 * 30 && queueRays < 2 * 40 * 30);
+        // test_frame_views' tolerance: at most 0.5% of pixels (silhouettes) may differ.
+        QVERIFY(std::abs(queueRays - totals[1].value(QStringLiteral("queue_rays")).toDouble()) <= 0.005 * queueRays);
+        QCOMPARE(totals[0].value(QStringLiteral("max_rays_per_pixel")).toInt(), 2);
+        QVERIFY(compareImages(pictures[0], pictures[1], 0.0).fractionOver <= 0.005);
     }
 
     void osmesaBackendRenders()

@@ -517,7 +517,8 @@ private slots:
         QVERIFY(renderReferenceView(scene, FrameView::Shaded, w, h, 2, noRefraction).pixels
             == renderReference(mirrors, w, h, 2).pixels);
         // Every effect on is the plain image.
-        QVERIFY(renderReferenceView(scene, FrameView::Shaded, w, h, 2).pixels == renderReference(scene, w, h, 2).pixels);
+        QVERIFY(
+            renderReferenceView(scene, FrameView::Shaded, w, h, 2).pixels == renderReference(scene, w, h, 2).pixels);
     }
 
     void shadowsOffSeeEveryLightAndLocalOffAddsNothing()

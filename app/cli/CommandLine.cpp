@@ -11,6 +11,7 @@
 #include <QRegularExpression>
 
 #include <memory>
+#include <optional>
 
 namespace rt {
 
@@ -36,6 +37,12 @@ struct Parser {
         QStringLiteral("no-specialize"), QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
+    QCommandLineOption view {QStringLiteral("view"),
+        QStringLiteral("What to write: shaded (default), heatmap, normals, depth or id (docs/views.md)."),
+        QStringLiteral("NAME")};
+    QCommandLineOption effectsOff {QStringLiteral("effects-off"),
+        QStringLiteral("Trace without these effects: reflection, refraction, shadows, local (docs/views.md)."),
+        QStringLiteral("LIST")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -52,8 +59,8 @@ struct Parser {
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
-        parser.addOptions(
-            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
+        parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, view,
+            effectsOff, help, version});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -95,7 +102,7 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads})
+    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.view, &p.effectsOff})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -174,7 +181,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
     const QStringList positional = p.parser.positionalArguments();
 
     if (!render && !reference) {
-        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats})
+        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.view, &p.effectsOff})
             if (p.parser.isSet(*headlessOnly))
                 throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
         if (positional.size() > 1)
@@ -205,6 +212,23 @@ CliOptions parseCommandLine(const QStringList &arguments)
         if (reference)
             throw UsageError("--backend applies to --render; the reference tracer runs on the CPU");
         options.backend = parseBackendOption(p.parser.value(p.backend));
+    }
+    if (p.parser.isSet(p.view)) {
+        const std::string name = p.parser.value(p.view).toStdString();
+        const std::optional<FrameView> view = frameViewFromName(name);
+        if (!view)
+            throw UsageError("--view is shaded, heatmap, normals, depth or id, got \"" + name + "\"");
+        options.view = *view;
+    }
+    if (p.parser.isSet(p.effectsOff)) {
+        const QStringList names = p.parser.value(p.effectsOff).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        if (names.isEmpty())
+            throw UsageError("--effects-off needs at least one of reflection, refraction, shadows, local");
+        for (const QString &name : names) {
+            if (!switchEffectOff(options.effects, name.trimmed().toStdString()))
+                throw UsageError("--effects-off knows reflection, refraction, shadows and local, got \""
+                    + name.toStdString() + "\"");
+        }
     }
     if (p.parser.isSet(p.threads)) {
         bool ok = false;

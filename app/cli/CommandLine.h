@@ -2,6 +2,8 @@
 #pragma once
 
 #include "context/HeadlessContext.h"
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 
 #include <QStringList>
 
@@ -28,6 +30,8 @@ struct CliOptions {
     bool stats = false;
     bool specialize = true; // --no-specialize compiles every effect in (the baseline)
     int threads = 0; // CPU reference: 0 = all cores
+    FrameView view = FrameView::Shaded; // --view NAME (docs/views.md)
+    Effects effects; // --effects-off LIST (docs/views.md, "Effect toggles")
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
     std::vector<std::string> benchScenes;

@@ -6,7 +6,9 @@
 #include "image/ImageFile.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/SceneLoader.h"
+#include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
+#include "views/ViewColours.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -38,6 +40,23 @@ QJsonArray featureList(const ShaderFeatures &features)
     for (const std::string &name : features.names())
         list.append(QString::fromStdString(name));
     return list;
+}
+
+// What --view and --effects-off add to --stats: the view's name, the effects off and, for
+// the heatmap, the frame's totals.
+void addViewStats(QJsonObject &stats, FrameView view, const Effects &effects, const Image &data)
+{
+    stats.insert(QStringLiteral("view"), QString::fromStdString(frameViewName(view)));
+    QJsonArray off;
+    for (const std::string &name : effectsOff(effects))
+        off.append(QString::fromStdString(name));
+    stats.insert(QStringLiteral("effects_off"), off);
+    if (view != FrameView::Heatmap)
+        return;
+    const HeatmapTotals totals = heatmapTotals(data);
+    stats.insert(QStringLiteral("queue_rays"), static_cast<double>(totals.queueRays));
+    stats.insert(QStringLiteral("shadow_rays"), static_cast<double>(totals.shadowRays));
+    stats.insert(QStringLiteral("max_rays_per_pixel"), totals.maxRaysPerPixel);
 }
 
 void printStats(const QJsonObject &stats)
@@ -114,13 +133,16 @@ int runRender(const CliOptions &options)
         auto context = createHeadlessContext(options.backend, GlProfile::Core45);
         RayRenderer renderer(context->resolver());
         renderer.setScene(scene, options.specialize);
+        renderer.setView(options.view);
+        renderer.setEffects(options.effects);
         // renderImage ends with a readback, so the GPU has finished when it returns.
         const TracedFrames traced
             = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
-        writeImage(options.outputPath, traced.image);
+        writeImage(options.outputPath, colourView(options.view, traced.image));
         if (!options.stats)
             return;
         QJsonObject stats = commonStats(options, traced, renderer.features());
+        addViewStats(stats, options.view, options.effects, traced.image);
         stats.insert(QStringLiteral("ms_first_frame"), traced.milliseconds.front());
         stats.insert(QStringLiteral("backend"), QString::fromStdString(backendName(options.backend)));
         stats.insert(QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer()));
@@ -137,16 +159,22 @@ int runReference(const CliOptions &options)
         const int threads = options.threads > 0 ? options.threads
                                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         ReferenceStats referenceStats;
-        const TracedFrames traced = traceFrames(options.frames,
-            [&] { return renderReference(scene, options.width, options.height, threads, &referenceStats); });
-        writeImage(options.outputPath, traced.image);
+        const bool plain = options.view == FrameView::Shaded && options.effects == Effects {};
+        const TracedFrames traced = traceFrames(options.frames, [&] {
+            return plain
+                ? renderReference(scene, options.width, options.height, threads, &referenceStats)
+                : renderReferenceView(scene, options.view, options.width, options.height, threads, options.effects);
+        });
+        writeImage(options.outputPath, colourView(options.view, traced.image));
         if (!options.stats)
             return;
-        QJsonObject stats = commonStats(options, traced, featuresFor(scene));
+        QJsonObject stats = commonStats(options, traced, withEffects(featuresFor(scene), options.effects));
+        addViewStats(stats, options.view, options.effects, traced.image);
         stats.insert(QStringLiteral("backend"), QStringLiteral("cpu-reference"));
         stats.insert(QStringLiteral("gl_renderer"), QStringLiteral("none (CPU, double precision)"));
         stats.insert(QStringLiteral("threads"), threads);
-        stats.insert(QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced));
+        if (plain)
+            stats.insert(QStringLiteral("rays_traced"), static_cast<double>(referenceStats.raysTraced));
         printStats(stats);
     });
 }

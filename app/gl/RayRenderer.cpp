@@ -5,7 +5,9 @@
 #include "glcore/GlObjects.h"
 #include "glcore/GlProgram.h"
 #include "glcore/Readback.h"
+#include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
+#include "shader/ViewDefines.h"
 
 #include <algorithm>
 #include <array>
@@ -154,7 +156,7 @@ std::string RayRenderer::glVersion() const
 
 const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &features)
 {
-    const std::string defines = features.defines();
+    const std::string defines = features.defines() + viewDefines(m_view);
     if (const auto found = m_gl->programs.find(defines); found != m_gl->programs.end())
         return found->second;
     GlProgram program(m_gl->gl,
@@ -164,32 +166,79 @@ const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &
     return m_gl->programs.try_emplace(defines, std::move(program)).first->second;
 }
 
-void RayRenderer::setScene(const Scene &scene, bool specialize)
+void RayRenderer::selectProgram()
 {
-    ShaderFeatures features = specialize ? featuresFor(scene) : allFeatures(scene);
+    ShaderFeatures features = withEffects(m_specialize ? featuresFor(m_scene) : allFeatures(m_scene), m_effects);
     // A feature set whose queue grew before starts where it grew to (the bench and a
     // reloaded scene set the same scene again and again); still no more than this
     // scene's queue_size.
-    const std::string startingDefines = features.defines();
+    const std::string startingDefines = features.defines() + viewDefines(m_view);
     if (const auto grown = m_grownQueueEntries.find(startingDefines); grown != m_grownQueueEntries.end())
-        features.queueSize = std::max(features.queueSize, std::min(grown->second, scene.render.queueSize));
+        features.queueSize = std::max(features.queueSize, std::min(grown->second, m_scene.render.queueSize));
+    m_program = &programFor(features);
+    m_features = features;
+    m_startingDefines = startingDefines;
+}
+
+void RayRenderer::setScene(const Scene &scene, bool specialize)
+{
     // One buffer texture holds every texture and the skybox: past the GL's limit its
     // fetches would read zeros, a silently black sky.
     if (const std::size_t texels = packedTexelCount(scene); texels > m_maxTexels)
         throw GlError("the scene's textures and skybox have " + std::to_string(texels)
             + " texels; this GL's buffer textures hold at most " + std::to_string(m_maxTexels));
-    const TracerProgram &program = programFor(features); // may throw: keep the old scene then
     // Packing and copying the texels (megabytes for a skybox) is skipped when they are
     // the ones already uploaded: the bench sets one scene's variants over and over.
     const bool imagesChanged = !m_imagesUploaded || !sameImages(scene, m_scene);
+    Scene previous = std::move(m_scene);
+    const bool previousSpecialize = m_specialize;
     m_scene = scene;
-    m_features = features;
-    m_startingDefines = startingDefines;
-    m_program = &program;
+    m_specialize = specialize;
+    try {
+        selectProgram();
+    } catch (...) {
+        m_scene = std::move(previous); // a program that does not compile keeps the old scene
+        m_specialize = previousSpecialize;
+        throw;
+    }
     if (imagesChanged)
         uploadImages();
     m_imagesUploaded = true;
     uploadGeometry();
+    restartAccumulation();
+}
+
+void RayRenderer::setView(FrameView view)
+{
+    if (view == m_view)
+        return;
+    const FrameView previous = m_view;
+    m_view = view;
+    if (!m_program)
+        return; // no scene yet: setScene builds the program with the view
+    try {
+        selectProgram();
+    } catch (...) {
+        m_view = previous; // keep the program that works
+        throw;
+    }
+    restartAccumulation();
+}
+
+void RayRenderer::setEffects(const Effects &effects)
+{
+    if (effects == m_effects)
+        return;
+    const Effects previous = m_effects;
+    m_effects = effects;
+    if (!m_program)
+        return; // no scene yet: setScene builds the program with the effects
+    try {
+        selectProgram();
+    } catch (...) {
+        m_effects = previous;
+        throw;
+    }
     restartAccumulation();
 }
 

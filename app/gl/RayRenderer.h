@@ -8,6 +8,8 @@
 
 #include "context/GlProcResolver.h"
 #include "image/Image.h"
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 #include "scene/Scene.h"
 #include "shader/ShaderFeatures.h"
 
@@ -30,6 +32,17 @@ public:
     // every feature when specialize is false, and uploads scene, textures and skybox.
     // Throws GlError (with the compiler's log) or ShaderSourceError.
     void setScene(const Scene &scene, bool specialize = true);
+
+    // What the frames show (scene/FrameView.h, docs/views.md): another view than Shaded
+    // compiles its VIEW_* define in, and every frame then holds the view's raw data
+    // (views/ViewColours makes a picture of it). Kept across setScene.
+    void setView(FrameView view);
+    FrameView view() const { return m_view; }
+
+    // The effects switched off (scene/Effects.h): compiled out of the program
+    // (shader/EffectMask), as for a scene that never called for them. Kept across setScene.
+    void setEffects(const Effects &effects);
+    const Effects &effects() const { return m_effects; }
 
     // Moves the viewpoint without re-uploading images: geometry is re-packed relative
     // to the new camera position.
@@ -63,6 +76,9 @@ private:
     struct GlState;
 
     const TracerProgram &programFor(const ShaderFeatures &features);
+    // Picks the program for the scene, the effects and the view (and the queue entries a
+    // program of those features grew to before); throws what programFor throws.
+    void selectProgram();
     void uploadGeometry();
     void uploadImages();
     // One full-screen pass; true when some pixel wanted more queue entries than the
@@ -82,6 +98,9 @@ private:
     std::size_t m_maxTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
     Scene m_scene;
     ShaderFeatures m_features;
+    FrameView m_view = FrameView::Shaded;
+    Effects m_effects;
+    bool m_specialize = true;
     int m_passes = 0;
 };
 

@@ -18,8 +18,8 @@ using reference::PixelTracer;
 using PixelValue = std::function<glm::dvec3(PixelTracer &, int, int)>;
 
 // Fills every pixel with value(tracer, i, j) on `threads` workers, one PixelTracer each.
-Image traceRows(const Scene &scene, const Effects &effects, int width, int height, int threads,
-    const PixelValue &value, ReferenceStats *stats)
+Image traceRows(const Scene &scene, const Effects &effects, int width, int height, int threads, const PixelValue &value,
+    ReferenceStats *stats)
 {
     using namespace reference;
     Image image(width, height);
@@ -86,8 +86,7 @@ glm::dvec3 viewValue(FrameView view, PixelTracer &tracer, int i, int j)
 Image renderReference(const Scene &scene, int width, int height, int threads, ReferenceStats *stats)
 {
     return traceRows(
-        scene, {}, width, height, threads, [](PixelTracer &tracer, int i, int j) { return tracer.pixel(i, j); },
-        stats);
+        scene, {}, width, height, threads, [](PixelTracer &tracer, int i, int j) { return tracer.pixel(i, j); }, stats);
 }
 
 Image renderReferenceView(

@@ -80,7 +80,8 @@ Image colourView(FrameView view, const Image &data)
             else if (view == FrameView::Normals && value != glm::vec3(0.0f))
                 colour = 0.5f * value + 0.5f;
             else if (view == FrameView::Depth && value.r > 0.0f)
-                colour = glm::vec3(farthest > nearest ? 1.0f - 0.8f * (value.r - nearest) / (farthest - nearest) : 1.0f);
+                colour
+                    = glm::vec3(farthest > nearest ? 1.0f - 0.8f * (value.r - nearest) / (farthest - nearest) : 1.0f);
             else if (view == FrameView::ObjectId && value.r > 0.5f)
                 colour = objectColour(static_cast<int>(std::lround(value.r)) - 1);
             picture.set(x, y, colour);
