@@ -11,6 +11,7 @@
 #include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
+#include "views/ViewColours.h"
 #include "window/RayWindow.h"
 
 #include <QDir>
@@ -68,16 +69,19 @@ Image clamped(Image image)
     return image;
 }
 
-// The headless render (EGL, no X) of scene at width x height: what the window must show.
-// The EGL context is gone before any Qt context is made current (one current context
-// per thread with GLVND, docs/headless-gl.md).
-Image headlessRender(const Scene &scene, int width, int height)
+// The headless render (EGL, no X) of scene at width x height, in a view and with effects
+// off: what the window must show. The EGL context is gone before any Qt context is made
+// current (one current context per thread with GLVND, docs/headless-gl.md).
+Image headlessRender(
+    const Scene &scene, int width, int height, FrameView view = FrameView::Shaded, const Effects &effects = {})
 {
     auto context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
     Image image;
     {
         RayRenderer renderer(context->resolver());
         renderer.setScene(scene);
+        renderer.setView(view);
+        renderer.setEffects(effects);
         image = renderer.renderImage(width, height);
     }
     context->doneCurrent();
@@ -459,6 +463,101 @@ private slots:
         QCOMPARE(refused.count(), 1);
         qInfo("shown for an unwritable folder: %s", qPrintable(m_window->errorText()));
         QVERIFY(m_window->errorText().startsWith(QLatin1String("screenshot failed")));
+    }
+
+    void viewsAndEffectTogglesShowWhatTheHeadlessRendererTraces()
+    {
+        // Pass 0 at full resolution after each key: V, the cost heatmap (the picture
+        // views/ViewColours makes of the headless heatmap data); V three times more, the
+        // object ids; V, the picture again; F6, refraction off: the headless render
+        // without refraction. The bottom of the frame holds the key's message and is left
+        // out of the comparison (the top two thirds of it are compared).
+        const int w = deviceTestSize.width(), h = deviceTestSize.height();
+        Effects noRefraction;
+        noRefraction.refraction = false;
+        const Image heatmapData = headlessRender(m_scene, w, h, FrameView::Heatmap);
+        const Image heatmap = clamped(colourView(FrameView::Heatmap, heatmapData));
+        const Image ids = clamped(colourView(FrameView::ObjectId, headlessRender(m_scene, w, h, FrameView::ObjectId)));
+        const Image refractionOff = clamped(headlessRender(m_scene, w, h, FrameView::Shaded, noRefraction));
+        // Frames of the keys before the last one may be painted in between: only pass 0 of
+        // the state the keys lead to is taken.
+        QImage grabbed;
+        bool wanted = false;
+        FrameView wantedView = FrameView::Shaded;
+        Effects wantedEffects;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (wanted && grabbed.isNull() && window->frameView() == wantedView && window->effects() == wantedEffects
+                && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
+                grabbed = window->grabFramebuffer();
+        });
+        const auto check = [&](const char *name, const std::function<void()> &keys, const Image &expected,
+                               FrameView view, const Effects &effects) {
+            grabbed = QImage();
+            wantedView = view;
+            wantedEffects = effects;
+            wanted = true;
+            keys();
+            QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+            wanted = false;
+            const int rows = 2 * h / 3;
+            const Image shown = fromQImage(grabbed.copy(0, 0, w, rows));
+            Image top(w, rows);
+            std::copy_n(expected.pixels.begin(), top.pixels.size(), top.pixels.begin());
+            const ImageDifference d = compareImages(shown, top, eightBitTolerance);
+            qInfo("%s: window vs headless: %s", name, d.summary().c_str());
+            if (d.fractionOver > 0.0)
+                test::saveFailedComparison(QString::fromLatin1(name), shown, top);
+            QVERIFY2(d.fractionOver == 0.0, name);
+        };
+        check("heatmap", [&] { QTest::keyClick(m_window.get(), Qt::Key_V); }, heatmap, FrameView::Heatmap, {});
+        QCOMPARE(m_window->frameView(), FrameView::Heatmap);
+        QCOMPARE(m_window->heatmapTotals().total(), heatmapTotals(heatmapData).total());
+        check("object-id",
+            [&] {
+                for (int k = 0; k < 3; ++k)
+                    QTest::keyClick(m_window.get(), Qt::Key_V);
+            },
+            ids, FrameView::ObjectId, {});
+        QCOMPARE(m_window->frameView(), FrameView::ObjectId);
+        check(
+            "refraction-off",
+            [&] {
+                QTest::keyClick(m_window.get(), Qt::Key_V);
+                QTest::keyClick(m_window.get(), Qt::Key_F6);
+            },
+            refractionOff, FrameView::Shaded, noRefraction);
+        QCOMPARE(m_window->frameView(), FrameView::Shaded);
+        QVERIFY(!m_window->effects().refraction);
+        check("refraction-on", [&] { QTest::keyClick(m_window.get(), Qt::Key_F6); }, clamped(m_expected),
+            FrameView::Shaded, {});
+        QVERIFY(m_window->effects() == Effects {});
+    }
+
+    void heatmapOverlayShowsTheLegendAndTotals()
+    {
+        // Also README's picture: docs/images/window_heatmap.png comes from here.
+        QImage converged;
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
+            if (window->frameView() == FrameView::Heatmap && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        m_window->setOverlayVisible(true);
+        m_window->setFrameView(FrameView::Heatmap);
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        QVERIFY(m_window->heatmapTotals().queueRays >= 640 * 480);
+        // The legend's bar in the bottom-right corner runs from the ramp's black to its
+        // pale yellow (device pixels: at the scale of the screen).
+        const int w = static_cast<int>(640 / m_dpr), h = static_cast<int>(480 / m_dpr);
+        const int barWidth = std::min(240, w / 3), barY = h - 12 - 28 + 6; // as RayWindowViews draws it
+        const auto device = [this](int logicalX, int logicalY) {
+            return QPoint(static_cast<int>(logicalX * m_dpr), static_cast<int>(logicalY * m_dpr));
+        };
+        const QColor left = converged.pixelColor(device(w - barWidth - 12 + 1, barY));
+        const QColor right = converged.pixelColor(device(w - 12 - 2, barY));
+        qInfo("legend from %s to %s", qPrintable(left.name()), qPrintable(right.name()));
+        QVERIFY(left.lightness() < 40);
+        QVERIFY(right.lightness() > 200);
+        QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_heatmap.png")));
     }
 
     void escapeLeavesTrackingThenFullscreenThenQuits()

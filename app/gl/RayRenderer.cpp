@@ -391,4 +391,16 @@ bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height)
     return true;
 }
 
+Image RayRenderer::accumulatedImage()
+{
+    const std::optional<Framebuffer> &accumulation = m_gl->accumulation;
+    if (!accumulation || m_passes == 0)
+        return {};
+    const GlFunctions &gl = m_gl->gl;
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation->name());
+    Image image = readColorBuffer(gl, accumulation->width(), accumulation->height());
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return image;
+}
+
 } // namespace rt

@@ -64,6 +64,9 @@ public:
     // Shows the mean of the passes so far again, without tracing another (a converged
     // window repainting its overlay). False when nothing is accumulated.
     bool showAccumulation(unsigned framebuffer, int width, int height);
+    // The running mean itself, at the render size, top row first (empty before a pass):
+    // the teaching views' data for views/ViewColours, and the accuracy panel's frames.
+    Image accumulatedImage();
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
 

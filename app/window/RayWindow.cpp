@@ -151,6 +151,7 @@ void RayWindow::paintGL()
     if (isConverged()) {
         try {
             m_renderer->showAccumulation(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height());
+            paintViewPicture();
         } catch (const std::exception &e) {
             showError(QString::fromStdString(e.what()));
         }
@@ -170,6 +171,7 @@ void RayWindow::paintGL()
         }
         m_renderer->drawProgressive(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height(),
             m_renderSize.width(), m_renderSize.height());
+        paintViewPicture();
     } catch (const std::exception &e) {
         // Nothing more is requested: a failing draw must not become a busy loop of errors.
         showError(QString::fromStdString(e.what()));
@@ -552,7 +554,7 @@ void RayWindow::saveScreenshot()
     }
     doneCurrent();
     try {
-        writeImage(path.toStdString(), image);
+        writeImage(path.toStdString(), colourView(m_renderer->view(), image));
     } catch (const ImageError &e) {
         showError(tr("screenshot failed: %1").arg(QString::fromStdString(e.what())));
         return;

@@ -25,8 +25,11 @@
 // The user-facing description of every control is docs/ray-window.md.
 #pragma once
 
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 #include "scene/Scene.h"
 #include "ui/KeyBindings.h"
+#include "views/ViewColours.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
@@ -42,6 +45,8 @@
 #include <QSurfaceFormat>
 
 #include <memory>
+
+class QPainter;
 
 namespace rt {
 
@@ -98,6 +103,14 @@ public:
     // Whether the picture has all its passes: paintGL then shows it without tracing.
     bool isConverged() const;
 
+    // The teaching view shown (V steps through them) and the effects switched off
+    // (F5-F8): docs/views.md. Both are the renderer's, kept across scenes.
+    void setFrameView(FrameView view);
+    FrameView frameView() const;
+    const Effects &effects() const;
+    // The heatmap's totals of the last frame drawn in that view.
+    const HeatmapTotals &heatmapTotals() const { return m_heatmapTotals; }
+
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
 
@@ -152,6 +165,15 @@ private:
 
     void bindKeys();
 
+    // Teaching views and effect toggles (RayWindowViews.cpp).
+    static QString viewName(FrameView view);
+    void stepView();
+    void toggleEffect(bool Effects::*effect, const char *name);
+    // The view's picture over the traced frame (the renderer traced its raw data).
+    void paintViewPicture();
+    QStringList viewSection() const;
+    void paintHeatmapLegend(QPainter &painter) const;
+
     void saveScreenshot();
     void paintOverlay();
     // The info overlay's sections, top to bottom (RayWindowOverlay.cpp).
@@ -192,6 +214,7 @@ private:
     bool m_timeNextFrame = false; // false right after a new program: LLVM compiles on first draw
     double m_lastFrameMs = 0.0;
     double m_renderScale = 1.0;
+    HeatmapTotals m_heatmapTotals;
     QSize m_renderSize, m_deviceSize;
 };
 

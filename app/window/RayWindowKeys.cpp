@@ -66,6 +66,21 @@ void RayWindow::bindKeys()
         QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](bool) { changeQuality(0, +1); });
     k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
         QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](bool) { changeQuality(0, -1); });
+    k.addPress({Qt::Key_V}, QT_TRANSLATE_NOOP("rt::RayWindow", "V"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next view: picture, cost heatmap, normals, depth, object id"),
+        [this](bool) { stepView(); });
+    k.addPress({Qt::Key_F5}, QT_TRANSLATE_NOOP("rt::RayWindow", "F5"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reflection on / off (all secondary rays)"),
+        [this](bool) { toggleEffect(&Effects::reflection, QT_TRANSLATE_NOOP("rt::RayWindow", "reflection")); });
+    k.addPress({Qt::Key_F6}, QT_TRANSLATE_NOOP("rt::RayWindow", "F6"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "refraction on / off (glass reflects as a mirror)"),
+        [this](bool) { toggleEffect(&Effects::refraction, QT_TRANSLATE_NOOP("rt::RayWindow", "refraction")); });
+    k.addPress({Qt::Key_F7}, QT_TRANSLATE_NOOP("rt::RayWindow", "F7"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "shadows on / off"),
+        [this](bool) { toggleEffect(&Effects::shadows, QT_TRANSLATE_NOOP("rt::RayWindow", "shadows")); });
+    k.addPress({Qt::Key_F8}, QT_TRANSLATE_NOOP("rt::RayWindow", "F8"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "local term on / off (ambient, diffuse, specular)"),
+        [this](bool) { toggleEffect(&Effects::local, QT_TRANSLATE_NOOP("rt::RayWindow", "local term")); });
     k.addPress({Qt::Key_N}, QT_TRANSLATE_NOOP("rt::RayWindow", "N, Shift+N"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous scene in scenes/"),
         [this](bool shifted) { stepScene(shifted); });

@@ -66,7 +66,7 @@ QStringList RayWindow::settingsSection() const
 
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + QStringList {tr("F1 help")};
+    return gallerySection() + frameSection() + settingsSection() + viewSection() + QStringList {tr("F1 help")};
 }
 
 void RayWindow::paintOverlay()
@@ -89,6 +89,8 @@ void RayWindow::paintOverlay()
     if (!m_error.isEmpty())
         bottom << m_error.split(QLatin1Char('\n'));
     overlay.addBottom(bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100));
+    if (m_overlayVisible && !m_helpVisible)
+        paintHeatmapLegend(painter);
 }
 
 } // namespace rt
