@@ -231,6 +231,47 @@ private slots:
         QVERIFY(compareImages(pictures[0], pictures[1], 0.0).fractionOver <= 0.005);
     }
 
+    void cameraOfAKeptViewIsTheCameraTraced()
+    {
+        // --camera VIEW traces the scene through VIEW's camera: the same image as the scene
+        // file with that camera written in (docs/cli.md, "Kept views").
+        const QString view = output(QStringLiteral("kept.view.json"));
+        const QByteArray camera
+            = R"({"position": [1.5, 0.8, 3.6], "target": [0, 0.1, 0], "up": [0, 1, 0], "fov_y": 50})";
+        QFile viewFile(view);
+        QVERIFY(viewFile.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        viewFile.write(R"({"version": 1, "camera": )" + camera + "}");
+        viewFile.close();
+        QFile sceneFile(test::scenesDir() + QStringLiteral("/glass_ball.json"));
+        QVERIFY(sceneFile.open(QIODevice::ReadOnly));
+        QJsonObject scene = QJsonDocument::fromJson(sceneFile.readAll()).object();
+        scene.insert(QStringLiteral("camera"), QJsonDocument::fromJson(camera).object());
+        const QString moved = output(QStringLiteral("glass_ball_moved.json"));
+        QFile movedFile(moved);
+        QVERIFY(movedFile.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        movedFile.write(QJsonDocument(scene).toJson());
+        movedFile.close();
+
+        const QString viaView = output(QStringLiteral("via-view.exr")),
+                      viaScene = output(QStringLiteral("via-scene.exr"));
+        Run run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+            QStringLiteral("--camera"), view, QStringLiteral("-o"), viaView, QStringLiteral("--size"),
+            QStringLiteral("40x30")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        run = raytrace({QStringLiteral("--render"), moved, QStringLiteral("-o"), viaScene, QStringLiteral("--size"),
+            QStringLiteral("40x30")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        QCOMPARE(compareImages(readImage(viaView.toStdString(), 64), readImage(viaScene.toStdString(), 64), 0.0).maxAbs,
+            0.0);
+
+        // A file without a camera: exit 2, the file named.
+        run = raytrace({QStringLiteral("--render"), test::scenesDir() + QStringLiteral("/glass_ball.json"),
+            QStringLiteral("--camera"), viaScene, QStringLiteral("-o"), viaView, QStringLiteral("--size"),
+            QStringLiteral("8x8")});
+        QCOMPARE(run.status, 2);
+        QVERIFY2(run.err.contains(QStringLiteral("via-scene.exr")), qPrintable(run.err));
+    }
+
     void osmesaBackendRenders()
     {
         const QString out = output(QStringLiteral("osmesa.png"));

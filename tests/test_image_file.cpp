@@ -6,6 +6,7 @@
 #include "image/ImageFile.h"
 #include "image/ImageHeader.h"
 #include "image/MetadataStripping.h"
+#include "image/PngText.h"
 #include "support/TestSupport.h"
 
 #include <QDir>
@@ -151,6 +152,39 @@ private slots:
     }
 
     // The 368-byte PNG that took OpenImageIO 5 s and 1.9 GB: its tEXt chunk claims 1.7 GB.
+    void pngKeepsItsTextForReadPngText()
+    {
+        // A screenshot's kept view: written through OpenImageIO, read back chunk by chunk.
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("text.png")).toStdString();
+        const std::string json = R"({"camera": {"fov_y": 45.5, "position": [1e-17, 2, 3]}})";
+        writeImage(path, Image(4, 3), {{"raytrace:view", json}});
+        QVERIFY(isPngFile(path));
+        QCOMPARE(readPngText(path, "raytrace:view"), std::optional<std::string>(json));
+        QCOMPARE(readPngText(path, "raytrace:other"), std::optional<std::string>());
+        QCOMPARE(readImage(path, 16).width, 4); // the pixels read as before
+
+        // Cut inside a chunk: refused with the file's name, not read past the end.
+        QFile file(QString::fromStdString(path));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray bytes = file.readAll();
+        file.close();
+        const std::string cut = dir.filePath(QStringLiteral("cut.png")).toStdString();
+        QFile out(QString::fromStdString(cut));
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(bytes.left(bytes.indexOf("tEXt") + 10));
+        out.close();
+        try {
+            readPngText(cut, "raytrace:view");
+            QFAIL("a cut PNG was read");
+        } catch (const ImageError &e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("cut.png")), e.what());
+        }
+        // The tEXt chunk that claims 1.7 GB in a 368-byte file.
+        QVERIFY_EXCEPTION_THROWN(
+            readPngText(regressionFile("png-text-chunk-claims-1.7-GB.png").toStdString(), "raytrace:view"), ImageError);
+    }
+
     void pngChunkPastTheEndOfTheFileIsRefusedBeforeDecoding()
     {
         const QString message = refusal(regressionFile("png-text-chunk-claims-1.7-GB.png"));

@@ -9,6 +9,7 @@
 #include "image/ImageCompare.h"
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
+#include "scene/KeptView.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 #include "views/ViewColours.h"
@@ -470,8 +471,8 @@ private slots:
         // Pass 0 at full resolution after each key: V, the cost heatmap (the picture
         // views/ViewColours makes of the headless heatmap data); V three times more, the
         // object ids; V, the picture again; F6, refraction off: the headless render
-        // without refraction. The bottom of the frame holds the key's message and is left
-        // out of the comparison (the top two thirds of it are compared).
+        // without refraction. The bottom of the frame holds the key's message (two lines of
+        // twice the size at QT_SCALE_FACTOR 2) and is left out: the top half is compared.
         const int w = deviceTestSize.width(), h = deviceTestSize.height();
         Effects noRefraction;
         noRefraction.refraction = false;
@@ -482,13 +483,16 @@ private slots:
         // Frames of the keys before the last one may be painted in between: only pass 0 of
         // the state the keys lead to is taken.
         QImage grabbed;
+        HeatmapTotals grabbedTotals;
         bool wanted = false;
         FrameView wantedView = FrameView::Shaded;
         Effects wantedEffects;
         openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
             if (wanted && grabbed.isNull() && window->frameView() == wantedView && window->effects() == wantedEffects
-                && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
+                && window->accumulatedPasses() == 1 && window->renderScale() == 1.0) {
                 grabbed = window->grabFramebuffer();
+                grabbedTotals = window->heatmapTotals();
+            }
         });
         const auto check = [&](const char *name, const std::function<void()> &keys, const Image &expected,
                                FrameView view, const Effects &effects) {
@@ -499,7 +503,7 @@ private slots:
             keys();
             QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
             wanted = false;
-            const int rows = 2 * h / 3;
+            const int rows = h / 2;
             const Image shown = fromQImage(grabbed.copy(0, 0, w, rows));
             Image top(w, rows);
             std::copy_n(expected.pixels.begin(), top.pixels.size(), top.pixels.begin());
@@ -511,7 +515,7 @@ private slots:
         };
         check("heatmap", [&] { QTest::keyClick(m_window.get(), Qt::Key_V); }, heatmap, FrameView::Heatmap, {});
         QCOMPARE(m_window->frameView(), FrameView::Heatmap);
-        QCOMPARE(m_window->heatmapTotals().total(), heatmapTotals(heatmapData).total());
+        QCOMPARE(grabbedTotals.total(), heatmapTotals(heatmapData).total());
         check("object-id",
             [&] {
                 for (int k = 0; k < 3; ++k)
@@ -558,6 +562,50 @@ private slots:
         QVERIFY(left.lightness() < 40);
         QVERIFY(right.lightness() > 200);
         QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_heatmap.png")));
+    }
+
+    void keptViewAndScreenshotReproduceTheFrameHeadless()
+    {
+        // Orbit away from the scene's camera, then C and P: both files carry the window's
+        // camera exactly, and the headless render through it (what --render --camera does)
+        // is the screenshot within its 8-bit rounding, as screenshotIsTheTracedFrameAtDeviceSize.
+        QTemporaryDir folder;
+        openWindow(m_scene, QString(), m_testSize);
+        m_window->setScreenshotFolder(folder.path());
+        const QPoint start(m_testSize.width() / 4, m_testSize.height() / 2);
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, start);
+        for (int step = 1; step <= 4; ++step)
+            QTest::mouseMove(m_window.get(), start + QPoint(10 * step, 4 * step));
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(40, 16));
+        const Camera shown = m_window->orbitCamera().camera();
+        QVERIFY(glm::length(shown.position - m_scene.camera.position) > 0.1);
+
+        QSignalSpy kept(m_window.get(), &RayWindow::viewKept);
+        QSignalSpy saved(m_window.get(), &RayWindow::screenshotSaved);
+        QTest::keyClick(m_window.get(), Qt::Key_C);
+        QTest::keyClick(m_window.get(), Qt::Key_P);
+        QCOMPARE(kept.count(), 1);
+        QCOMPARE(saved.count(), 1);
+        for (const QString &path : {kept.first().first().toString(), saved.first().first().toString()}) {
+            Camera read;
+            try {
+                read = loadKeptViewCamera(path.toStdString());
+            } catch (const std::exception &e) {
+                QFAIL(e.what());
+            }
+            QCOMPARE(read.position, shown.position);
+            QCOMPARE(read.target, shown.target);
+            QCOMPARE(read.up, shown.up);
+            QCOMPARE(read.fovYDegrees, shown.fovYDegrees);
+        }
+        const std::string screenshot = saved.first().first().toString().toStdString();
+        m_window.reset(); // one current context per thread: the window's goes first
+        Scene moved = m_scene;
+        moved.camera = shown;
+        const Image headless = clamped(headlessRender(moved, deviceTestSize.width(), deviceTestSize.height()));
+        const ImageDifference d = compareImages(readImage(screenshot, 4096), headless, 0.5 / 255.0 + 1e-6);
+        qInfo("screenshot vs headless render through its kept camera: %s", d.summary().c_str());
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
     }
 
     void escapeLeavesTrackingThenFullscreenThenQuits()

@@ -492,6 +492,29 @@ private slots:
         QCOMPARE(shown.spheres[0].radius, 1.0);
     }
 
+    void keptViewCameraFollowsTheCameraRules()
+    {
+        // A kept view's camera is read by the scene format's camera rules.
+        const Camera camera = parseViewCamera(
+            R"({"version": 1, "camera": {"position": [0.1, 2, 8], "target": [0, 0.8, 0], "up": [0, 1, 0],
+                "fov_y": 37.5}, "size": [640, 480], "scene": "x.json", "render": {}})",
+            "view.json");
+        QCOMPARE(camera.position, glm::dvec3(0.1, 2, 8));
+        QCOMPARE(camera.fovYDegrees, 37.5);
+        const auto refusal = [](const char *json) {
+            try {
+                parseViewCamera(json, "view.json");
+            } catch (const SceneError &e) {
+                return std::string(e.what());
+            }
+            return std::string("accepted");
+        };
+        QCOMPARE(refusal(R"({"camera": {"position": [0, 0, 0], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45}})"),
+            std::string("view.json: camera.target: must differ from camera.position"));
+        QVERIFY(refusal(R"({"size": [1, 1]})").find("view.json: camera") != std::string::npos);
+        QVERIFY(refusal(R"({"camera": {}, "lights": []})").find("lights") != std::string::npos);
+    }
+
     void sampleSceneLoads_data()
     {
         QTest::addColumn<QString>("file");

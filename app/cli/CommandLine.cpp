@@ -43,6 +43,9 @@ struct Parser {
     QCommandLineOption effectsOff {QStringLiteral("effects-off"),
         QStringLiteral("Trace without these effects: reflection, refraction, shadows, local (docs/views.md)."),
         QStringLiteral("LIST")};
+    QCommandLineOption camera {QStringLiteral("camera"),
+        QStringLiteral("Trace through the camera of FILE: a kept view (.json) or a screenshot (.png) (docs/cli.md)."),
+        QStringLiteral("FILE")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -60,7 +63,7 @@ struct Parser {
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, view,
-            effectsOff, help, version});
+            effectsOff, camera, help, version});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -102,7 +105,8 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.view, &p.effectsOff})
+    for (const auto *notBench :
+        {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.view, &p.effectsOff, &p.camera})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -181,7 +185,8 @@ CliOptions parseCommandLine(const QStringList &arguments)
     const QStringList positional = p.parser.positionalArguments();
 
     if (!render && !reference) {
-        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.view, &p.effectsOff})
+        for (const auto *headlessOnly :
+            {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.view, &p.effectsOff, &p.camera})
             if (p.parser.isSet(*headlessOnly))
                 throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
         if (positional.size() > 1)
@@ -219,6 +224,11 @@ CliOptions parseCommandLine(const QStringList &arguments)
         if (!view)
             throw UsageError("--view is shaded, heatmap, normals, depth or id, got \"" + name + "\"");
         options.view = *view;
+    }
+    if (p.parser.isSet(p.camera)) {
+        options.cameraPath = p.parser.value(p.camera).toStdString();
+        if (options.cameraPath.empty())
+            throw UsageError("--camera needs a file");
     }
     if (p.parser.isSet(p.effectsOff)) {
         const QStringList names = p.parser.value(p.effectsOff).split(QLatin1Char(','), Qt::SkipEmptyParts);

@@ -32,6 +32,7 @@ struct CliOptions {
     int threads = 0; // CPU reference: 0 = all cores
     FrameView view = FrameView::Shaded; // --view NAME (docs/views.md)
     Effects effects; // --effects-off LIST (docs/views.md, "Effect toggles")
+    std::string cameraPath; // --camera FILE: a kept view's camera instead of the scene's
     std::string language; // --lang zh_CN|en: the window's language; empty: the locale's
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.

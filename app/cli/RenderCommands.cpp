@@ -5,6 +5,7 @@
 #include "image/ImageFile.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/BuiltinScene.h"
+#include "scene/KeptView.h"
 #include "scene/SceneLoader.h"
 #include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
@@ -103,6 +104,8 @@ int withScene(const CliOptions &options, const std::function<void(const Scene &)
     Scene scene;
     try {
         scene = loadSceneOrBuiltin(options.scenePath);
+        if (!options.cameraPath.empty())
+            scene.camera = loadKeptViewCamera(options.cameraPath);
     } catch (const SceneError &e) {
         return fail(2, e.what());
     }

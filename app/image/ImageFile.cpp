@@ -86,6 +86,11 @@ bool canWriteImageFormat(const std::string &path)
 
 void writeImage(const std::string &path, const Image &image)
 {
+    writeImage(path, image, {});
+}
+
+void writeImage(const std::string &path, const Image &image, const ImageText &text)
+{
     if (image.empty())
         throw ImageError("refusing to write an empty image to " + path);
     configureOpenImageIO();
@@ -95,6 +100,8 @@ void writeImage(const std::string &path, const Image &image)
     if (!output)
         throw ImageError("cannot write image " + path + ": unknown format (" + OIIO::geterror() + ")");
     OIIO::ImageSpec spec(image.width, image.height, 3, keepFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+    for (const auto &[keyword, value] : text)
+        spec.attribute(keyword, value);
     if (!output->open(path, spec))
         throw ImageError("cannot write image " + path + ": " + output->geterror());
     bool ok = true;

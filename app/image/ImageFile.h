@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace rt {
 
@@ -30,6 +32,10 @@ Image readImage(const std::string &path, int maxSide);
 // Writes by the extension: .png 8-bit clamped to [0, 1], no gamma; .exr 32-bit float,
 // unclamped; any other extension OpenImageIO writes, as it converts. Throws ImageError.
 void writeImage(const std::string &path, const Image &image);
+// The same, with text stored in the file beside the pixels (keyword, text; a PNG keeps
+// each in a tEXt chunk, read back with PngText.h): a screenshot's camera and settings.
+using ImageText = std::vector<std::pair<std::string, std::string>>;
+void writeImage(const std::string &path, const Image &image, const ImageText &text);
 
 // Whether writeImage knows a format for path's extension (checked before long renders).
 bool canWriteImageFormat(const std::string &path);

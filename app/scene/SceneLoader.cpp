@@ -319,6 +319,9 @@ public:
     }
 
     Scene read(const QByteArray &json);
+    // A kept view (docs/cli.md, --camera): an object with the scene format's "camera",
+    // and what the window wrote beside it ("version", "render", "size", "scene"), unread.
+    Camera readView(const QByteArray &json);
     // The "skybox" key's value: a folder next to the scene, else a bundled skybox.
     CubeMap loadSkybox(const QString &name);
 
@@ -831,6 +834,18 @@ Scene loadSceneFile(const std::string &path)
     if (file.error() != QFileDevice::NoError)
         throw SceneError(path, "", "cannot read: " + file.errorString().toStdString());
     return parseScene(json, path, info.path().toStdString());
+}
+
+Camera SceneReader::readView(const QByteArray &json)
+{
+    const QJsonObject root = parseDocument(json);
+    checkKeys(root, "", {"version", "camera", "render", "size", "scene"});
+    return readCamera(required(root, "camera", ""), "camera");
+}
+
+Camera parseViewCamera(const QByteArray &json, const std::string &fileName)
+{
+    return SceneReader(fileName, ".").readView(json);
 }
 
 Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir)

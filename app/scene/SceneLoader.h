@@ -39,6 +39,11 @@ private:
 // resolved against the file's folder. Throws SceneError.
 Scene loadSceneFile(const std::string &path);
 
+// The camera of a kept view (the window's C key, a screenshot's metadata, --camera): a
+// JSON object with a "camera" as the scene format has it, checked by the same rules.
+// Throws SceneError naming fileName and the JSON path.
+Camera parseViewCamera(const QByteArray &json, const std::string &fileName);
+
 // Validates JSON text already in memory (the built-in scene); fileName names it in
 // messages, baseDir resolves relative skybox and texture paths. Throws SceneError.
 Scene parseScene(const QByteArray &json, const std::string &fileName, const std::string &baseDir);

@@ -3,6 +3,7 @@
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
+#include "scene/KeptView.h"
 #include "scene/RenderSettingRanges.h"
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
@@ -10,6 +11,7 @@
 #include <QCursor>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QKeyEvent>
@@ -546,6 +548,12 @@ void RayWindow::saveScreenshot()
     Image image;
     makeCurrent();
     try {
+        // The camera shown now, even if no frame has been painted since it moved: it is
+        // the one the screenshot's metadata names.
+        if (m_cameraChanged) {
+            m_renderer->setCamera(m_camera.camera());
+            m_cameraChanged = false;
+        }
         image = m_renderer->renderImage(device.width(), device.height());
     } catch (const std::exception &e) {
         doneCurrent();
@@ -554,13 +562,35 @@ void RayWindow::saveScreenshot()
     }
     doneCurrent();
     try {
-        writeImage(path.toStdString(), colourView(m_renderer->view(), image));
+        // The view travels with the picture (docs/cli.md, "Kept views"): --camera reads it.
+        const QByteArray view = keptViewJson(
+            m_camera.camera(), m_scene.render, device.width(), device.height(), m_scenePath.toStdString());
+        writeImage(path.toStdString(), colourView(m_renderer->view(), image), {{keptViewKeyword, view.toStdString()}});
     } catch (const ImageError &e) {
         showError(tr("screenshot failed: %1").arg(QString::fromStdString(e.what())));
         return;
     }
     showMessage(tr("saved %1").arg(path));
     emit screenshotSaved(path);
+}
+
+QString RayWindow::keepView()
+{
+    const QSize device = size() * devicePixelRatio();
+    const QString folder = m_screenshotFolder.isEmpty() ? QDir::currentPath() : m_screenshotFolder;
+    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+    const QString base = m_scenePath.isEmpty() ? QStringLiteral("builtin") : QFileInfo(m_scenePath).completeBaseName();
+    const QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.view.json").arg(base, stamp));
+    QFile file(path);
+    const QByteArray view
+        = keptViewJson(m_camera.camera(), m_scene.render, device.width(), device.height(), m_scenePath.toStdString());
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(view) != view.size()) {
+        showError(tr("keeping the view failed: %1: %2").arg(path, file.errorString()));
+        return {};
+    }
+    showMessage(tr("view kept in %1 (raytrace --render SCENE --camera FILE)").arg(path));
+    emit viewKept(path);
+    return path;
 }
 
 void RayWindow::showMessage(const QString &message)

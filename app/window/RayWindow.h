@@ -116,6 +116,8 @@ public:
 
 signals:
     void screenshotSaved(const QString &path);
+    // Key C wrote the camera, settings and size to path (scene/KeptView.h).
+    void viewKept(const QString &path);
     // Something was refused (a reload, a scene switch, a screenshot); message says why
     // and stays on screen until a scene is shown.
     void errorShown(const QString &message);
@@ -175,6 +177,8 @@ private:
     void paintHeatmapLegend(QPainter &painter) const;
 
     void saveScreenshot();
+    // Writes the kept view beside the screenshots; its path, or empty when it failed.
+    QString keepView();
     void paintOverlay();
     // The info overlay's sections, top to bottom (RayWindowOverlay.cpp).
     QStringList gallerySection() const;

@@ -88,6 +88,9 @@ void RayWindow::bindKeys()
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"), [this](bool shifted) { stepSkybox(shifted); });
     k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](bool) { saveScreenshot(); });
+    k.addPress({Qt::Key_C}, QT_TRANSLATE_NOOP("rt::RayWindow", "C"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "keep this view: camera and settings to a .view.json (--camera)"),
+        [this](bool) { keepView(); });
     k.addPress({Qt::Key_I}, QT_TRANSLATE_NOOP("rt::RayWindow", "I"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "info overlay on / off"),
         [this](bool) { setOverlayVisible(!m_overlayVisible); });
