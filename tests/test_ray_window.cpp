@@ -89,6 +89,16 @@ Image headlessRender(
     return image;
 }
 
+// The w x h pixels of image from (x, y).
+Image crop(const Image &image, int x, int y, int w, int h)
+{
+    Image part(w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            part.set(i, j, image.at(x + i, y + j));
+    return part;
+}
+
 double horizontalAngle(glm::dvec3 a, glm::dvec3 b)
 {
     a.y = 0.0;
@@ -562,6 +572,75 @@ private slots:
         QVERIFY(left.lightness() < 40);
         QVERIFY(right.lightness() > 200);
         QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_heatmap.png")));
+    }
+
+    void splitShowsPhongLeftAndRayTracingRight()
+    {
+        // X: left of the divider the headless render in the document's Phong mode, right
+        // the ray-traced one, both pass 0 (the top half, away from the key's message, and
+        // 3 device pixels either side of the divider's line are left out). Dragging the
+        // divider moves it and does not orbit the view.
+        const int w = deviceTestSize.width(), h = deviceTestSize.height();
+        Scene phong = m_scene;
+        phong.render.shading = Shading::Phong;
+        const Image phongImage = clamped(headlessRender(phong, w, h));
+        QImage grabbed;
+        bool wanted = false;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (wanted && grabbed.isNull() && window->splitPosition() >= 0.0 && window->accumulatedPasses() == 1
+                && window->renderScale() == 1.0)
+                grabbed = window->grabFramebuffer();
+        });
+        wanted = true;
+        QTest::keyClick(m_window.get(), Qt::Key_X);
+        QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+        QCOMPARE(m_window->splitPosition(), 0.5);
+        const Image shown = fromQImage(grabbed);
+        const int side = w / 2 - 3;
+        const struct {
+            const char *name;
+            int x;
+            const Image &expected;
+        } halves[] = {{"split-phong-left", 0, phongImage}, {"split-raytrace-right", w - side, clamped(m_expected)}};
+        for (const auto &half : halves) {
+            const Image part = crop(shown, half.x, 0, side, h / 2);
+            const Image expected = crop(half.expected, half.x, 0, side, h / 2);
+            const ImageDifference d = compareImages(part, expected, eightBitTolerance);
+            qInfo("%s: %s", half.name, d.summary().c_str());
+            if (d.fractionOver > 0.0)
+                test::saveFailedComparison(QString::fromLatin1(half.name), part, expected);
+            QVERIFY2(d.fractionOver == 0.0, half.name);
+        }
+        // The two sides differ: the glass and mirror balls are black on the Phong side.
+        QVERIFY(compareImages(phongImage, clamped(m_expected), 0.1).fractionOver > 0.01);
+
+        const Camera before = m_window->orbitCamera().camera();
+        const QPoint divider(m_testSize.width() / 2, m_testSize.height() / 4);
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, divider);
+        for (int step = 1; step <= 4; ++step)
+            QTest::mouseMove(m_window.get(), divider + QPoint(m_testSize.width() / 16 * step, 0));
+        QTest::mouseRelease(
+            m_window.get(), Qt::LeftButton, Qt::NoModifier, divider + QPoint(m_testSize.width() / 4, 0));
+        QVERIFY2(std::abs(m_window->splitPosition() - 0.75) <= 1.0 / m_testSize.width(),
+            qPrintable(QString::number(m_window->splitPosition())));
+        QCOMPARE(m_window->orbitCamera().camera().position, before.position);
+        QTest::keyClick(m_window.get(), Qt::Key_X);
+        QVERIFY(m_window->splitPosition() < 0.0);
+    }
+
+    void splitOverlaySaysWhyGlassAndMirrorsAreDark()
+    {
+        // Also README's picture: docs/images/window_split.png comes from here.
+        QImage converged;
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
+            if (window->splitPosition() >= 0.0 && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        m_window->setOverlayVisible(true);
+        m_window->setSplit(0.5);
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        QVERIFY(m_window->infoLines().join(QLatin1Char('\n')).contains(QStringLiteral("phong_factor 0")));
+        QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_split.png")));
     }
 
     void keptViewAndScreenshotReproduceTheFrameHeadless()

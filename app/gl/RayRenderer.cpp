@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -376,15 +377,22 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
 
 bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height)
 {
+    return showAccumulation(framebuffer, width, height, 0.0, 1.0);
+}
+
+bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height, double fromX, double toX)
+{
     const std::optional<Framebuffer> &accumulation = m_gl->accumulation;
     if (!accumulation || m_passes == 0)
         return false;
     // Scaled (bilinear) when the internal resolution is below the window's.
     const GlFunctions &gl = m_gl->gl;
     const int renderWidth = accumulation->width(), renderHeight = accumulation->height();
+    const auto column = [](double fraction, int size) { return static_cast<int>(std::lround(fraction * size)); };
     gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation->name());
     gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    gl.glBlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+    gl.glBlitFramebuffer(column(fromX, renderWidth), 0, column(toX, renderWidth), renderHeight, column(fromX, width), 0,
+        column(toX, width), height, GL_COLOR_BUFFER_BIT,
         renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.check("showing the accumulated frame");

@@ -64,6 +64,9 @@ public:
     // Shows the mean of the passes so far again, without tracing another (a converged
     // window repainting its overlay). False when nothing is accumulated.
     bool showAccumulation(unsigned framebuffer, int width, int height);
+    // The same for the columns from fromX to toX (fractions of the width) only: the
+    // window's split comparison shows two renderers' images side by side.
+    bool showAccumulation(unsigned framebuffer, int width, int height, double fromX, double toX);
     // The running mean itself, at the render size, top row first (empty before a pass):
     // the teaching views' data for views/ViewColours, and the accuracy panel's frames.
     Image accumulatedImage();

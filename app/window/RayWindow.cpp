@@ -88,6 +88,7 @@ void RayWindow::releaseGL()
     if (!m_renderer)
         return;
     makeCurrent();
+    m_phongRenderer.reset();
     m_renderer.reset();
     doneCurrent();
 }
@@ -153,7 +154,9 @@ void RayWindow::paintGL()
     if (isConverged()) {
         try {
             m_renderer->showAccumulation(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height());
+            showSplitPart();
             paintViewPicture();
+            paintSplitDivider();
         } catch (const std::exception &e) {
             showError(QString::fromStdString(e.what()));
         }
@@ -171,9 +174,12 @@ void RayWindow::paintGL()
             m_renderer->restartAccumulation();
             m_cameraChanged = false;
         }
+        traceSplitPass(m_renderSize.width(), m_renderSize.height());
         m_renderer->drawProgressive(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height(),
             m_renderSize.width(), m_renderSize.height());
+        showSplitPart();
         paintViewPicture();
+        paintSplitDivider();
     } catch (const std::exception &e) {
         // Nothing more is requested: a failing draw must not become a busy loop of errors.
         showError(QString::fromStdString(e.what()));
@@ -241,6 +247,7 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
         doneCurrent();
     }
     m_scene = scene;
+    m_phongStale = true;
     m_camera = camera;
     m_cameraChanged = false;
     m_scenePath = path;
@@ -385,6 +392,8 @@ void RayWindow::leaveOrQuit()
 
 void RayWindow::mousePressEvent(QMouseEvent *ev)
 {
+    if (splitMousePress(ev))
+        return;
     if (ev->button() == Qt::RightButton) {
         toggleFullScreen();
     } else if (ev->button() == Qt::LeftButton) {
@@ -402,6 +411,8 @@ void RayWindow::mousePressEvent(QMouseEvent *ev)
 
 void RayWindow::mouseReleaseEvent(QMouseEvent *ev)
 {
+    if (splitMouseRelease(ev))
+        return;
     if (ev->button() == Qt::LeftButton && m_leftDown) {
         const bool clicked = !m_dragging;
         m_leftDown = m_dragging = false;
@@ -413,6 +424,8 @@ void RayWindow::mouseReleaseEvent(QMouseEvent *ev)
 
 void RayWindow::mouseMoveEvent(QMouseEvent *ev)
 {
+    if (splitMouseMove(ev))
+        return;
     if (m_tracking) {
         const QPointF delta = ev->localPos() - m_trackCentre;
         // The cursor is put back at the centre after each motion: the warp's own event

@@ -111,6 +111,11 @@ public:
     // The heatmap's totals of the last frame drawn in that view.
     const HeatmapTotals &heatmapTotals() const { return m_heatmapTotals; }
 
+    // The split comparison (key X, RayWindowSplit.cpp): the divider at a fraction of the
+    // width, the document's Phong mode left of it, ray tracing right; below 0: off.
+    void setSplit(double position);
+    double splitPosition() const { return m_split; }
+
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
 
@@ -176,6 +181,16 @@ private:
     QStringList viewSection() const;
     void paintHeatmapLegend(QPainter &painter) const;
 
+    void toggleSplit();
+    void traceSplitPass(int renderWidth, int renderHeight);
+    void showSplitPart();
+    void paintSplitDivider();
+    QStringList splitSection() const;
+    // A press on the divider drags it (true: the event was the divider's).
+    bool splitMousePress(QMouseEvent *ev);
+    bool splitMouseMove(QMouseEvent *ev);
+    bool splitMouseRelease(QMouseEvent *ev);
+
     void saveScreenshot();
     // Writes the kept view beside the screenshots; its path, or empty when it failed.
     QString keepView();
@@ -219,6 +234,10 @@ private:
     double m_lastFrameMs = 0.0;
     double m_renderScale = 1.0;
     HeatmapTotals m_heatmapTotals;
+    std::unique_ptr<RayRenderer> m_phongRenderer; // the split's Phong side
+    bool m_phongStale = true; // the scene changed since the Phong side was set
+    double m_split = -1.0;
+    bool m_draggingSplit = false;
     QSize m_renderSize, m_deviceSize;
 };
 

@@ -69,6 +69,9 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_V}, QT_TRANSLATE_NOOP("rt::RayWindow", "V"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next view: picture, cost heatmap, normals, depth, object id"),
         [this](bool) { stepView(); });
+    k.addPress({Qt::Key_X}, QT_TRANSLATE_NOOP("rt::RayWindow", "X"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "split: Phong only left, ray tracing right (drag the divider)"),
+        [this](bool) { toggleSplit(); });
     k.addPress({Qt::Key_F5}, QT_TRANSLATE_NOOP("rt::RayWindow", "F5"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "reflection on / off (all secondary rays)"),
         [this](bool) { toggleEffect(&Effects::reflection, QT_TRANSLATE_NOOP("rt::RayWindow", "reflection")); });

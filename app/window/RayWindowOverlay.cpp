@@ -66,7 +66,8 @@ QStringList RayWindow::settingsSection() const
 
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + viewSection() + QStringList {tr("F1 help")};
+    return gallerySection() + frameSection() + settingsSection() + viewSection() + splitSection()
+        + QStringList {tr("F1 help")};
 }
 
 void RayWindow::paintOverlay()
