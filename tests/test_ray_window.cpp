@@ -558,7 +558,7 @@ private slots:
         m_window->setOverlayVisible(true);
         m_window->setFrameView(FrameView::Heatmap);
         QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
-        QVERIFY(m_window->heatmapTotals().queueRays >= 640 * 480);
+        QVERIFY(m_window->heatmapTotals().queueRays >= 640LL * 480);
         // The legend's bar in the bottom-right corner runs from the ramp's black to its
         // pale yellow (device pixels: at the scale of the screen).
         const int w = static_cast<int>(640 / m_dpr), h = static_cast<int>(480 / m_dpr);

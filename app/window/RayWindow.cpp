@@ -593,7 +593,7 @@ QString RayWindow::keepView()
     const QString folder = m_screenshotFolder.isEmpty() ? QDir::currentPath() : m_screenshotFolder;
     const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
     const QString base = m_scenePath.isEmpty() ? QStringLiteral("builtin") : QFileInfo(m_scenePath).completeBaseName();
-    const QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.view.json").arg(base, stamp));
+    QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.view.json").arg(base, stamp));
     QFile file(path);
     const QByteArray view
         = keptViewJson(m_camera.camera(), m_scene.render, device.width(), device.height(), m_scenePath.toStdString());
