@@ -10,11 +10,12 @@
 #   gl/        the one GL renderer (scene buffers, the ray-tracing pass, accumulation)
 #   shader/    scene features -> shader defines, glsl.frag source assembly
 #   reference/ CPU reference tracer in double precision
+#   views/     the teaching views' data as pictures (heatmap ramp and totals, normals, depth, id)
 #   cli/       the command-line contract (render, reference, stats)
 #   ui/        what both windows draw over their frame: key table with F1 help, overlay text, UI language
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene hierarchy context glcore shader gl reference cli ui window bench)
+foreach(module program image skybox scene hierarchy context glcore shader gl reference views cli ui window bench)
   add_subdirectory(${module})
 endforeach()
 

@@ -10,6 +10,9 @@
 // loop rather than `while (node >= 0)`, the same walk ran 20x faster on llvmpipe
 // (docs/performance.md, "The bounding hierarchy").
 //
+// The objects are in leaf order; each carries its number in the scene for the object-id
+// view (views.glsl): a sphere's material_index.y, a plane's width.w, a box's max.w.
+//
 // Leaves hold objects of one kind (the kinds' subtrees are chained), each tested by that
 // kind's routine from geometry.glsl / boxes.glsl, so the image is that of the brute-force
 // loops of nearest_surface.glsl (tested: tests/test_ray_renderer.cpp). Only the kinds
@@ -70,6 +73,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
                     nearest = dist;
                     hit_kind = 1;
                     hit_sphere = s;
+                    VIEW_RECORD_OBJECT(g.material_index.y);
                 }
             }
 #endif
@@ -81,6 +85,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
                     nearest = dist;
                     hit_kind = 2;
                     hit_plane = p;
+                    VIEW_RECORD_OBJECT(SPHERE_COUNT + int(g.width.w));
                 }
             }
 #endif
@@ -94,6 +99,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
                     hit_kind = 3;
                     hit_box = b;
                     hit_face = face;
+                    VIEW_RECORD_OBJECT(SPHERE_COUNT + PLANE_COUNT + int(b.max.w));
                 }
             }
 #endif

@@ -9,9 +9,11 @@
 #include "image/ImageCompare.h"
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
+#include "scene/KeptView.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 #include "ui/Translations.h"
+#include "views/ViewColours.h"
 #include "window/RayWindow.h"
 
 #include <QDir>
@@ -71,20 +73,33 @@ Image clamped(Image image)
     return image;
 }
 
-// The headless render (EGL, no X) of scene at width x height: what the window must show.
-// The EGL context is gone before any Qt context is made current (one current context
-// per thread with GLVND, docs/headless-gl.md).
-Image headlessRender(const Scene &scene, int width, int height)
+// The headless render (EGL, no X) of scene at width x height, in a view and with effects
+// off: what the window must show. The EGL context is gone before any Qt context is made
+// current (one current context per thread with GLVND, docs/headless-gl.md).
+Image headlessRender(
+    const Scene &scene, int width, int height, FrameView view = FrameView::Shaded, const Effects &effects = {})
 {
     auto context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
     Image image;
     {
         RayRenderer renderer(context->resolver());
         renderer.setScene(scene);
+        renderer.setView(view);
+        renderer.setEffects(effects);
         image = renderer.renderImage(width, height);
     }
     context->doneCurrent();
     return image;
+}
+
+// The w x h pixels of image from (x, y).
+Image crop(const Image &image, int x, int y, int w, int h)
+{
+    Image part(w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            part.set(i, j, image.at(x + i, y + j));
+    return part;
 }
 
 double horizontalAngle(glm::dvec3 a, glm::dvec3 b)
@@ -462,6 +477,217 @@ private slots:
         QCOMPARE(refused.count(), 1);
         qInfo("shown for an unwritable folder: %s", qPrintable(m_window->errorText()));
         QVERIFY(m_window->errorText().startsWith(QLatin1String("screenshot failed")));
+    }
+
+    void viewsAndEffectTogglesShowWhatTheHeadlessRendererTraces()
+    {
+        // Pass 0 at full resolution after each key: V, the cost heatmap (the picture
+        // views/ViewColours makes of the headless heatmap data); V three times more, the
+        // object ids; V, the picture again; F6, refraction off: the headless render
+        // without refraction. The bottom of the frame holds the key's message (two lines of
+        // twice the size at QT_SCALE_FACTOR 2) and is left out: the top half is compared.
+        const int w = deviceTestSize.width(), h = deviceTestSize.height();
+        Effects noRefraction;
+        noRefraction.refraction = false;
+        const Image heatmapData = headlessRender(m_scene, w, h, FrameView::Heatmap);
+        const Image heatmap = clamped(colourView(FrameView::Heatmap, heatmapData));
+        const Image ids = clamped(colourView(FrameView::ObjectId, headlessRender(m_scene, w, h, FrameView::ObjectId)));
+        const Image refractionOff = clamped(headlessRender(m_scene, w, h, FrameView::Shaded, noRefraction));
+        // Frames of the keys before the last one may be painted in between: only pass 0 of
+        // the state the keys lead to is taken.
+        QImage grabbed;
+        HeatmapTotals grabbedTotals;
+        bool wanted = false;
+        FrameView wantedView = FrameView::Shaded;
+        Effects wantedEffects;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (wanted && grabbed.isNull() && window->frameView() == wantedView && window->effects() == wantedEffects
+                && window->accumulatedPasses() == 1 && window->renderScale() == 1.0) {
+                grabbed = window->grabFramebuffer();
+                grabbedTotals = window->heatmapTotals();
+            }
+        });
+        const auto check = [&](const char *name, const std::function<void()> &keys, const Image &expected,
+                               FrameView view, const Effects &effects) {
+            grabbed = QImage();
+            wantedView = view;
+            wantedEffects = effects;
+            wanted = true;
+            keys();
+            QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+            wanted = false;
+            const int rows = h / 2;
+            const Image shown = fromQImage(grabbed.copy(0, 0, w, rows));
+            Image top(w, rows);
+            std::copy_n(expected.pixels.begin(), top.pixels.size(), top.pixels.begin());
+            const ImageDifference d = compareImages(shown, top, eightBitTolerance);
+            qInfo("%s: window vs headless: %s", name, d.summary().c_str());
+            if (d.fractionOver > 0.0)
+                test::saveFailedComparison(QString::fromLatin1(name), shown, top);
+            QVERIFY2(d.fractionOver == 0.0, name);
+        };
+        check("heatmap", [&] { QTest::keyClick(m_window.get(), Qt::Key_V); }, heatmap, FrameView::Heatmap, {});
+        QCOMPARE(m_window->frameView(), FrameView::Heatmap);
+        QCOMPARE(grabbedTotals.total(), heatmapTotals(heatmapData).total());
+        check("object-id",
+            [&] {
+                for (int k = 0; k < 3; ++k)
+                    QTest::keyClick(m_window.get(), Qt::Key_V);
+            },
+            ids, FrameView::ObjectId, {});
+        QCOMPARE(m_window->frameView(), FrameView::ObjectId);
+        check(
+            "refraction-off",
+            [&] {
+                QTest::keyClick(m_window.get(), Qt::Key_V);
+                QTest::keyClick(m_window.get(), Qt::Key_F6);
+            },
+            refractionOff, FrameView::Shaded, noRefraction);
+        QCOMPARE(m_window->frameView(), FrameView::Shaded);
+        QVERIFY(!m_window->effects().refraction);
+        check("refraction-on", [&] { QTest::keyClick(m_window.get(), Qt::Key_F6); }, clamped(m_expected),
+            FrameView::Shaded, {});
+        QVERIFY(m_window->effects() == Effects {});
+    }
+
+    void heatmapOverlayShowsTheLegendAndTotals()
+    {
+        // Also README's picture: docs/images/window_heatmap.png comes from here.
+        QImage converged;
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
+            if (window->frameView() == FrameView::Heatmap && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        m_window->setOverlayVisible(true);
+        m_window->setFrameView(FrameView::Heatmap);
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        QVERIFY(m_window->heatmapTotals().queueRays >= 640LL * 480);
+        // The legend's bar in the bottom-right corner runs from the ramp's black to its
+        // pale yellow (device pixels: at the scale of the screen).
+        const int w = static_cast<int>(640 / m_dpr), h = static_cast<int>(480 / m_dpr);
+        const int barWidth = std::min(240, w / 3), barY = h - 12 - 28 + 6; // as RayWindowViews draws it
+        const auto device = [this](int logicalX, int logicalY) {
+            return QPoint(static_cast<int>(logicalX * m_dpr), static_cast<int>(logicalY * m_dpr));
+        };
+        const QColor left = converged.pixelColor(device(w - barWidth - 12 + 1, barY));
+        const QColor right = converged.pixelColor(device(w - 12 - 2, barY));
+        qInfo("legend from %s to %s", qPrintable(left.name()), qPrintable(right.name()));
+        QVERIFY(left.lightness() < 40);
+        QVERIFY(right.lightness() > 200);
+        QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_heatmap.png")));
+    }
+
+    void splitShowsPhongLeftAndRayTracingRight()
+    {
+        // X: left of the divider the headless render in the document's Phong mode, right
+        // the ray-traced one, both pass 0 (the top half, away from the key's message, and
+        // 3 device pixels either side of the divider's line are left out). Dragging the
+        // divider moves it and does not orbit the view.
+        const int w = deviceTestSize.width(), h = deviceTestSize.height();
+        Scene phong = m_scene;
+        phong.render.shading = Shading::Phong;
+        const Image phongImage = clamped(headlessRender(phong, w, h));
+        QImage grabbed;
+        bool wanted = false;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (wanted && grabbed.isNull() && window->splitPosition() >= 0.0 && window->accumulatedPasses() == 1
+                && window->renderScale() == 1.0)
+                grabbed = window->grabFramebuffer();
+        });
+        wanted = true;
+        QTest::keyClick(m_window.get(), Qt::Key_X);
+        QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+        QCOMPARE(m_window->splitPosition(), 0.5);
+        const Image shown = fromQImage(grabbed);
+        const int side = w / 2 - 3;
+        const struct {
+            const char *name;
+            int x;
+            const Image &expected;
+        } halves[] = {{"split-phong-left", 0, phongImage}, {"split-raytrace-right", w - side, clamped(m_expected)}};
+        for (const auto &half : halves) {
+            const Image part = crop(shown, half.x, 0, side, h / 2);
+            const Image expected = crop(half.expected, half.x, 0, side, h / 2);
+            const ImageDifference d = compareImages(part, expected, eightBitTolerance);
+            qInfo("%s: %s", half.name, d.summary().c_str());
+            if (d.fractionOver > 0.0)
+                test::saveFailedComparison(QString::fromLatin1(half.name), part, expected);
+            QVERIFY2(d.fractionOver == 0.0, half.name);
+        }
+        // The two sides differ: the glass and mirror balls are black on the Phong side.
+        QVERIFY(compareImages(phongImage, clamped(m_expected), 0.1).fractionOver > 0.01);
+
+        const Camera before = m_window->orbitCamera().camera();
+        const QPoint divider(m_testSize.width() / 2, m_testSize.height() / 4);
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, divider);
+        for (int step = 1; step <= 4; ++step)
+            QTest::mouseMove(m_window.get(), divider + QPoint(m_testSize.width() / 16 * step, 0));
+        QTest::mouseRelease(
+            m_window.get(), Qt::LeftButton, Qt::NoModifier, divider + QPoint(m_testSize.width() / 4, 0));
+        QVERIFY2(std::abs(m_window->splitPosition() - 0.75) <= 1.0 / m_testSize.width(),
+            qPrintable(QString::number(m_window->splitPosition())));
+        QCOMPARE(m_window->orbitCamera().camera().position, before.position);
+        QTest::keyClick(m_window.get(), Qt::Key_X);
+        QVERIFY(m_window->splitPosition() < 0.0);
+    }
+
+    void splitOverlaySaysWhyGlassAndMirrorsAreDark()
+    {
+        // Also README's picture: docs/images/window_split.png comes from here.
+        QImage converged;
+        openWindow(m_scene, QString(), logical(QSize(640, 480)), [&](RayWindow *window) {
+            if (window->splitPosition() >= 0.0 && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        m_window->setOverlayVisible(true);
+        m_window->setSplit(0.5);
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        QVERIFY(m_window->infoLines().join(QLatin1Char('\n')).contains(QStringLiteral("phong_factor 0")));
+        QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_split.png")));
+    }
+
+    void keptViewAndScreenshotReproduceTheFrameHeadless()
+    {
+        // Orbit away from the scene's camera, then C and P: both files carry the window's
+        // camera exactly, and the headless render through it (what --render --camera does)
+        // is the screenshot within its 8-bit rounding, as screenshotIsTheTracedFrameAtDeviceSize.
+        QTemporaryDir folder;
+        openWindow(m_scene, QString(), m_testSize);
+        m_window->setScreenshotFolder(folder.path());
+        const QPoint start(m_testSize.width() / 4, m_testSize.height() / 2);
+        QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, start);
+        for (int step = 1; step <= 4; ++step)
+            QTest::mouseMove(m_window.get(), start + QPoint(10 * step, 4 * step));
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, start + QPoint(40, 16));
+        const Camera shown = m_window->orbitCamera().camera();
+        QVERIFY(glm::length(shown.position - m_scene.camera.position) > 0.1);
+
+        QSignalSpy kept(m_window.get(), &RayWindow::viewKept);
+        QSignalSpy saved(m_window.get(), &RayWindow::screenshotSaved);
+        QTest::keyClick(m_window.get(), Qt::Key_C);
+        QTest::keyClick(m_window.get(), Qt::Key_P);
+        QCOMPARE(kept.count(), 1);
+        QCOMPARE(saved.count(), 1);
+        for (const QString &path : {kept.first().first().toString(), saved.first().first().toString()}) {
+            Camera read;
+            try {
+                read = loadKeptViewCamera(path.toStdString());
+            } catch (const std::exception &e) {
+                QFAIL(e.what());
+            }
+            QCOMPARE(read.position, shown.position);
+            QCOMPARE(read.target, shown.target);
+            QCOMPARE(read.up, shown.up);
+            QCOMPARE(read.fovYDegrees, shown.fovYDegrees);
+        }
+        const std::string screenshot = saved.first().first().toString().toStdString();
+        m_window.reset(); // one current context per thread: the window's goes first
+        Scene moved = m_scene;
+        moved.camera = shown;
+        const Image headless = clamped(headlessRender(moved, deviceTestSize.width(), deviceTestSize.height()));
+        const ImageDifference d = compareImages(readImage(screenshot, 4096), headless, 0.5 / 255.0 + 1e-6);
+        qInfo("screenshot vs headless render through its kept camera: %s", d.summary().c_str());
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
     }
 
     void escapeLeavesTrackingThenFullscreenThenQuits()

@@ -12,6 +12,7 @@
 #include <QRegularExpression>
 
 #include <memory>
+#include <optional>
 
 namespace rt {
 
@@ -40,6 +41,15 @@ struct Parser {
     QCommandLineOption lang {QStringLiteral("lang"),
         QStringLiteral("The window's language: zh_CN (Chinese) or en (default: the system locale's)."),
         QStringLiteral("zh_CN|en")};
+    QCommandLineOption view {QStringLiteral("view"),
+        QStringLiteral("What to write: shaded (default), heatmap, normals, depth or id (docs/views.md)."),
+        QStringLiteral("NAME")};
+    QCommandLineOption effectsOff {QStringLiteral("effects-off"),
+        QStringLiteral("Trace without these effects: reflection, refraction, shadows, local (docs/views.md)."),
+        QStringLiteral("LIST")};
+    QCommandLineOption camera {QStringLiteral("camera"),
+        QStringLiteral("Trace through the camera of FILE: a kept view (.json) or a screenshot (.png) (docs/cli.md)."),
+        QStringLiteral("FILE")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -66,8 +76,8 @@ struct Parser {
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
-        parser.addOptions(
-            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, help, version});
+        parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view,
+            effectsOff, camera, help, version});
         parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, ballField});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -149,7 +159,8 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang})
+    for (const auto *notBench :
+        {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang, &p.view, &p.effectsOff, &p.camera})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -240,7 +251,8 @@ CliOptions parseCommandLine(const QStringList &arguments)
     const QStringList positional = p.parser.positionalArguments();
 
     if (!render && !reference) {
-        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats})
+        for (const auto *headlessOnly :
+            {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.view, &p.effectsOff, &p.camera})
             if (p.parser.isSet(*headlessOnly))
                 throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
         if (positional.size() > 1)
@@ -279,6 +291,28 @@ CliOptions parseCommandLine(const QStringList &arguments)
         if (reference)
             throw UsageError("--backend applies to --render; the reference tracer runs on the CPU");
         options.backend = parseBackendOption(p.parser.value(p.backend));
+    }
+    if (p.parser.isSet(p.view)) {
+        const std::string name = p.parser.value(p.view).toStdString();
+        const std::optional<FrameView> view = frameViewFromName(name);
+        if (!view)
+            throw UsageError("--view is shaded, heatmap, normals, depth or id, got \"" + name + "\"");
+        options.view = *view;
+    }
+    if (p.parser.isSet(p.camera)) {
+        options.cameraPath = p.parser.value(p.camera).toStdString();
+        if (options.cameraPath.empty())
+            throw UsageError("--camera needs a file");
+    }
+    if (p.parser.isSet(p.effectsOff)) {
+        const QStringList names = p.parser.value(p.effectsOff).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        if (names.isEmpty())
+            throw UsageError("--effects-off needs at least one of reflection, refraction, shadows, local");
+        for (const QString &name : names) {
+            if (!switchEffectOff(options.effects, name.trimmed().toStdString()))
+                throw UsageError("--effects-off knows reflection, refraction, shadows and local, got \""
+                    + name.toStdString() + "\"");
+        }
     }
     if (p.parser.isSet(p.threads)) {
         bool ok = false;

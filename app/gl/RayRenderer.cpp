@@ -5,10 +5,13 @@
 #include "glcore/GlObjects.h"
 #include "glcore/GlProgram.h"
 #include "glcore/Readback.h"
+#include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
+#include "shader/ViewDefines.h"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -176,7 +179,7 @@ std::string RayRenderer::glVersion() const
 
 const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &features)
 {
-    const std::string defines = features.defines();
+    const std::string defines = features.defines() + viewDefines(m_view);
     if (const auto found = m_gl->programs.find(defines); found != m_gl->programs.end())
         return found->second;
     GlProgram program(m_gl->gl,
@@ -186,41 +189,98 @@ const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &
     return m_gl->programs.try_emplace(defines, std::move(program)).first->second;
 }
 
-void RayRenderer::setScene(const Scene &scene, bool specialize)
+void RayRenderer::selectProgram()
 {
-    setScene(scene, specialize ? featuresFor(scene) : allFeatures(scene));
-}
-
-void RayRenderer::setScene(const Scene &scene, ShaderFeatures features)
-{
+    const ShaderFeatures chosen
+        = m_forcedFeatures ? *m_forcedFeatures : (m_specialize ? featuresFor(m_scene) : allFeatures(m_scene));
+    ShaderFeatures features = withEffects(chosen, m_effects);
     // A feature set whose queue grew before starts where it grew to (the bench and a
     // reloaded scene set the same scene again and again); still no more than this
     // scene's queue_size.
-    const std::string startingDefines = features.defines();
+    const std::string startingDefines = features.defines() + viewDefines(m_view);
     if (const auto grown = m_grownQueueEntries.find(startingDefines); grown != m_grownQueueEntries.end())
-        features.queueSize = std::max(features.queueSize, std::min(grown->second, scene.render.queueSize));
+        features.queueSize = std::max(features.queueSize, std::min(grown->second, m_scene.render.queueSize));
+    m_program = &programFor(features);
+    m_features = features;
+    m_startingDefines = startingDefines;
+}
+
+void RayRenderer::setScene(const Scene &scene, bool specialize)
+{
+    m_forcedFeatures.reset();
+    setSceneAndProgram(scene, specialize);
+}
+
+void RayRenderer::setScene(const Scene &scene, const ShaderFeatures &features)
+{
+    m_forcedFeatures = features;
+    setSceneAndProgram(scene, true);
+}
+
+void RayRenderer::setSceneAndProgram(const Scene &scene, bool specialize)
+{
     // One buffer texture holds every texture and the skybox: past the GL's limit its
     // fetches would read zeros, a silently black sky.
     if (const std::size_t texels = packedTexelCount(scene); texels > m_maxTexels)
         throw GlError("the scene's textures and skybox have " + std::to_string(texels)
             + " texels; this GL's buffer textures hold at most " + std::to_string(m_maxTexels));
-    const TracerProgram &program = programFor(features); // may throw: keep the old scene then
     // Packing and copying the texels (megabytes for a skybox) is skipped when they are
     // the ones already uploaded: the bench sets one scene's variants over and over.
     const bool imagesChanged = !m_imagesUploaded || !sameImages(scene, m_scene);
+    Scene previous = std::move(m_scene);
+    const bool previousSpecialize = m_specialize;
     m_scene = scene;
-    m_features = features;
-    // Built once per scene in double precision; packed again relative to the camera
-    // whenever it moves (uploadGeometry).
-    m_hierarchy = features.hierarchy
-        ? buildSceneHierarchy(m_scene, {features.sphereHierarchy, features.planeHierarchy, features.boxHierarchy})
+    m_specialize = specialize;
+    try {
+        selectProgram();
+    } catch (...) {
+        m_scene = std::move(previous); // a program that does not compile keeps the old scene
+        m_specialize = previousSpecialize;
+        throw;
+    }
+    // Built once per scene in double precision (effects and views keep the kinds of
+    // object it holds); packed again relative to the camera whenever it moves.
+    m_hierarchy = m_features.hierarchy
+        ? buildSceneHierarchy(m_scene, {m_features.sphereHierarchy, m_features.planeHierarchy, m_features.boxHierarchy})
         : SceneHierarchy {};
-    m_startingDefines = startingDefines;
-    m_program = &program;
     if (imagesChanged)
         uploadImages();
     m_imagesUploaded = true;
     uploadGeometry();
+    restartAccumulation();
+}
+
+void RayRenderer::setView(FrameView view)
+{
+    if (view == m_view)
+        return;
+    const FrameView previous = m_view;
+    m_view = view;
+    if (!m_program)
+        return; // no scene yet: setScene builds the program with the view
+    try {
+        selectProgram();
+    } catch (...) {
+        m_view = previous; // keep the program that works
+        throw;
+    }
+    restartAccumulation();
+}
+
+void RayRenderer::setEffects(const Effects &effects)
+{
+    if (effects == m_effects)
+        return;
+    const Effects previous = m_effects;
+    m_effects = effects;
+    if (!m_program)
+        return; // no scene yet: setScene builds the program with the effects
+    try {
+        selectProgram();
+    } catch (...) {
+        m_effects = previous;
+        throw;
+    }
     restartAccumulation();
 }
 
@@ -372,19 +432,38 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
 
 bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height)
 {
+    return showAccumulation(framebuffer, width, height, 0.0, 1.0);
+}
+
+bool RayRenderer::showAccumulation(unsigned framebuffer, int width, int height, double fromX, double toX)
+{
     const std::optional<Framebuffer> &accumulation = m_gl->accumulation;
     if (!accumulation || m_passes == 0)
         return false;
     // Scaled (bilinear) when the internal resolution is below the window's.
     const GlFunctions &gl = m_gl->gl;
     const int renderWidth = accumulation->width(), renderHeight = accumulation->height();
+    const auto column = [](double fraction, int size) { return static_cast<int>(std::lround(fraction * size)); };
     gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation->name());
     gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-    gl.glBlitFramebuffer(0, 0, renderWidth, renderHeight, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+    gl.glBlitFramebuffer(column(fromX, renderWidth), 0, column(toX, renderWidth), renderHeight, column(fromX, width), 0,
+        column(toX, width), height, GL_COLOR_BUFFER_BIT,
         renderWidth == width && renderHeight == height ? GL_NEAREST : GL_LINEAR);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.check("showing the accumulated frame");
     return true;
+}
+
+Image RayRenderer::accumulatedImage()
+{
+    const std::optional<Framebuffer> &accumulation = m_gl->accumulation;
+    if (!accumulation || m_passes == 0)
+        return {};
+    const GlFunctions &gl = m_gl->gl;
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, accumulation->name());
+    Image image = readColorBuffer(gl, accumulation->width(), accumulation->height());
+    gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return image;
 }
 
 } // namespace rt

@@ -9,6 +9,8 @@
 #include "context/GlProcResolver.h"
 #include "hierarchy/SceneHierarchy.h"
 #include "image/Image.h"
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 #include "scene/Scene.h"
 #include "shader/ShaderFeatures.h"
 
@@ -16,6 +18,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace rt {
@@ -33,7 +36,18 @@ public:
     void setScene(const Scene &scene, bool specialize = true);
     // The same with the effects given (featuresFor's, some switched off or on: the
     // window's effect toggles, the tests that force the hierarchy or the loops).
-    void setScene(const Scene &scene, ShaderFeatures features);
+    void setScene(const Scene &scene, const ShaderFeatures &features);
+
+    // What the frames show (scene/FrameView.h, docs/views.md): another view than Shaded
+    // compiles its VIEW_* define in, and every frame then holds the view's raw data
+    // (views/ViewColours makes a picture of it). Kept across setScene.
+    void setView(FrameView view);
+    FrameView view() const { return m_view; }
+
+    // The effects switched off (scene/Effects.h): compiled out of the program
+    // (shader/EffectMask), as for a scene that never called for them. Kept across setScene.
+    void setEffects(const Effects &effects);
+    const Effects &effects() const { return m_effects; }
 
     // Moves the viewpoint without re-uploading images: geometry is re-packed relative
     // to the new camera position.
@@ -55,6 +69,12 @@ public:
     // Shows the mean of the passes so far again, without tracing another (a converged
     // window repainting its overlay). False when nothing is accumulated.
     bool showAccumulation(unsigned framebuffer, int width, int height);
+    // The same for the columns from fromX to toX (fractions of the width) only: the
+    // window's split comparison shows two renderers' images side by side.
+    bool showAccumulation(unsigned framebuffer, int width, int height, double fromX, double toX);
+    // The running mean itself, at the render size, top row first (empty before a pass):
+    // the teaching views' data for views/ViewColours, and the accuracy panel's frames.
+    Image accumulatedImage();
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
 
@@ -70,6 +90,10 @@ private:
     struct GlState;
 
     const TracerProgram &programFor(const ShaderFeatures &features);
+    // Picks the program for the scene, the effects and the view (and the queue entries a
+    // program of those features grew to before); throws what programFor throws.
+    void setSceneAndProgram(const Scene &scene, bool specialize);
+    void selectProgram();
     void uploadGeometry();
     void uploadImages();
     // One full-screen pass; true when some pixel wanted more queue entries than the
@@ -90,6 +114,10 @@ private:
     Scene m_scene;
     ShaderFeatures m_features;
     SceneHierarchy m_hierarchy; // built when m_features.hierarchy
+    FrameView m_view = FrameView::Shaded;
+    Effects m_effects;
+    bool m_specialize = true;
+    std::optional<ShaderFeatures> m_forcedFeatures; // setScene's given effects, before the effect mask
     int m_passes = 0;
 };
 

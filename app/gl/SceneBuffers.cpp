@@ -77,12 +77,19 @@ PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarch
         for (const HierarchyNode &node : orderedForOctant(hierarchy.nodes, octant))
             packed.nodes.push_back(packNode(node, origin));
     }
-    for (int index : hierarchy.sphereOrder)
+    // In leaf order, each with its number in the scene (the object-id view's).
+    for (int index : hierarchy.sphereOrder) {
         packed.spheres.push_back(packSphere(scene.spheres[static_cast<std::size_t>(index)], origin));
-    for (int index : hierarchy.planeOrder)
+        packed.spheres.back().materialIndex.y = index;
+    }
+    for (int index : hierarchy.planeOrder) {
         packed.planes.push_back(packPlane(scene.planes[static_cast<std::size_t>(index)], origin));
-    for (int index : hierarchy.boxOrder)
+        packed.planes.back().width.w = static_cast<float>(index); // exact below 2^24
+    }
+    for (int index : hierarchy.boxOrder) {
         packed.boxes.push_back(packBox(scene.boxes[static_cast<std::size_t>(index)], origin));
+        packed.boxes.back().max.w = static_cast<float>(index);
+    }
     return packed;
 }
 

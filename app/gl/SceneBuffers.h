@@ -88,6 +88,8 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds 
 // relative to origin like packScene's. A node's float bounds contain its float objects:
 // each bound is rounded outward from double and widened by 2^-20 of the node's largest
 // coordinate, far above the rounding of the objects' float coordinates and of the slab test.
+// The objects carry their number in the scene (for the object-id view): a sphere's
+// materialIndex.y, a plane's width.w, a box's max.w.
 struct PackedHierarchy {
     std::vector<GpuNode> nodes; // directionOctants layouts of the hierarchy's nodes, in octant order
     std::vector<GpuSphere> spheres;

@@ -3,6 +3,7 @@
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
+#include "scene/KeptView.h"
 #include "scene/RenderSettingRanges.h"
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
@@ -10,6 +11,7 @@
 #include <QCursor>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QKeyEvent>
@@ -86,6 +88,7 @@ void RayWindow::releaseGL()
     if (!m_renderer)
         return;
     makeCurrent();
+    m_phongRenderer.reset();
     m_renderer.reset();
     doneCurrent();
 }
@@ -151,6 +154,9 @@ void RayWindow::paintGL()
     if (isConverged()) {
         try {
             m_renderer->showAccumulation(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height());
+            showSplitPart();
+            paintViewPicture();
+            paintSplitDivider();
         } catch (const std::exception &e) {
             showError(QString::fromStdString(e.what()));
         }
@@ -168,8 +174,12 @@ void RayWindow::paintGL()
             m_renderer->restartAccumulation();
             m_cameraChanged = false;
         }
+        traceSplitPass(m_renderSize.width(), m_renderSize.height());
         m_renderer->drawProgressive(defaultFramebufferObject(), m_deviceSize.width(), m_deviceSize.height(),
             m_renderSize.width(), m_renderSize.height());
+        showSplitPart();
+        paintViewPicture();
+        paintSplitDivider();
     } catch (const std::exception &e) {
         // Nothing more is requested: a failing draw must not become a busy loop of errors.
         showError(QString::fromStdString(e.what()));
@@ -237,6 +247,7 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
         doneCurrent();
     }
     m_scene = scene;
+    m_phongStale = true;
     m_camera = camera;
     m_cameraChanged = false;
     m_scenePath = path;
@@ -381,6 +392,8 @@ void RayWindow::leaveOrQuit()
 
 void RayWindow::mousePressEvent(QMouseEvent *ev)
 {
+    if (splitMousePress(ev))
+        return;
     if (ev->button() == Qt::RightButton) {
         toggleFullScreen();
     } else if (ev->button() == Qt::LeftButton) {
@@ -398,6 +411,8 @@ void RayWindow::mousePressEvent(QMouseEvent *ev)
 
 void RayWindow::mouseReleaseEvent(QMouseEvent *ev)
 {
+    if (splitMouseRelease(ev))
+        return;
     if (ev->button() == Qt::LeftButton && m_leftDown) {
         const bool clicked = !m_dragging;
         m_leftDown = m_dragging = false;
@@ -409,6 +424,8 @@ void RayWindow::mouseReleaseEvent(QMouseEvent *ev)
 
 void RayWindow::mouseMoveEvent(QMouseEvent *ev)
 {
+    if (splitMouseMove(ev))
+        return;
     if (m_tracking) {
         const QPointF delta = ev->localPos() - m_trackCentre;
         // The cursor is put back at the centre after each motion: the warp's own event
@@ -544,6 +561,12 @@ void RayWindow::saveScreenshot()
     Image image;
     makeCurrent();
     try {
+        // The camera shown now, even if no frame has been painted since it moved: it is
+        // the one the screenshot's metadata names.
+        if (m_cameraChanged) {
+            m_renderer->setCamera(m_camera.camera());
+            m_cameraChanged = false;
+        }
         image = m_renderer->renderImage(device.width(), device.height());
     } catch (const std::exception &e) {
         doneCurrent();
@@ -552,13 +575,35 @@ void RayWindow::saveScreenshot()
     }
     doneCurrent();
     try {
-        writeImage(path.toStdString(), image);
+        // The view travels with the picture (docs/cli.md, "Kept views"): --camera reads it.
+        const QByteArray view = keptViewJson(
+            m_camera.camera(), m_scene.render, device.width(), device.height(), m_scenePath.toStdString());
+        writeImage(path.toStdString(), colourView(m_renderer->view(), image), {{keptViewKeyword, view.toStdString()}});
     } catch (const ImageError &e) {
         showError(tr("screenshot failed: %1").arg(QString::fromStdString(e.what())));
         return;
     }
     showMessage(tr("saved %1").arg(path));
     emit screenshotSaved(path);
+}
+
+QString RayWindow::keepView()
+{
+    const QSize device = size() * devicePixelRatio();
+    const QString folder = m_screenshotFolder.isEmpty() ? QDir::currentPath() : m_screenshotFolder;
+    const QString stamp = QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+    const QString base = m_scenePath.isEmpty() ? QStringLiteral("builtin") : QFileInfo(m_scenePath).completeBaseName();
+    QString path = QDir(folder).absoluteFilePath(QStringLiteral("raytrace-%1-%2.view.json").arg(base, stamp));
+    QFile file(path);
+    const QByteArray view
+        = keptViewJson(m_camera.camera(), m_scene.render, device.width(), device.height(), m_scenePath.toStdString());
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(view) != view.size()) {
+        showError(tr("keeping the view failed: %1: %2").arg(path, file.errorString()));
+        return {};
+    }
+    showMessage(tr("view kept in %1 (raytrace --render SCENE --camera FILE)").arg(path));
+    emit viewKept(path);
+    return path;
 }
 
 void RayWindow::showMessage(const QString &message)

@@ -25,8 +25,11 @@
 // The user-facing description of every control is docs/ray-window.md.
 #pragma once
 
+#include "scene/Effects.h"
+#include "scene/FrameView.h"
 #include "scene/Scene.h"
 #include "ui/KeyBindings.h"
+#include "views/ViewColours.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
@@ -42,6 +45,8 @@
 #include <QSurfaceFormat>
 
 #include <memory>
+
+class QPainter;
 
 namespace rt {
 
@@ -98,11 +103,26 @@ public:
     // Whether the picture has all its passes: paintGL then shows it without tracing.
     bool isConverged() const;
 
+    // The teaching view shown (V steps through them) and the effects switched off
+    // (F5-F8): docs/views.md. Both are the renderer's, kept across scenes.
+    void setFrameView(FrameView view);
+    FrameView frameView() const;
+    const Effects &effects() const;
+    // The heatmap's totals of the last frame drawn in that view.
+    const HeatmapTotals &heatmapTotals() const { return m_heatmapTotals; }
+
+    // The split comparison (key X, RayWindowSplit.cpp): the divider at a fraction of the
+    // width, the document's Phong mode left of it, ray tracing right; below 0: off.
+    void setSplit(double position);
+    double splitPosition() const { return m_split; }
+
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
 
 signals:
     void screenshotSaved(const QString &path);
+    // Key C wrote the camera, settings and size to path (scene/KeptView.h).
+    void viewKept(const QString &path);
     // Something was refused (a reload, a scene switch, a screenshot); message says why
     // and stays on screen until a scene is shown.
     void errorShown(const QString &message);
@@ -152,7 +172,28 @@ private:
 
     void bindKeys();
 
+    // Teaching views and effect toggles (RayWindowViews.cpp).
+    static QString viewName(FrameView view);
+    void stepView();
+    void toggleEffect(bool Effects::*effect, const char *name);
+    // The view's picture over the traced frame (the renderer traced its raw data).
+    void paintViewPicture();
+    QStringList viewSection() const;
+    void paintHeatmapLegend(QPainter &painter) const;
+
+    void toggleSplit();
+    void traceSplitPass(int renderWidth, int renderHeight);
+    void showSplitPart();
+    void paintSplitDivider();
+    QStringList splitSection() const;
+    // A press on the divider drags it (true: the event was the divider's).
+    bool splitMousePress(QMouseEvent *ev);
+    bool splitMouseMove(QMouseEvent *ev);
+    bool splitMouseRelease(QMouseEvent *ev);
+
     void saveScreenshot();
+    // Writes the kept view beside the screenshots; its path, or empty when it failed.
+    QString keepView();
     void paintOverlay();
     // The info overlay's sections, top to bottom (RayWindowOverlay.cpp).
     QStringList gallerySection() const;
@@ -192,6 +233,11 @@ private:
     bool m_timeNextFrame = false; // false right after a new program: LLVM compiles on first draw
     double m_lastFrameMs = 0.0;
     double m_renderScale = 1.0;
+    HeatmapTotals m_heatmapTotals;
+    std::unique_ptr<RayRenderer> m_phongRenderer; // the split's Phong side
+    bool m_phongStale = true; // the scene changed since the Phong side was set
+    double m_split = -1.0;
+    bool m_draggingSplit = false;
     QSize m_renderSize, m_deviceSize;
 };
 

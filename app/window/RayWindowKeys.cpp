@@ -68,8 +68,25 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_BracketRight}, QT_TRANSLATE_NOOP("rt::RayWindow", "]"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](const KeyPress &) { changeQuality(0, +1); });
     k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"),
-        [this](const KeyPress &) { changeQuality(0, -1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](const KeyPress &) { changeQuality(0, -1); });
+    k.addPress({Qt::Key_V}, QT_TRANSLATE_NOOP("rt::RayWindow", "V"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "next view: picture, cost heatmap, normals, depth, object id"),
+        [this](const KeyPress &) { stepView(); });
+    k.addPress({Qt::Key_X}, QT_TRANSLATE_NOOP("rt::RayWindow", "X"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "split: Phong only left, ray tracing right (drag the divider)"),
+        [this](const KeyPress &) { toggleSplit(); });
+    k.addPress({Qt::Key_F5}, QT_TRANSLATE_NOOP("rt::RayWindow", "F5"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reflection on / off (all secondary rays)"),
+        [this](const KeyPress &) { toggleEffect(&Effects::reflection, QT_TRANSLATE_NOOP("rt::RayWindow", "reflection")); });
+    k.addPress({Qt::Key_F6}, QT_TRANSLATE_NOOP("rt::RayWindow", "F6"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "refraction on / off (glass reflects as a mirror)"),
+        [this](const KeyPress &) { toggleEffect(&Effects::refraction, QT_TRANSLATE_NOOP("rt::RayWindow", "refraction")); });
+    k.addPress({Qt::Key_F7}, QT_TRANSLATE_NOOP("rt::RayWindow", "F7"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "shadows on / off"),
+        [this](const KeyPress &) { toggleEffect(&Effects::shadows, QT_TRANSLATE_NOOP("rt::RayWindow", "shadows")); });
+    k.addPress({Qt::Key_F8}, QT_TRANSLATE_NOOP("rt::RayWindow", "F8"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "local term on / off (ambient, diffuse, specular)"),
+        [this](const KeyPress &) { toggleEffect(&Effects::local, QT_TRANSLATE_NOOP("rt::RayWindow", "local term")); });
     k.addPress({Qt::Key_N}, QT_TRANSLATE_NOOP("rt::RayWindow", "N, Shift+N"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous scene in scenes/"),
         [this](const KeyPress &press) { stepScene(press.shifted); });
@@ -77,8 +94,10 @@ void RayWindow::bindKeys()
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"),
         [this](const KeyPress &press) { stepSkybox(press.shifted); });
     k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"),
-        [this](const KeyPress &) { saveScreenshot(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](const KeyPress &) { saveScreenshot(); });
+    k.addPress({Qt::Key_C}, QT_TRANSLATE_NOOP("rt::RayWindow", "C"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "keep this view: camera and settings to a .view.json (--camera)"),
+        [this](const KeyPress &) { keepView(); });
     k.addPress({Qt::Key_I}, QT_TRANSLATE_NOOP("rt::RayWindow", "I"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "info overlay on / off"),
         [this](const KeyPress &) { setOverlayVisible(!m_overlayVisible); });
