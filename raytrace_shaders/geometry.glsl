@@ -156,12 +156,22 @@ vec2 plane_uv(in plane p, in vec3 hit)
 
 // Offset for a ray that starts on a surface (docs/tracing-conventions.md): 1e-4 of the
 // point's magnitude plus one, far above the float rounding of the hit point (about
-// 1e-7 relative) and far below any feature of a scene. Applied along the normal, not
-// the ray, so grazing rays do not re-hit their own surface.
+// 1e-7 relative) and far below any feature of a scene, and at least min_offset, what the
+// surface itself asks for (SPHERE_OFFSET_RELATIVE). Applied along the normal, not the ray,
+// so grazing rays do not re-hit their own surface.
 const float SURFACE_OFFSET_RELATIVE = 1e-4;
 
-vec3 offset_from_surface(in vec3 hit, in vec3 side_normal)
+// A sphere's min_offset relative to its radius: 2^-20, 16 unit roundoffs. Float knows a
+// sphere's surface only to some 8 ulps of R (f = O - C, its length and the re-projected hit
+// point each round at the scale of R), and eps(P) scales with the hit's distance from the
+// camera, not with R: near the viewer of a ground sphere of radius 7.6e3 it was 1.5 ulps of
+// R, inside one of 1.9e6 a tenth of one, and line_sphere_intersection, seeing such an origin
+// on the wrong side, had the ray re-hit its own surface at t ~ 0
+// (tests/data/differential/*_ground_*).
+const float SPHERE_OFFSET_RELATIVE = 9.5367431640625e-7;
+
+vec3 offset_from_surface(in vec3 hit, in vec3 side_normal, in float min_offset)
 {
     vec3 a = abs(hit);
-    return hit + side_normal * (SURFACE_OFFSET_RELATIVE * (1.0 + max(a.x, max(a.y, a.z))));
+    return hit + side_normal * max(SURFACE_OFFSET_RELATIVE * (1.0 + max(a.x, max(a.y, a.z))), min_offset);
 }

@@ -169,9 +169,10 @@ vec2 sphere_uv(in vec3 n)
 
 // The design document's next_intersection: the nearest surface along the ray. On a hit,
 // origin becomes the hit point, normal the surface's outward geometric normal, mat its
-// material and uv the texture coordinates where mat has a texture (the caller fetches
-// it: see next_surface).
-bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
+// material, uv the texture coordinates where mat has a texture (the caller fetches
+// it: see next_surface) and min_offset the least offset a ray leaving it takes.
+bool next_intersection(
+    inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv, out float min_offset)
 {
     // The nearest surface's data are copied as the loops find it, at indices known at
     // compile time; read after the loops at the hit's index, each would be a gather
@@ -181,6 +182,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     int material_index = 0;
     float dist;
     uv = vec2(0.0);
+    min_offset = 0.0;
 #ifdef FEATURE_SPHERES
     sphere hit_sphere = sphere_at(0);
     for (int i = 0; i < SPHERE_COUNT; ++i) {
@@ -231,6 +233,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         // centre and radius, not of the (possibly long) ray.
         hit = hit_sphere.center + hit_sphere.radius * normal;
         material_index = hit_sphere.mat;
+        min_offset = SPHERE_OFFSET_RELATIVE * hit_sphere.radius;
     }
 #endif
 #ifdef FEATURE_PLANES
@@ -305,7 +308,7 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
 // shadow ray starts on the side of the surface (n facing the arriving ray) it travels
 // into: for a sample behind the surface's plane (a light sphere that pierces it) that is
 // the back side; shadow_origin is the front side's start, all a point light ever needs.
-float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLight light)
+float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shadow_origin, in GpuLight light)
 {
     vec3 center = light.position_radius.xyz;
     float radius = light.position_radius.w;
@@ -323,7 +326,7 @@ float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLigh
         vec3 t = vec3(b, sign_z + w.y * w.y * a, -w.y);
         const float GOLDEN_ANGLE = 2.399963229728653;
         vec2 shift = pass_shift();
-        vec3 back_origin = offset_from_surface(hit, -n);
+        vec3 back_origin = offset_from_surface(hit, -n, min_offset);
         int unblocked = 0;
         for (int k = 0; k < samples; ++k) {
             float r = radius * sqrt(fract((float(k) + 0.5) / float(samples) + shift.x));
@@ -347,11 +350,12 @@ float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLigh
 #ifdef FEATURE_LOCAL
 // The local term (section 5.6 and the scene format), without the p * phong_factor
 // factor: ambient * scene ambient + sum over lights of V * color * (kd N.L + ks (N.H)^n).
-// n faces the arriving ray.
-vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, in bool test_shadows)
+// n faces the arriving ray; min_offset is the surface's (next_intersection).
+vec3 local_shading(
+    in vec3 hit, in vec3 n, in float min_offset, in vec3 direction, in material mat, in bool test_shadows)
 {
     vec3 color = mat.ambiant * scene_ambient;
-    vec3 shadow_origin = offset_from_surface(hit, n);
+    vec3 shadow_origin = offset_from_surface(hit, n, min_offset);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         GpuLight light = lights[i];
         vec3 l = normalize(light.position_radius.xyz - hit);
@@ -361,7 +365,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
         float visibility = 1.0;
 #ifdef FEATURE_SHADOWS
         if (test_shadows)
-            visibility = light_visibility(hit, n, shadow_origin, light);
+            visibility = light_visibility(hit, n, min_offset, shadow_origin, light);
 #endif
         if (visibility == 0.0)
             continue;
@@ -414,10 +418,11 @@ vec3 surface_or_sky_texels(bool hit_surface, in material mat, in vec2 uv, in vec
 
 // next_intersection with its texels fetched: on a hit mat.diffuse carries the surface's
 // texture, on a miss `sky` is what the ray sees of the sky (black without a skybox).
-bool next_surface(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky)
+bool next_surface(
+    inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky, out float min_offset)
 {
     vec2 uv;
-    bool hit_surface = next_intersection(origin, direction, normal, mat, uv);
+    bool hit_surface = next_intersection(origin, direction, normal, mat, uv, min_offset);
     sky = surface_or_sky_texels(hit_surface, mat, uv, direction);
 #ifdef FEATURE_TEXTURES
     if (hit_surface && mat.texture >= 0)
@@ -494,7 +499,8 @@ vec3 shade_ray(in ray r)
     vec3 normal;
     material mat;
     vec3 sky;
-    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky);
+    float min_offset;
+    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky, min_offset);
     vec3 color = vec3(0.0);
     if (!hit_surface) {
         color = r.power * sky;
@@ -506,13 +512,13 @@ vec3 shade_ray(in ray r)
         vec3 n = arrives_from_outside ? normal : -normal;
 #ifdef FEATURE_LOCAL
         if (mat.phong_factor > 0.0) {
-            color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
+            color = r.power * mat.phong_factor * local_shading(hit, n, min_offset, r.direction, mat, true);
         }
 #endif
 #ifdef FEATURE_TRANSPORT
         if (mat.phong_factor < 1.0) {
             float q = r.power * (1.0 - mat.phong_factor);
-            ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
+            ray reflected = ray(q, offset_from_surface(hit, n, min_offset), reflection(r.direction, n), r.depth + 1);
             ray refracted = ray(0.0, hit, r.direction, r.depth + 1);
             bool has_refracted = false;
 #ifdef FEATURE_REFRACTION
@@ -522,7 +528,7 @@ vec3 shade_ray(in ray r)
                 float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
                 reflected.power = q * kr;
                 has_refracted = kr < 1.0; // no refracted ray under total internal reflection
-                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n), t, r.depth + 1);
+                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n, min_offset), t, r.depth + 1);
             }
 #endif
             // Strongest first, the reflected ray first on a tie.
@@ -545,13 +551,14 @@ vec3 trace(in vec3 primary)
     vec3 normal;
     material mat;
     vec3 sky;
-    if (!next_surface(origin, primary, normal, mat, sky))
+    float min_offset;
+    if (!next_surface(origin, primary, normal, mat, sky, min_offset))
         return sky;
     vec3 color = vec3(0.0);
 #ifdef FEATURE_LOCAL
     vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
     if (mat.phong_factor > 0.0)
-        color = mat.phong_factor * local_shading(origin, n, primary, mat, false);
+        color = mat.phong_factor * local_shading(origin, n, min_offset, primary, mat, false);
 #endif
     return color;
 #elif defined(FEATURE_TRANSPORT)

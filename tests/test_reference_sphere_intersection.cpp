@@ -171,9 +171,11 @@ private slots:
                 const glm::dvec3 outward = glm::normalize(tangent + tilt * normal);
                 const glm::dvec3 inward = glm::normalize(tangent - tilt * normal);
                 const glm::dvec3 camera(0.0);
-                QVERIFY(!intersectSphere({offsetRayOrigin(point, normal, outward, camera), outward}, center, radius));
-                const std::optional<double> far
-                    = intersectSphere({offsetRayOrigin(point, normal, inward, camera), inward}, center, radius);
+                const double minOffset = sphereMinOffset(radius);
+                QVERIFY(!intersectSphere(
+                    {offsetRayOrigin(point, normal, outward, camera, minOffset), outward}, center, radius));
+                const std::optional<double> far = intersectSphere(
+                    {offsetRayOrigin(point, normal, inward, camera, minOffset), inward}, center, radius);
                 QVERIFY(far);
                 // The chord's length along the inward direction is 2 r (d . -n).
                 const double chord = 2.0 * radius * glm::dot(inward, -normal);

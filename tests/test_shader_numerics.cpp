@@ -130,8 +130,8 @@ void main()
         b = vec4(1.0 - kr, cosi, 0.0, 0.0);
     } else if (k.kernel.x == 3) { // reflection: incident, normal
         a = vec4(reflection(k.v[0].xyz, k.v[1].xyz), 0.0);
-    } else if (k.kernel.x == 4) { // offset: surface point, side normal
-        a = vec4(offset_from_surface(k.v[0].xyz, k.v[1].xyz), 0.0);
+    } else if (k.kernel.x == 4) { // offset: surface point, side normal and the surface's min_offset
+        a = vec4(offset_from_surface(k.v[0].xyz, k.v[1].xyz, k.v[1].w), 0.0);
     } else if (k.kernel.x == 5) { // box, the slab test: origin, direction, min, max
         int face;
         bool hit = line_box_intersection(k.v[0].xyz, slab_inverse(k.v[1].xyz), k.v[2].xyz, k.v[3].xyz, dist, face);
@@ -1204,38 +1204,56 @@ private slots:
     void offsetRaysDoNotReintersectTheirSurface()
     {
         // pbrt's Reintersect test, on the shader's own functions: points on spheres of many
-        // sizes (radius 1e-2 .. 1e4, the ground case with its centre 1e4 away) and on planes,
-        // moved off by offset_from_surface to the side a new ray travels into; rays leaving
-        // at every angle down to grazing (1e-6 rad) never see their own surface again, and
-        // from inside a sphere reach its far side, not the near one.
+        // sizes (radius 1e-2 .. 1e4, the ground case with its centre 1e4 away, and the huge
+        // grounds of the differential findings) and on planes, moved off by offset_from_surface
+        // (with the sphere's min_offset) to the side a new ray travels into; rays leaving at
+        // every angle down to grazing (1e-6 rad) never see their own surface again, and from
+        // inside a sphere reach its far side, not the near one. A sphere's points are where
+        // next_intersection puts a hit: re-projected onto the surface in float.
         struct Spawn {
             glm::vec3 point, normal, direction;
             glm::vec4 sphere; // centre, radius; radius 0 for a plane
             glm::vec3 planePoint, width, height;
             bool inward; // into the sphere: the far side must be hit
             double chord; // length of the chord along the direction, for inward rays
+            float minOffset; // the surface's least offset (next_intersection's min_offset)
         };
+        // Camera-relative: the ground's top at 1.5 below the viewer, the others nearby; then
+        // the grounds of tests/data/differential/mirror_ground_radius_7627_sunset.json (the
+        // viewer 5.1 above it, off its axis) and huge_glass_ground_from_inside.json (the viewer
+        // inside, 110 below its top), where eps(P) alone is 1.5 and 0.1 ulps of R.
+        const struct {
+            double radius;
+            glm::dvec3 center;
+            double visible; // how far from the top the viewer sees (the spiral's extent)
+        } spheres[] = {{1e-2, {3.0, -1e-2, 2.0}, 0.0}, {1.0, {3.0, -1.0, 2.0}, 0.0}, {1e2, {3.0, -1e2, 2.0}, 0.0},
+            {1e4, {0.0, -1e4 - 1.5, 0.0}, 40.0},
+            {7626.82765527153, {-5.491986165591792, -7631.945841808374, -1.471871922693927}, 30.0},
+            {1.86e6, {549.2, -1859890.0, 799.2}, 400.0}};
         std::vector<Spawn> spawns;
-        for (double radius : {1e-2, 1.0, 1e2, 1e4}) {
-            // Camera-relative: the ground's top at 1.5 below the viewer, the others nearby.
-            const glm::dvec3 center
-                = radius > 1e3 ? glm::dvec3(0.0, -radius - 1.5, 0.0) : glm::dvec3(3.0, -radius, 2.0);
+        for (const auto &sp : spheres) {
+            const double radius = sp.radius;
+            const glm::dvec3 &center = sp.center;
+            const glm::vec3 centerF = toFloat(center);
             for (int k = 0; k < 200; ++k) {
-                // A golden-angle spiral of normals, restricted for the ground to what a
-                // viewer can see of it (within ~40 units of the top).
-                const double z = radius > 1e3 ? 1.0 - 8e-6 * (k + 0.5) / 200.0 : 1.0 - (k + 0.5) / 100.0;
+                // A golden-angle spiral of normals, restricted for a ground to what a viewer
+                // can see of it (within `visible` of the top).
+                const double cap = sp.visible > 0.0 ? 0.5 * (sp.visible / radius) * (sp.visible / radius) : 2.0;
+                const double z = 1.0 - cap * (k + 0.5) / 200.0;
                 const double phi = k * 2.399963229728653;
                 const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
                 const glm::dvec3 normal(s * std::cos(phi), z, s * std::sin(phi));
-                const glm::vec3 point = toFloat(center + radius * normal);
+                const glm::vec3 hit = toFloat(center + radius * normal);
+                const glm::vec3 point = centerF + float(radius) * glm::normalize(hit - centerF);
                 const glm::dvec3 tangent = glm::normalize(glm::cross(normal, glm::dvec3(0.3, 0.5, 0.7)));
                 const double tilt = k % 10 == 0 ? 1e-6 : (k % 10) * 0.17;
                 const glm::dvec3 outward = glm::normalize(tangent + tilt * normal);
                 const glm::dvec3 inward = glm::normalize(tangent - tilt * normal);
-                const glm::vec4 sphere(toFloat(center), float(radius));
-                spawns.push_back({point, toFloat(normal), toFloat(outward), sphere, {}, {}, {}, false, 0.0});
+                const glm::vec4 sphere(centerF, float(radius));
+                const auto minOffset = float(reference::sphereMinOffset(radius));
+                spawns.push_back({point, toFloat(normal), toFloat(outward), sphere, {}, {}, {}, false, 0.0, minOffset});
                 spawns.push_back({point, toFloat(-normal), toFloat(inward), sphere, {}, {}, {}, true,
-                    2.0 * radius * glm::dot(inward, -normal)});
+                    2.0 * radius * glm::dot(inward, -normal), minOffset});
             }
         }
         // Planes: a floor 1.5 below the viewer and a tilted wall, points up to 60 away.
@@ -1253,13 +1271,13 @@ private slots:
                 for (double side : {1.0, -1.0})
                     spawns.push_back({toFloat(point), toFloat(side * normal),
                         toFloat(glm::normalize(tangent + side * tilt * normal)), glm::vec4(0.0f), toFloat(pl.point),
-                        toFloat(pl.width), toFloat(pl.height), false, 0.0});
+                        toFloat(pl.width), toFloat(pl.height), false, 0.0, 0.0f});
             }
         }
         // First the offsets, on the GPU; then the spawned rays from there, on the GPU too.
         std::vector<GpuCase> offsets;
         for (const Spawn &s : spawns)
-            offsets.push_back(gpuCase(OffsetKernel, {v4(s.point), v4(s.normal)}));
+            offsets.push_back(gpuCase(OffsetKernel, {v4(s.point), v4(s.normal, s.minOffset)}));
         const std::vector<GpuResult> moved = m_harness->run(offsets);
         std::vector<GpuCase> rays;
         for (std::size_t i = 0; i < spawns.size(); ++i) {
@@ -1280,8 +1298,8 @@ private slots:
             const bool hit = hits[i].a.x != 0.0f;
             const float t = hits[i].a.y;
             // The reference's own rule on the same point (its offset, its intersection).
-            const glm::dvec3 refOrigin = reference::offsetRayOrigin(
-                glm::dvec3(s.point), glm::dvec3(s.normal), glm::dvec3(s.direction), glm::dvec3(0.0));
+            const glm::dvec3 refOrigin = reference::offsetRayOrigin(glm::dvec3(s.point), glm::dvec3(s.normal),
+                glm::dvec3(s.direction), glm::dvec3(0.0), double(s.minOffset));
             const reference::Ray refRay {refOrigin, glm::dvec3(s.direction)};
             if (s.sphere.w > 0.0f) {
                 ++sphereRays;

@@ -71,7 +71,7 @@ glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hi
             : material.diffuse;
         const bool shadowTest = m_scene.render.shading == Shading::RayTrace;
         const LightVisibility visibility
-            = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit.point, facingNormal) : 1.0; };
+            = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit, facingNormal) : 1.0; };
         color = arriving.power * material.phongFactor * localTerm(material, point, m_scene, visibility);
     }
 
@@ -97,7 +97,7 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
         ? Refraction {1.0, std::nullopt}
         : refraction(direction, facingNormal, entering ? material.eta : 1.0 / material.eta);
     const QueuedRay reflectedRay {
-        {offsetRayOrigin(hit.point, facingNormal, reflected, camera), reflected}, q * fresnel.kr, depth};
+        {offsetRayOrigin(hit.point, facingNormal, reflected, camera, hit.minOffset), reflected}, q * fresnel.kr, depth};
 
     // Energy: the spawned powers must add up to q before any is dropped. They are added by
     // magnitude so that a share below 0 (a kr outside [0, 1]) shows as an error too. q = 0
@@ -117,7 +117,7 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
     // Strongest first, the reflected ray first on a tie (contract, queue rules).
     const glm::dvec3 &refracted = *fresnel.transmitted;
     const QueuedRay refractedRay {
-        {offsetRayOrigin(hit.point, facingNormal, refracted, camera), refracted}, refractedPower, depth};
+        {offsetRayOrigin(hit.point, facingNormal, refracted, camera, hit.minOffset), refracted}, refractedPower, depth};
     if (refractedRay.power > reflectedRay.power) {
         enqueue(refractedRay);
         enqueue(reflectedRay);
@@ -139,14 +139,16 @@ void PixelTracer::enqueue(const QueuedRay &ray)
     m_queue.push(ray);
 }
 
-double PixelTracer::lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const
+double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingNormal) const
 {
+    const glm::dvec3 &point = hit.point;
     // V: the share of the light's shadow rays that reach their target unblocked.
     const int count = shadowRayCount(light);
     int unblocked = 0;
     for (int k = 0; k < count; ++k) {
         const glm::dvec3 target = lightSamplePoint(light, point, k);
-        const glm::dvec3 origin = offsetRayOrigin(point, facingNormal, target - point, m_scene.camera.position);
+        const glm::dvec3 origin
+            = offsetRayOrigin(point, facingNormal, target - point, m_scene.camera.position, hit.minOffset);
         const glm::dvec3 toTarget = target - origin;
         const double distance = glm::length(toTarget);
         if (!m_intersector.blocked({origin, toTarget / distance}, distance))

@@ -32,7 +32,7 @@ private:
     void spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
         const glm::dvec3 &facingNormal);
     void enqueue(const QueuedRay &ray);
-    double lightVisibility(const Light &light, const glm::dvec3 &point, const glm::dvec3 &facingNormal) const;
+    double lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingNormal) const;
 
     const Scene &m_scene;
     const SceneIntersector &m_intersector;

@@ -1,6 +1,7 @@
 #include "reference/SceneIntersector.h"
 
 #include "reference/PlaneIntersection.h"
+#include "reference/RayOffset.h"
 #include "reference/SphereIntersection.h"
 
 #include <glm/geometric.hpp>
@@ -62,6 +63,7 @@ std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
         hit.normal = (hit.point - nearestSphere->center) / nearestSphere->radius;
         hit.material = nearestSphere->material;
         hit.textureUv = sphereTextureCoords(hit.normal);
+        hit.minOffset = sphereMinOffset(nearestSphere->radius);
     }
     return hit;
 }

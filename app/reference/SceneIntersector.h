@@ -19,6 +19,7 @@ struct SurfaceHit {
     glm::dvec3 normal {0.0}; // unit outward geometric normal, not yet turned against the ray
     int material = 0; // index into Scene::materials
     TextureCoords textureUv; // where the surface's texture is read
+    double minOffset = 0.0; // eps_S, the least offset of a ray leaving it (reference/RayOffset.h)
 };
 
 class SceneIntersector {

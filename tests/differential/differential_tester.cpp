@@ -2,6 +2,7 @@
 //
 //   differential_tester --seeds 0..999 [--size 32x24] [--out DIR] [--scenes-per-structure K]
 //   differential_tester --minutes 30 [--size ...] [--out DIR]      fresh seeds from the clock
+//   differential_tester --scene FILE [--size WxH] [--out DIR]       one scene file, not shrunk
 //
 // Each scene of the range is generated (SceneGenerator), loaded by the project's loader,
 // traced by glsl.frag and by the CPU reference and compared (DifferentialRun). A
@@ -17,8 +18,14 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
 #include <QRegularExpression>
 
+#include <glm/common.hpp>
+
+#include <algorithm>
 #include <cstdio>
 
 using namespace rt;
@@ -37,6 +44,45 @@ bool parsePair(const QString &text, const QString &separator, qulonglong &a, qul
     return okA && okB && a <= b;
 }
 
+// The compare mode: one scene file (a finding, open or kept) at its recorded size or --size,
+// its verdict and every pixel over the channel tolerance with both tracers' values, and the
+// images written to DIR/NAME/ for a person to look at.
+int compareSceneFile(DifferentialRunner &runner, const QString &path, int width, int height, const QString &out)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        std::fprintf(stderr, "differential_tester: cannot read %s\n", qPrintable(path));
+        return 2;
+    }
+    const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+    if (width == 0 && !sizeOf(json, width, height)) {
+        width = 32;
+        height = 24;
+    }
+    try {
+        const Scene scene = loadSceneFile(path.toStdString());
+        const Verdict verdict = runner.compare(scene, width, height);
+        std::printf("%s at %dx%d: %s\n", qPrintable(path), width, height, qPrintable(verdict.summary()));
+        const double tolerance = Tolerance {}.channel;
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const glm::vec3 g = verdict.glsl.at(x, y), r = verdict.reference.at(x, y);
+                const glm::vec3 d = glm::abs(g - r);
+                if (!(std::max({d.x, d.y, d.z}) <= tolerance))
+                    std::printf("  pixel (%d, %d): glsl (%.4f %.4f %.4f), reference (%.4f %.4f %.4f)\n", x, y,
+                        double(g.x), double(g.y), double(g.z), double(r.x), double(r.y), double(r.z));
+            }
+        }
+        const QString dir = out + QLatin1Char('/') + QFileInfo(path).completeBaseName();
+        writeFinding(dir, json, width, height, verdict);
+        std::printf("  written to %s\n", qPrintable(dir));
+        return verdict.agrees ? 0 : 1;
+    } catch (const SceneError &error) {
+        std::fprintf(stderr, "%s\n", error.what());
+        return 2;
+    }
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -47,6 +93,7 @@ int main(int argc, char **argv)
     parser.addHelpOption();
     parser.addOption({"seeds", "Seeds A..B (inclusive).", "A..B"});
     parser.addOption({"minutes", "Run for N minutes on fresh seeds.", "N"});
+    parser.addOption({"scene", "Compare one scene file (at its extra.differential size unless --size).", "FILE"});
     parser.addOption({"size", "Image size (default 32x24).", "WxH", "32x24"});
     parser.addOption({"out", "Folder for findings (default differential-findings).", "DIR", "differential-findings"});
     parser.addOption({"scenes-per-structure", "Scenes sharing one structure (default 1).", "K", "1"});
@@ -54,6 +101,13 @@ int main(int argc, char **argv)
     parser.process(app);
 
     qulonglong first = 0, last = 0, width = 0, height = 0;
+    if (parser.isSet("scene")) {
+        const QRegularExpressionMatch size = QRegularExpression("^([0-9]+)x([0-9]+)$").match(parser.value("size"));
+        const bool sized = parser.isSet("size") && size.hasMatch();
+        DifferentialRunner runner(parser.value("assets"));
+        return compareSceneFile(runner, parser.value("scene"), sized ? size.captured(1).toInt() : 0,
+            sized ? size.captured(2).toInt() : 0, parser.value("out"));
+    }
     const bool bySeeds = parser.isSet("seeds");
     double minutes = 0.0;
     if (bySeeds == parser.isSet("minutes")) {
