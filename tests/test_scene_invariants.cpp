@@ -245,7 +245,8 @@ private slots:
         // shadow tests equals the one without ("phong" shading). A shadow ray that started
         // inside the ground (the hit point's rounding beyond the offset) would be blocked
         // by the ground itself: acne. Here float resolves points near the ground's surface
-        // only to ~1e-3 (its centre is 1e4 away), more than eps(P) for points near the camera.
+        // only to ~1e-3 (its centre is 1e4 away), more than 1e-4 (1 + |P|) for points near the
+        // camera: the sphere's least offset eps_S = 2^-20 R (~0.0095) is what keeps them clear.
         const Scene scene = loadInvariantScene("ground_sphere");
         Scene unshadowed = scene;
         unshadowed.render.shading = Shading::Phong;

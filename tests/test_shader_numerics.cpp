@@ -811,6 +811,7 @@ private slots:
     {
         const std::vector<SphereCase> cases = sphereCases();
         std::vector<GpuCase> gpu;
+        gpu.reserve(cases.size());
         for (const SphereCase &c : cases)
             gpu.push_back(gpuCase(SphereKernel, {v4(c.origin), v4(c.direction), v4(c.center, c.radius)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
@@ -874,6 +875,7 @@ private slots:
     {
         const std::vector<RefractionCase> cases = refractionCases();
         std::vector<GpuCase> gpu;
+        gpu.reserve(cases.size());
         for (const RefractionCase &c : cases)
             gpu.push_back(gpuCase(RefractionKernel, {v4(c.incident), v4(c.normal), glm::vec4(c.eta, 0, 0, 0)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
@@ -1009,6 +1011,7 @@ private slots:
         // face, at grazing angles, at an edge and a corner, tiny and huge boxes far away.
         const std::vector<BoxCase> cases = boxCases();
         std::vector<GpuCase> gpu;
+        gpu.reserve(cases.size());
         for (const BoxCase &c : cases)
             gpu.push_back(gpuCase(BoxKernel, {v4(c.origin), v4(c.direction), v4(c.lo), v4(c.hi)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
@@ -1093,6 +1096,7 @@ private slots:
             directions.push_back(
                 {QStringLiteral("random %1").arg(k), unit({gauss(random), gauss(random), gauss(random)})});
         std::vector<GpuCase> gpu;
+        gpu.reserve(directions.size());
         for (const auto &[name, d] : directions)
             gpu.push_back(gpuCase(SkyKernel, {v4(d), glm::vec4(first, side, 0, 0)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
@@ -1181,6 +1185,7 @@ private slots:
             pairs.push_back({toFloat(v), toFloat(n)});
         }
         std::vector<GpuCase> gpu;
+        gpu.reserve(pairs.size());
         for (const auto &[v, n] : pairs)
             gpu.push_back(gpuCase(ReflectionKernel, {v4(v), v4(n)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
@@ -1277,6 +1282,7 @@ private slots:
         }
         // First the offsets, on the GPU; then the spawned rays from there, on the GPU too.
         std::vector<GpuCase> offsets;
+        offsets.reserve(spawns.size());
         for (const Spawn &s : spawns)
             offsets.push_back(gpuCase(OffsetKernel, {v4(s.point), v4(s.normal, s.minOffset)}));
         const std::vector<GpuResult> moved = m_harness->run(offsets);
