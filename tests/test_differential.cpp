@@ -2,7 +2,7 @@
 // SceneGenerator), each traced by glsl.frag and by the CPU reference at a tiny size and
 // compared (tests/differential/DifferentialRun: a pixel may differ by more than 0.1 only
 // within the range the reference spans when the scene moves by float's uncertainty about
-// it, the camera by 1e-5 of the viewing distance and spheres' radii by 2^-22, i.e. where
+// it, the camera by 1e-5 of the viewing distance and spheres' radii by up to 2^-22, i.e. where
 // the ray passes within rounding of a discontinuity). Then every minimised
 // finding of earlier hunts, tests/data/differential/*.json, at the size it was found at.
 // docs/differential-testing.md says what the fixed seeds cover and what only a long hunt

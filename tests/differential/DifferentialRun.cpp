@@ -41,7 +41,10 @@ bool pixelOver(const Image &a, const Image &b, int x, int y, double threshold)
 // grow as 1/cos theta, the edge slack of line_plane_intersection among them, as a turned
 // ray's hit does); and every sphere grown and shrunk by `radiusScale`, what rounding its
 // centre and radius to float can do (for a ground sphere of radius 1e4, ~1e-3: far more
-// than the camera's move).
+// than the camera's move), and by a half and a quarter of that: a pixel's value need not be
+// monotonic in the radius (a thin line of the sky seen in a curved mirror over a glass ground
+// of radius 1e4 showed in glsl.frag as it does with the ground grown by 5e-4, half an ulp
+// of R, and neither at -2^-22 nor at +2^-22).
 std::vector<Scene> perturbedScenes(const Scene &scene, const Tolerance &tolerance)
 {
     const double distance = glm::length(scene.camera.target - scene.camera.position);
@@ -55,9 +58,11 @@ std::vector<Scene> perturbedScenes(const Scene &scene, const Tolerance &toleranc
     }
     if (!scene.spheres.empty()) {
         for (double sign : {-1.0, 1.0}) {
-            Scene &rounded = perturbed.emplace_back(scene);
-            for (Sphere &sphere : rounded.spheres)
-                sphere.radius *= 1.0 + sign * tolerance.radiusScale;
+            for (double share : {0.25, 0.5, 1.0}) {
+                Scene &rounded = perturbed.emplace_back(scene);
+                for (Sphere &sphere : rounded.spheres)
+                    sphere.radius *= 1.0 + sign * share * tolerance.radiusScale;
+            }
         }
     }
     return perturbed;

@@ -9,8 +9,9 @@
 // either answer is right. Those are told apart by asking the reference itself: it renders
 // the scene again with the camera moved and turned by a hair (1e-5 of the viewing
 // distance, some 170 float ulps: far above the shader's rounding, far below anything a
-// picture shows), and with every sphere's radius scaled by 1 -+ 2^-22 (what rounding a
-// huge sphere to float moves its surface by); a pixel within 0.1 of the range those
+// picture shows), and with every sphere's radius scaled by 1 -+ 2^-22 and by a half and a
+// quarter of that (what rounding a huge sphere to float moves its surface by, at three
+// steps since a pixel need not change monotonically); a pixel within 0.1 of the range those
 // renders span is explained. A scene agrees when every disagreeing pixel is explained.
 #pragma once
 
@@ -33,7 +34,8 @@ namespace rt::differential {
 struct Tolerance {
     double channel = 0.1; // a pixel disagrees when some channel differs by more
     double cameraShift = 1e-5; // the hair the camera moves and turns by, relative to the viewing distance
-    double radiusScale = 0x1p-22; // spheres grown and shrunk by this share: 4 half-ulps of a float
+    // Spheres are grown and shrunk by this share (4 half-ulps of a float), by a half and by a quarter of it.
+    double radiusScale = 0x1p-22;
 };
 
 struct Verdict {
