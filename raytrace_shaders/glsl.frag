@@ -64,7 +64,8 @@ vec3 shade_ray(in ray r)
     vec3 normal;
     material mat;
     vec3 sky;
-    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky);
+    float min_offset;
+    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky, min_offset);
     vec3 color = vec3(0.0);
     if (!hit_surface) {
         color = r.power * sky;
@@ -76,13 +77,13 @@ vec3 shade_ray(in ray r)
         vec3 n = arrives_from_outside ? normal : -normal;
 #ifdef FEATURE_LOCAL
         if (mat.phong_factor > 0.0) {
-            color = r.power * mat.phong_factor * local_shading(hit, n, r.direction, mat, true);
+            color = r.power * mat.phong_factor * local_shading(hit, n, min_offset, r.direction, mat, true);
         }
 #endif
 #ifdef FEATURE_TRANSPORT
         if (mat.phong_factor < 1.0) {
             float q = r.power * (1.0 - mat.phong_factor);
-            ray reflected = ray(q, offset_from_surface(hit, n), reflection(r.direction, n), r.depth + 1);
+            ray reflected = ray(q, offset_from_surface(hit, n, min_offset), reflection(r.direction, n), r.depth + 1);
             ray refracted = ray(0.0, hit, r.direction, r.depth + 1);
             bool has_refracted = false;
 #ifdef FEATURE_REFRACTION
@@ -92,7 +93,7 @@ vec3 shade_ray(in ray r)
                 float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
                 reflected.power = q * kr;
                 has_refracted = kr < 1.0; // no refracted ray under total internal reflection
-                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n), t, r.depth + 1);
+                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n, min_offset), t, r.depth + 1);
             }
 #endif
             // Strongest first, the reflected ray first on a tie.
@@ -116,13 +117,14 @@ vec3 trace(in vec3 primary)
     vec3 normal;
     material mat;
     vec3 sky;
-    if (!next_surface(origin, primary, normal, mat, sky))
+    float min_offset;
+    if (!next_surface(origin, primary, normal, mat, sky, min_offset))
         return sky;
     vec3 color = vec3(0.0);
 #ifdef FEATURE_LOCAL
     vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
     if (mat.phong_factor > 0.0)
-        color = mat.phong_factor * local_shading(origin, n, primary, mat, false);
+        color = mat.phong_factor * local_shading(origin, n, min_offset, primary, mat, false);
 #endif
     return color;
 #elif defined(FEATURE_TRANSPORT)
@@ -151,7 +153,8 @@ vec3 primary_hit_view(in vec2 pixel)
     vec3 normal;
     material mat;
     vec2 uv;
-    if (!next_intersection(origin, primary_direction(pixel, vec2(0.5)), normal, mat, uv))
+    float min_offset; // no ray leaves this hit
+    if (!next_intersection(origin, primary_direction(pixel, vec2(0.5)), normal, mat, uv, min_offset))
         return vec3(0.0);
 #if defined(VIEW_NORMALS)
     return normal;

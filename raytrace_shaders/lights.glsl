@@ -40,7 +40,7 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
 // shadow ray starts on the side of the surface (n facing the arriving ray) it travels
 // into: for a sample behind the surface's plane (a light sphere that pierces it) that is
 // the back side; shadow_origin is the front side's start, all a point light ever needs.
-float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLight light)
+float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shadow_origin, in GpuLight light)
 {
     vec3 center = light.position_radius.xyz;
     float radius = light.position_radius.w;
@@ -58,7 +58,7 @@ float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLigh
         vec3 t = vec3(b, sign_z + w.y * w.y * a, -w.y);
         const float GOLDEN_ANGLE = 2.399963229728653;
         vec2 shift = pass_shift();
-        vec3 back_origin = offset_from_surface(hit, -n);
+        vec3 back_origin = offset_from_surface(hit, -n, min_offset);
         int unblocked = 0;
         for (int k = 0; k < samples; ++k) {
             float r = radius * sqrt(fract((float(k) + 0.5) / float(samples) + shift.x));
@@ -82,11 +82,12 @@ float light_visibility(in vec3 hit, in vec3 n, in vec3 shadow_origin, in GpuLigh
 #ifdef FEATURE_LOCAL
 // The local term (section 5.6 and the scene format), without the p * phong_factor
 // factor: ambient * scene ambient + sum over lights of V * color * (kd N.L + ks (N.H)^n).
-// n faces the arriving ray.
-vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, in bool test_shadows)
+// n faces the arriving ray; min_offset is the surface's (next_intersection).
+vec3 local_shading(
+    in vec3 hit, in vec3 n, in float min_offset, in vec3 direction, in material mat, in bool test_shadows)
 {
     vec3 color = mat.ambiant * scene_ambient;
-    vec3 shadow_origin = offset_from_surface(hit, n);
+    vec3 shadow_origin = offset_from_surface(hit, n, min_offset);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         GpuLight light = lights[i];
         vec3 l = normalize(light.position_radius.xyz - hit);
@@ -96,7 +97,7 @@ vec3 local_shading(in vec3 hit, in vec3 n, in vec3 direction, in material mat, i
         float visibility = 1.0;
 #ifdef FEATURE_SHADOWS
         if (test_shadows) {
-            visibility = light_visibility(hit, n, shadow_origin, light);
+            visibility = light_visibility(hit, n, min_offset, shadow_origin, light);
             VIEW_COUNT_SHADOW_RAYS(light);
         }
 #endif

@@ -5,9 +5,10 @@
 
 // The design document's next_intersection: the nearest surface along the ray. On a hit,
 // origin becomes the hit point, normal the surface's outward geometric normal, mat its
-// material and uv the texture coordinates where mat has a texture (the caller fetches
-// it: see next_surface).
-bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv)
+// material, uv the texture coordinates where mat has a texture (the caller fetches
+// it: see next_surface) and min_offset the least offset a ray leaving it takes.
+bool next_intersection(
+    inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec2 uv, out float min_offset)
 {
     // The nearest surface's data are copied as the loops find it, at indices known at
     // compile time; read after the loops at the hit's index, each would be a gather
@@ -17,6 +18,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     int material_index = 0;
     float dist;
     uv = vec2(0.0);
+    min_offset = 0.0;
     sphere hit_sphere = sphere(vec3(0.0), 1.0, 0);
     plane hit_plane = plane(vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), 0);
     GpuBox hit_box = GpuBox(vec4(0.0), vec4(1.0));
@@ -73,6 +75,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
         // centre and radius, not of the (possibly long) ray.
         hit = hit_sphere.center + hit_sphere.radius * normal;
         material_index = hit_sphere.mat;
+        min_offset = SPHERE_OFFSET_RELATIVE * hit_sphere.radius;
     }
 #endif
 #ifdef FEATURE_PLANES
@@ -115,10 +118,11 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
 
 // next_intersection with its texels fetched: on a hit mat.diffuse carries the surface's
 // texture, on a miss `sky` is what the ray sees of the sky (black without a skybox).
-bool next_surface(inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky)
+bool next_surface(
+    inout vec3 origin, in vec3 direction, out vec3 normal, out material mat, out vec3 sky, out float min_offset)
 {
     vec2 uv;
-    bool hit_surface = next_intersection(origin, direction, normal, mat, uv);
+    bool hit_surface = next_intersection(origin, direction, normal, mat, uv, min_offset);
     sky = surface_or_sky_texels(hit_surface, mat, uv, direction);
 #ifdef FEATURE_TEXTURES
     if (hit_surface && mat.texture >= 0)

@@ -1,6 +1,7 @@
 #include "reference/SceneIntersector.h"
 
 #include "reference/PlaneIntersection.h"
+#include "reference/RayOffset.h"
 #include "reference/SphereIntersection.h"
 
 #include <glm/geometric.hpp>
@@ -67,6 +68,7 @@ std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
         hit.material = nearestSphere->material;
         hit.object = static_cast<int>(nearestSphere - m_spheres.data());
         hit.textureUv = sphereTextureCoords(hit.normal);
+        hit.minOffset = sphereMinOffset(nearestSphere->radius);
     }
     return hit;
 }

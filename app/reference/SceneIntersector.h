@@ -20,6 +20,7 @@ struct SurfaceHit {
     int material = 0; // index into Scene::materials
     int object = 0; // spheres, then planes, then boxes, in file order (the object-id view)
     TextureCoords textureUv; // where the surface's texture is read
+    double minOffset = 0.0; // eps_S, the least offset of a ray leaving it (reference/RayOffset.h)
 };
 
 class SceneIntersector {
