@@ -3,6 +3,7 @@
 #   image/     Image type, OpenImageIO file access, image comparison
 #   skybox/    finds and reads the six cube-map faces (shared with bounce_demo)
 #   scene/     scene model and the JSON loader that validates it
+#   motion/    moving scenes: the ball physics (shared with bounce_demo), the scene at a time
 #   context/   headless GL context providers: EGL surfaceless and OSMesa
 #   glcore/    the GL layer both programs share: function table, GlError, owned GL
 #              objects, programs, framebuffer, readback
@@ -12,7 +13,7 @@
 #   cli/       the command-line contract (render, reference, stats)
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene context glcore shader gl reference cli window bench)
+foreach(module program image skybox scene motion context glcore shader gl reference cli window bench)
   add_subdirectory(${module})
 endforeach()
 

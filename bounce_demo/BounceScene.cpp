@@ -17,14 +17,14 @@ namespace rt::bounce {
 
 namespace {
 
-BallParams ballParams(bool endless)
+motion::BallParams ballParams(bool endless)
 {
     return {layout::ballRadius, layout::gravity, endless ? 1.0 : layout::dampedRestitution};
 }
 
-BallPhysics droppedBall(bool endless)
+motion::BallPhysics droppedBall(bool endless)
 {
-    return BallPhysics(ballParams(endless), layout::dropHeight);
+    return motion::BallPhysics(ballParams(endless), layout::dropHeight);
 }
 
 // Projects points from the point light at L onto the floor plane y = 0:

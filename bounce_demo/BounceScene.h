@@ -7,10 +7,11 @@
 // Input and time need no GL at all.
 #pragma once
 
-#include "BallPhysics.h"
 #include "FixedFunctionGl.h"
 #include "SkyBox.h"
 #include "SphereMesh.h"
+
+#include "motion/BallPhysics.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -59,7 +60,7 @@ public:
     // Simulated time advances by exactly that, unless paused.
     void TimerFunc(double elapsedSeconds);
 
-    const BallPhysics &ball() const { return m_ball; }
+    const motion::BallPhysics &ball() const { return m_ball; }
     glm::vec3 ballCentre() const;
     glm::vec3 lightPosition() const;
     int material() const { return m_mat; }
@@ -84,7 +85,7 @@ private:
     void loadChosenSkybox();
 
     std::vector<std::string> m_skyboxFolders;
-    BallPhysics m_ball;
+    motion::BallPhysics m_ball;
     SphereMesh m_ballMesh;
     SphereMesh m_lightMesh;
     SkyBox m_skyBox;

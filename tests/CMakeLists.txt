@@ -44,6 +44,11 @@ rt_add_test(test_glcore SOURCES test_glcore.cpp LIBS rt_glcore rt_context)
 # --- the GL renderer (app/gl), analytic checks
 rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene)
 
+# --- moving scenes (app/motion): the scene at a time; traced by both tracers
+rt_add_test(test_scene_at_time SOURCES test_scene_at_time.cpp LIBS rt_motion)
+rt_add_test(test_moving_scene_render SOURCES test_moving_scene_render.cpp
+  LIBS rt_gl rt_context rt_reference rt_motion rt_scene)
+
 # --- the command line (app/cli), run as a separate process
 rt_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli raytrace)
@@ -61,6 +66,7 @@ rt_add_test(test_orbit_camera SOURCES test_orbit_camera.cpp LIBS rt_window)
 rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS rt_window)
 rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
 rt_add_test(test_background_scene_loader SOURCES test_background_scene_loader.cpp LIBS rt_window)
+rt_add_test(test_animation_clock SOURCES test_animation_clock.cpp LIBS rt_window)
 
 # --- bounce_demo: physics, materials, mesh and scene state (no GL), then the frames
 rt_add_test(test_bounce_physics SOURCES test_bounce_physics.cpp LIBS rt_bounce)

@@ -1,8 +1,8 @@
-// Tests for bounce_demo/BallPhysics: the ball's motion against the formulas of free fall
+// Tests for app/motion/BallPhysics (bounce_demo's ball): the ball's motion against the formulas of free fall
 // and of bounces with a coefficient of restitution, and pause/resume in the scene's timer.
-#include "BallPhysics.h"
 #include "BounceScene.h"
 #include "SceneLayout.h"
+#include "motion/BallPhysics.h"
 
 #include <QtTest>
 
@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 using namespace rt::bounce;
+using namespace rt::motion;
 
 namespace {
 

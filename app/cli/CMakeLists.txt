@@ -1,4 +1,4 @@
-add_library(rt_cli STATIC CommandLine.cpp RenderCommands.cpp BuiltinScene.cpp scenes.qrc)
+add_library(rt_cli STATIC CommandLine.cpp FramePattern.cpp RenderCommands.cpp BuiltinScene.cpp scenes.qrc)
 set_target_properties(rt_cli PROPERTIES AUTORCC ON)
 target_include_directories(rt_cli PUBLIC ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(rt_cli PUBLIC rt_gl rt_context rt_reference rt_scene rt_image rt_program Qt5::Core PRIVATE rt_warnings)
+target_link_libraries(rt_cli PUBLIC rt_gl rt_context rt_reference rt_scene rt_motion rt_image rt_program Qt5::Core PRIVATE rt_warnings)

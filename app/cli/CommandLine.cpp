@@ -1,6 +1,7 @@
 #include "cli/CommandLine.h"
 
 #include "cli/BuiltinScene.h"
+#include "cli/FramePattern.h"
 #include "image/ImageFile.h"
 #include "scene/Scene.h"
 #include "skybox/SkyboxLoader.h"
@@ -10,6 +11,9 @@
 #include <QDir>
 #include <QRegularExpression>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 
 namespace rt {
@@ -36,6 +40,13 @@ struct Parser {
         QStringLiteral("no-specialize"), QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
+    QCommandLineOption time {QStringLiteral("time"),
+        QStringLiteral("Trace a moving scene at T seconds (default 0)."), QStringLiteral("T")};
+    // Two values (FPS DURATION): joinSequenceValues makes them one before parsing.
+    QCommandLineOption sequence {QStringLiteral("sequence"),
+        QStringLiteral("Write the frames of DURATION seconds at FPS frames per second from --time, to -o's "
+                       "frame-number pattern (e.g. frames/ball_%04d.png)."),
+        QStringLiteral("FPS DURATION")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -54,6 +65,7 @@ struct Parser {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions(
             {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
+        parser.addOptions({time, sequence});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -80,6 +92,64 @@ void parseSize(const QString &text, CliOptions &options)
     options.height = positiveInt(size.captured(2), "size height", limits::maxImageSide * 4);
 }
 
+// The separator of --sequence's two values once joined: no command-line text has it.
+const QChar sequenceSeparator(0x1f);
+
+// QCommandLineParser gives an option one value; --sequence takes two, which are
+// joined into one here. A missing value is left for the check after parsing.
+QStringList joinSequenceValues(QStringList arguments)
+{
+    for (int i = 1; i + 2 < arguments.size(); ++i) {
+        if (arguments[i] == QLatin1String("--sequence")) {
+            arguments[i + 1] += sequenceSeparator + arguments[i + 2];
+            arguments.removeAt(i + 2);
+        }
+    }
+    return arguments;
+}
+
+// A finite number from text in (lowest, highest], or [lowest, highest] when lowest
+// is allowed; the message names the option and what it wants.
+double numberOption(const QString &text, const std::string &what, double lowest, bool lowestAllowed, double highest)
+{
+    bool ok = false;
+    const double value = text.toDouble(&ok);
+    const bool inRange = lowestAllowed ? value >= lowest : value > lowest;
+    if (!ok || !std::isfinite(value) || !inRange || value > highest)
+        throw UsageError(what + ", got \"" + text.toStdString() + "\"");
+    return value;
+}
+
+// --time T and --sequence FPS DURATION (render and reference alike).
+void parseTime(const Parser &p, CliOptions &options)
+{
+    constexpr double maxSeconds = 1e9;
+    if (p.parser.isSet(p.time))
+        options.time = numberOption(p.parser.value(p.time), "--time needs seconds >= 0", 0.0, true, maxSeconds);
+    if (!p.parser.isSet(p.sequence))
+        return;
+    const QStringList values = p.parser.value(p.sequence).split(sequenceSeparator);
+    if (values.size() != 2)
+        throw UsageError("--sequence needs two values: FPS DURATION, e.g. --sequence 24 2");
+    constexpr double maxFps = 1000.0;
+    options.sequenceFps = numberOption(values[0], "--sequence FPS needs frames per second > 0 and <= 1000", 0.0,
+        false, maxFps);
+    options.sequenceDuration
+        = numberOption(values[1], "--sequence DURATION needs seconds > 0", 0.0, false, maxSeconds);
+    constexpr int maxFrames = 100000;
+    const int frames = sequenceFrameCount(options.sequenceFps, options.sequenceDuration);
+    if (frames > maxFrames)
+        throw UsageError("--sequence " + values[0].toStdString() + " " + values[1].toStdString() + " makes "
+            + std::to_string(frames) + " frames, more than the limit of " + std::to_string(maxFrames));
+    for (const auto *notSequence : {&p.frames, &p.stats})
+        if (p.parser.isSet(*notSequence))
+            throw UsageError("--" + notSequence->names().last().toStdString() + " does not apply to --sequence");
+    // Refused here, before any rendering, like an unknown extension.
+    const FramePattern pattern(options.outputPath);
+    if (!canWriteImageFormat(pattern.fileName(0)))
+        throw UsageError("cannot write an image format for \"" + options.outputPath + "\" (use .png or .exr)");
+}
+
 Backend parseBackendOption(const QString &text)
 {
     const auto backend = parseBackend(text.toStdString());
@@ -95,7 +165,7 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads})
+    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.time, &p.sequence})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -149,10 +219,22 @@ std::string usageText()
     return text + "\n";
 }
 
+int sequenceFrameCount(double fps, double duration)
+{
+    // ceil(fps * duration) counts k < fps * duration, but for rounding of the product:
+    // the last k is checked against the times themselves.
+    auto frames = static_cast<long long>(std::ceil(fps * duration));
+    while (frames > 1 && static_cast<double>(frames - 1) / fps >= duration)
+        --frames;
+    while (static_cast<double>(frames) / fps < duration)
+        ++frames;
+    return static_cast<int>(std::min<long long>(frames, std::numeric_limits<int>::max()));
+}
+
 CliOptions parseCommandLine(const QStringList &arguments)
 {
     Parser p;
-    if (!p.parser.parse(arguments))
+    if (!p.parser.parse(joinSequenceValues(arguments)))
         throw UsageError(p.parser.errorText().toStdString());
     CliOptions options;
     if (p.parser.isSet(p.help)) {
@@ -174,7 +256,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
     const QStringList positional = p.parser.positionalArguments();
 
     if (!render && !reference) {
-        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats})
+        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.time, &p.sequence})
             if (p.parser.isSet(*headlessOnly))
                 throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
         if (positional.size() > 1)
@@ -192,7 +274,8 @@ CliOptions parseCommandLine(const QStringList &arguments)
     if (!p.parser.isSet(p.output))
         throw UsageError("-o OUT is required with --render and --reference");
     options.outputPath = p.parser.value(p.output).toStdString();
-    if (!canWriteImageFormat(options.outputPath))
+    parseTime(p, options);
+    if (options.sequenceFps == 0.0 && !canWriteImageFormat(options.outputPath))
         throw UsageError("cannot write an image format for \"" + options.outputPath + "\" (use .png or .exr)");
     if (!p.parser.isSet(p.size))
         throw UsageError("--size WxH is required with --render and --reference");

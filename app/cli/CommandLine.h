@@ -28,6 +28,12 @@ struct CliOptions {
     bool stats = false;
     bool specialize = true; // --no-specialize compiles every effect in (the baseline)
     int threads = 0; // CPU reference: 0 = all cores
+    // A moving scene (docs/scene-format.md, Motion) at --time T seconds; with
+    // --sequence FPS DURATION the frames at T + k / FPS for every k with k / FPS <
+    // DURATION, written to outputPath's frame-number pattern.
+    double time = 0.0;
+    double sequenceFps = 0.0; // 0: one image, no sequence
+    double sequenceDuration = 0.0;
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
     std::vector<std::string> benchScenes;
@@ -35,6 +41,9 @@ struct CliOptions {
     int benchRounds = 5; // --rounds N: timed frames per variant, interleaved
     std::vector<std::string> benchKnobs; // --knobs a,b: empty = every knob
 };
+
+// The number of frames --sequence FPS DURATION writes: the k >= 0 with k / FPS < DURATION.
+int sequenceFrameCount(double fps, double duration);
 
 // Throws UsageError for anything the contract does not allow.
 CliOptions parseCommandLine(const QStringList &arguments);

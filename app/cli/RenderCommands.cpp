@@ -1,13 +1,17 @@
 #include "cli/RenderCommands.h"
 
 #include "cli/BuiltinScene.h"
+#include "cli/FramePattern.h"
 #include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
+#include "motion/SceneAtTime.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/SceneLoader.h"
 #include "shader/ShaderSource.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -83,7 +87,7 @@ QJsonObject commonStats(const CliOptions &options, const TracedFrames &traced, c
     return {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
         {QStringLiteral("frames"), options.frames},
         {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(traced.milliseconds)},
-        {QStringLiteral("features"), featureList(features)},
+        {QStringLiteral("features"), featureList(features)}, {QStringLiteral("time"), options.time},
         {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
 }
 
@@ -106,6 +110,24 @@ int withScene(const CliOptions &options, const std::function<void(const Scene &)
     }
 }
 
+// --sequence: frame k is the scene at options.time + k / fps, written to the pattern's
+// k-th name, with one progress line per frame on stderr. traceAt(t) traces time t.
+void writeSequence(const CliOptions &options, const std::function<Image(double)> &traceAt)
+{
+    const FramePattern pattern(options.outputPath);
+    const int frames = sequenceFrameCount(options.sequenceFps, options.sequenceDuration);
+    for (int frame = 0; frame < frames; ++frame) {
+        const double t = options.time + frame / options.sequenceFps;
+        const std::string file = pattern.fileName(frame);
+        // A sequence goes to a folder of its own, made when it is missing.
+        const QString folder = QFileInfo(QString::fromStdString(file)).absolutePath();
+        if (!QDir().mkpath(folder))
+            throw ImageError("cannot make the folder " + folder.toStdString() + " for " + file);
+        writeImage(file, traceAt(t));
+        std::cerr << "raytrace: frame " << frame + 1 << "/" << frames << " (t = " << t << " s) " << file << std::endl;
+    }
+}
+
 } // namespace
 
 int runRender(const CliOptions &options)
@@ -113,7 +135,16 @@ int runRender(const CliOptions &options)
     return withScene(options, [&](const Scene &scene) {
         auto context = createHeadlessContext(options.backend, GlProfile::Core45);
         RayRenderer renderer(context->resolver());
-        renderer.setScene(scene, options.specialize);
+        renderer.setScene(motion::sceneAtTime(scene, options.time), options.specialize);
+        if (options.sequenceFps > 0.0) {
+            // The program and the images are uploaded once; each frame moves the spheres.
+            const std::vector<int> moving = motion::movingSpheres(scene);
+            writeSequence(options, [&](double t) {
+                renderer.updateSpheres(moving, motion::spheresAtTime(scene, t));
+                return renderer.renderImage(options.width, options.height);
+            });
+            return;
+        }
         // renderImage ends with a readback, so the GPU has finished when it returns.
         const TracedFrames traced
             = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
@@ -137,8 +168,15 @@ int runReference(const CliOptions &options)
         const int threads = options.threads > 0 ? options.threads
                                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         ReferenceStats referenceStats;
+        if (options.sequenceFps > 0.0) {
+            writeSequence(options, [&](double t) {
+                return renderReference(motion::sceneAtTime(scene, t), options.width, options.height, threads);
+            });
+            return;
+        }
+        const Scene placed = motion::sceneAtTime(scene, options.time);
         const TracedFrames traced = traceFrames(options.frames,
-            [&] { return renderReference(scene, options.width, options.height, threads, &referenceStats); });
+            [&] { return renderReference(placed, options.width, options.height, threads, &referenceStats); });
         writeImage(options.outputPath, traced.image);
         if (!options.stats)
             return;

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace rt {
@@ -197,6 +199,25 @@ void RayRenderer::setCamera(const Camera &camera)
 {
     m_scene.camera = camera;
     uploadGeometry();
+    restartAccumulation();
+}
+
+void RayRenderer::updateSpheres(const std::vector<int> &moved, const std::vector<Sphere> &spheres)
+{
+    if (spheres.size() != m_scene.spheres.size())
+        throw std::out_of_range("updateSpheres: the scene has " + std::to_string(m_scene.spheres.size())
+            + " spheres, got " + std::to_string(spheres.size()));
+    const GlFunctions &gl = m_gl->gl;
+    gl.glBindBuffer(GL_UNIFORM_BUFFER, m_gl->blocks[Spheres].name());
+    for (const int index : moved) {
+        const Sphere &sphere = spheres.at(static_cast<std::size_t>(index));
+        m_scene.spheres.at(static_cast<std::size_t>(index)) = sphere;
+        // Relative to the camera, as uploadGeometry packs every sphere.
+        const GpuSphere packed = packSphere(sphere, m_scene.camera.position);
+        gl.glBufferSubData(GL_UNIFORM_BUFFER, static_cast<GLintptr>(static_cast<std::size_t>(index) * sizeof packed),
+            sizeof packed, &packed);
+    }
+    gl.check("uploading the moved spheres");
     restartAccumulation();
 }
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -34,6 +35,15 @@ public:
     // Moves the viewpoint without re-uploading images: geometry is re-packed relative
     // to the new camera position.
     void setCamera(const Camera &camera);
+
+    // A moving scene's next frame (motion/SceneAtTime): the spheres at the given
+    // indices take the values of those in `spheres` (the scene's spheres, all of them,
+    // at the new time), and only their entries of the sphere block are re-uploaded.
+    // The others, the materials, planes and images stay as uploaded; the program too
+    // (which program a scene needs does not depend on where its spheres are).
+    // Restarts the accumulation. Throws std::out_of_range for an index not in the scene
+    // or a `spheres` of another size.
+    void updateSpheres(const std::vector<int> &moved, const std::vector<Sphere> &spheres);
 
     // Traces the scene into framebuffer (0 or a window's FBO) at width x height pixels.
     void draw(unsigned framebuffer, int width, int height);

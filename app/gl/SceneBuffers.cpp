@@ -36,8 +36,7 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
             glm::vec4(glm::vec3(m.specular), static_cast<float>(m.shininess)), glm::ivec4(m.texture, 0, 0, 0)});
     }
     for (const Sphere &s : scene.spheres)
-        packed.spheres.push_back(
-            {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)});
+        packed.spheres.push_back(packSphere(s, origin));
     for (const Plane &p : scene.planes)
         packed.planes.push_back(packPlane(p, origin));
     for (const Box &box : scene.boxes)
@@ -48,6 +47,11 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin)
             glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});
     }
     return packed;
+}
+
+GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
+{
+    return {relative(sphere.center, origin, static_cast<float>(sphere.radius)), glm::ivec4(sphere.material, 0, 0, 0)};
 }
 
 std::size_t packedTexelCount(const Scene &scene)

@@ -59,6 +59,8 @@ struct PackedScene {
 // Geometry and lights relative to origin (the camera's position), materials as they
 // are: re-packed whenever the camera moves.
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin);
+// One sphere as packScene packs it: a moving sphere is re-packed alone.
+GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin);
 
 // The textures and the skybox, packed once per scene (they do not move with the camera).
 struct PackedTextures {

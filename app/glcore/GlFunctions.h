@@ -73,6 +73,7 @@ std::string glErrorName(GLenum error);
     X(glBindBuffer, PFNGLBINDBUFFERPROC)                                                                               \
     X(glBindBufferBase, PFNGLBINDBUFFERBASEPROC)                                                                       \
     X(glBufferData, PFNGLBUFFERDATAPROC)                                                                               \
+    X(glBufferSubData, PFNGLBUFFERSUBDATAPROC)                                                                         \
     X(glGetBufferSubData, PFNGLGETBUFFERSUBDATAPROC)                                                                   \
     X(glTexBuffer, PFNGLTEXBUFFERPROC)                                                                                 \
     X(glCreateShader, PFNGLCREATESHADERPROC)                                                                           \

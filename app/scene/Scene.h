@@ -70,10 +70,26 @@ struct Material {
     int texture = -1; // index into Scene::textures, or -1; the texture replaces diffuse
 };
 
+// A sphere's bounce (scene format, "Motion"): it falls under gravity from where
+// `center` puts it at time 0 and bounces on the floor y = floor with a coefficient of
+// restitution. motion/SceneAtTime turns it into the sphere's centre at a time.
+struct Bounce {
+    double velocity = 0.0; // upward speed at time 0
+    double restitution = 1.0; // rebound speed / impact speed, in [0, 1]
+    double gravity = 9.81; // downward acceleration, > 0
+    double floor = 0.0; // the height of the floor the ball's bottom meets
+};
+
 struct Sphere {
-    glm::dvec3 center {0.0};
+    glm::dvec3 center {0.0}; // at time 0 when the sphere moves
     double radius = 1.0;
     int material = 0;
+    // How the sphere moves; none: it stands still. Later kinds of motion join as
+    // further optional members, at most one of them set (the loader sees to it).
+    std::optional<Bounce> bounce;
+    // The materials keys 1, 2, ... choose for this sphere in the window (indices into
+    // Scene::materials); empty: the keys leave it alone.
+    std::vector<int> keyMaterials;
 };
 
 // A bounded parallelogram from point spanned by width and height. Its outward

@@ -305,6 +305,11 @@ std::optional<std::pair<std::string, std::string>> findStructureProblem(const QB
     return std::nullopt;
 }
 
+// A bouncing ball's largest restitution below 1 (see readBounce).
+constexpr double maxDampedRestitution = 0.999;
+// The window's keys 1 to 9 choose among a sphere's key_materials.
+constexpr int maxKeyMaterials = 9;
+
 // Reads one validated Scene; every check throws a SceneError on the first problem.
 // Cheap checks of the whole document come first, images are read last.
 class SceneReader {
@@ -348,7 +353,10 @@ private:
     Light readLight(const QJsonValue &value, const std::string &path) const;
     Material readMaterial(const QString &name, const QJsonValue &value, const std::string &path);
     int materialIndex(const QJsonObject &object, const std::string &path) const;
+    int materialNamed(const QString &name, const std::string &materialPath) const;
     Sphere readSphere(const QJsonValue &value, const std::string &path) const;
+    Bounce readBounce(const QJsonValue &value, const std::string &path, const Sphere &sphere) const;
+    std::vector<int> readKeyMaterials(const QJsonValue &value, const std::string &path) const;
     Plane readPlane(const QJsonValue &value, const std::string &path) const;
     Box readBox(const QJsonValue &value, const std::string &path) const;
     RenderSettings readRender(const QJsonValue &value, const std::string &path) const;
@@ -585,7 +593,11 @@ Material SceneReader::readMaterial(const QString &name, const QJsonValue &value,
 int SceneReader::materialIndex(const QJsonObject &object, const std::string &path) const
 {
     const std::string materialPath = memberPath(path, "material");
-    const QString name = text(required(object, "material", path), materialPath);
+    return materialNamed(text(required(object, "material", path), materialPath), materialPath);
+}
+
+int SceneReader::materialNamed(const QString &name, const std::string &materialPath) const
+{
     const auto it = m_materialIndex.find(name);
     if (it == m_materialIndex.end()) {
         std::string known;
@@ -602,14 +614,71 @@ int SceneReader::materialIndex(const QJsonObject &object, const std::string &pat
 Sphere SceneReader::readSphere(const QJsonValue &value, const std::string &path) const
 {
     const QJsonObject o = object(value, path);
-    checkKeys(o, path, {"center", "radius", "material"});
+    checkKeys(o, path, {"center", "radius", "material", "bounce", "key_materials"});
     Sphere s;
     s.center = vector3(required(o, "center", path), memberPath(path, "center"));
     s.radius = number(required(o, "radius", path), memberPath(path, "radius"));
     if (s.radius <= 0.0)
         fail(memberPath(path, "radius"), "must be > 0, got " + formatNumber(s.radius));
+    if (o.contains("bounce"))
+        s.bounce = readBounce(o.value("bounce"), memberPath(path, "bounce"), s);
     s.material = materialIndex(o, path);
+    if (o.contains("key_materials"))
+        s.keyMaterials = readKeyMaterials(o.value("key_materials"), memberPath(path, "key_materials"));
     return s;
+}
+
+Bounce SceneReader::readBounce(const QJsonValue &value, const std::string &path, const Sphere &sphere) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"velocity", "restitution", "gravity", "floor"});
+    Bounce b;
+    if (o.contains("velocity"))
+        b.velocity = number(o.value("velocity"), memberPath(path, "velocity"));
+    if (o.contains("restitution")) {
+        b.restitution = number(o.value("restitution"), memberPath(path, "restitution"));
+        // Below 1 the ball comes to rest after about ln(1e-6 / speed) / ln(restitution)
+        // bounces, which motion/BallPhysics steps through one by one: 0.999 keeps that
+        // under 4e5 for any finite speed; 1 skips whole flights in one step.
+        if (!((b.restitution >= 0.0 && b.restitution <= maxDampedRestitution) || b.restitution == 1.0))
+            fail(memberPath(path, "restitution"),
+                "must be in [0, " + formatNumber(maxDampedRestitution) + "] or 1 (bounces forever), got "
+                    + formatNumber(b.restitution));
+    }
+    if (o.contains("gravity")) {
+        b.gravity = number(o.value("gravity"), memberPath(path, "gravity"));
+        if (!(b.gravity > 0.0))
+            fail(memberPath(path, "gravity"), "must be > 0 (downward), got " + formatNumber(b.gravity));
+    }
+    if (o.contains("floor"))
+        b.floor = number(o.value("floor"), memberPath(path, "floor"));
+    // The same expression motion/SceneAtTime hands the physics as the start height.
+    const double height = sphere.center.y - b.floor;
+    if (!(height >= sphere.radius))
+        fail(memberPath(path, "floor"),
+            "the ball must start on or above its floor: center[1] - radius = "
+                + formatNumber(sphere.center.y - sphere.radius) + ", got floor " + formatNumber(b.floor));
+    const double impactSpeedSquared = b.velocity * b.velocity + 2.0 * b.gravity * (height - sphere.radius);
+    if (!std::isfinite(impactSpeedSquared))
+        fail(path, "the ball's speed at the floor overflows a double (velocity, gravity or height too large)");
+    return b;
+}
+
+std::vector<int> SceneReader::readKeyMaterials(const QJsonValue &value, const std::string &path) const
+{
+    if (!value.isArray())
+        fail(path, "must be an array of material names, got " + describe(value));
+    const QJsonArray names = value.toArray();
+    if (names.isEmpty() || names.size() > maxKeyMaterials)
+        fail(path,
+            "must name 1 to " + std::to_string(maxKeyMaterials) + " materials (keys 1 to "
+                + std::to_string(maxKeyMaterials) + "), got " + std::to_string(names.size()));
+    std::vector<int> materials;
+    for (int i = 0; i < names.size(); ++i) {
+        const std::string elementAt = elementPath(path, i);
+        materials.push_back(materialNamed(text(names[i], elementAt), elementAt));
+    }
+    return materials;
 }
 
 Plane SceneReader::readPlane(const QJsonValue &value, const std::string &path) const

@@ -3,8 +3,10 @@
 #include "cli/BuiltinScene.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
+#include "motion/SceneAtTime.h"
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
+#include "window/KeyMaterials.h"
 
 #include <QCursor>
 #include <QDateTime>
@@ -73,6 +75,8 @@ constexpr HelpLine helpLines[] = {
     {"A D, Left Right", "fly left / right"},
     {"Q E", "fly down / up"},
     {"R", "reset the view to the scene's camera"},
+    {"Space", "pause / resume a moving scene"},
+    {"1 - 9", "a moving ball's material (the scene's key_materials)"},
     {"T", "ray tracing / Phong only"},
     {"+ -", "max depth up / down"},
     {"] [", "samples per pixel up / down"},
@@ -158,6 +162,7 @@ RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
     , m_scenePath(absolutePath(scenePath))
     , m_browsePath(m_scenePath)
     , m_camera(scene.camera)
+    , m_movingSpheres(motion::movingSpheres(scene))
 {
     // PartialUpdateBlit: the frame lives in an FBO that outlasts the swap, so
     // grabFramebuffer() returns what was drawn, not an undefined back buffer.
@@ -212,9 +217,10 @@ void RayWindow::initializeGL()
     try {
         auto renderer = std::make_unique<RayRenderer>(
             [ctx](const char *n) { return reinterpret_cast<rt::GlProc>(ctx->getProcAddress(n)); });
-        Scene shown = m_scene;
+        Scene shown = motion::sceneAtTime(m_scene, m_animation.time());
         shown.camera = m_camera.camera();
         renderer->setScene(shown);
+        m_shownTime = m_animation.time();
         m_renderer = std::move(renderer);
     } catch (const std::exception &e) {
         m_glFailed = true;
@@ -254,6 +260,7 @@ void RayWindow::paintGL()
     m_renderSize = QSize(std::max(1, static_cast<int>(std::lround(m_deviceSize.width() * m_renderScale))),
         std::max(1, static_cast<int>(std::lround(m_deviceSize.height() * m_renderScale))));
     try {
+        advanceAnimation();
         if (m_cameraChanged) {
             m_renderer->setCamera(m_camera.camera());
             m_renderer->restartAccumulation();
@@ -289,7 +296,7 @@ void RayWindow::renderLater()
 
 bool RayWindow::isMoving() const
 {
-    return flyDirection() != glm::dvec3(0.0) || m_camera.isZooming()
+    return (isAnimated() && !m_animation.isPaused()) || flyDirection() != glm::dvec3(0.0) || m_camera.isZooming()
         || (m_sinceCameraChange.isValid() && m_sinceCameraChange.elapsed() < restDelayMs);
 }
 
@@ -300,6 +307,50 @@ void RayWindow::cameraChanged()
     renderLater();
 }
 
+// ---- a moving scene ----------------------------------------------------------------
+
+void RayWindow::advanceAnimation()
+{
+    if (!isAnimated())
+        return;
+    // The wall clock runs from the first frame on, and again from each resume.
+    const double wallSeconds
+        = m_animationWall.isValid() ? static_cast<double>(m_animationWall.nsecsElapsed()) / 1e9 : 0.0;
+    m_animationWall.start();
+    m_animation.advance(wallSeconds);
+    if (m_animation.time() == m_shownTime)
+        return;
+    m_renderer->updateSpheres(m_movingSpheres, motion::spheresAtTime(m_scene, m_animation.time()));
+    m_shownTime = m_animation.time();
+}
+
+void RayWindow::setAnimationTime(double seconds)
+{
+    m_animation.setTime(seconds);
+    m_animationWall.invalidate();
+    renderLater();
+}
+
+void RayWindow::togglePause()
+{
+    if (!isAnimated())
+        return;
+    // Paused where the last frame put it: the picture shown is the one that converges.
+    m_animation.togglePause();
+    m_animationWall.invalidate();
+    showMessage(m_animation.isPaused() ? QStringLiteral("paused at %1 s").arg(m_animation.time(), 0, 'f', 3)
+                                       : QStringLiteral("running"));
+}
+
+void RayWindow::chooseMaterial(int choice)
+{
+    Scene changed = m_scene;
+    if (!chooseKeyMaterial(changed, choice))
+        return;
+    if (showScene(changed, m_scenePath, QString()))
+        showMessage(QStringLiteral("material %1").arg(choice));
+}
+
 // ---- the scene ---------------------------------------------------------------------
 
 bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QString &refusalContext)
@@ -307,8 +358,10 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     const QString path = absolutePath(anyPath);
     const bool newFileCamera = path != m_scenePath || !sameCamera(scene.camera, m_scene.camera);
     const OrbitCamera camera = newFileCamera ? OrbitCamera(scene.camera) : m_camera;
+    // Another file starts at its time 0; a reload or a change of this one keeps the time.
+    const AnimationClock animation = path != m_scenePath ? AnimationClock() : m_animation;
     if (m_renderer) {
-        Scene shown = scene;
+        Scene shown = motion::sceneAtTime(scene, animation.time());
         shown.camera = camera.camera();
         makeCurrent();
         try {
@@ -324,6 +377,9 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     m_scene = scene;
     m_camera = camera;
     m_cameraChanged = false;
+    m_animation = animation;
+    m_shownTime = animation.time();
+    m_movingSpheres = motion::movingSpheres(scene);
     m_scenePath = path;
     // A window without a renderer keeps saying why; a scene shown clears any other error.
     if (!m_glFailed)
@@ -684,6 +740,20 @@ void RayWindow::keyPressEvent(QKeyEvent *ev)
         break;
     case Qt::Key_P:
         saveScreenshot();
+        break;
+    case Qt::Key_Space:
+        togglePause();
+        break;
+    case Qt::Key_1:
+    case Qt::Key_2:
+    case Qt::Key_3:
+    case Qt::Key_4:
+    case Qt::Key_5:
+    case Qt::Key_6:
+    case Qt::Key_7:
+    case Qt::Key_8:
+    case Qt::Key_9:
+        chooseMaterial(key - Qt::Key_0);
         break;
     default:
         QOpenGLWindow::keyPressEvent(ev);

@@ -16,10 +16,16 @@
 // stops drawing until something changes. Device pixels go to the shader, logical
 // pixels to the camera (a drag turns the view alike on any screen).
 //
+// A moving scene (spheres with a bounce) is animated: every frame places it at the
+// AnimationClock's time and re-uploads only the moved spheres; Space pauses. While it
+// runs the frames count as moving (governed resolution, no accumulation); paused, the
+// picture converges as any still one.
+//
 // The user-facing description of every control is docs/ray-window.md.
 #pragma once
 
 #include "scene/Scene.h"
+#include "window/AnimationClock.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
@@ -34,6 +40,7 @@
 #include <QSurfaceFormat>
 
 #include <memory>
+#include <vector>
 
 namespace rt {
 
@@ -78,6 +85,12 @@ public:
     double lastFrameMs() const { return m_lastFrameMs; }
     bool isMoving() const;
     const ResolutionGovernor &governor() const { return m_governor; }
+
+    // A moving scene's clock (paused by Space); its time is that of the frame shown.
+    const AnimationClock &animation() const { return m_animation; }
+    bool isAnimated() const { return !m_movingSpheres.empty(); }
+    // Jumps a moving scene to `seconds`, running or paused (tests, and a scrub to come).
+    void setAnimationTime(double seconds);
 
     // The info overlay (scene, timing, shader); on by default, key I toggles it.
     void setOverlayVisible(bool visible);
@@ -127,6 +140,12 @@ private:
     void toggleFullScreen();
     void leaveOrQuit();
 
+    void togglePause();
+    void chooseMaterial(int choice);
+    // Places the moving spheres at the clock's time (advanced by the wall time since the
+    // last frame), re-uploading only them; nothing for a still scene.
+    void advanceAnimation();
+
     void cameraChanged();
     void renderLater();
     void startMotion();
@@ -149,6 +168,11 @@ private:
     SceneWatcher m_watcher;
     BackgroundSceneLoader m_loader; // hot reloads and scene browsing, off the UI thread
     ResolutionGovernor m_governor;
+
+    AnimationClock m_animation;
+    QElapsedTimer m_animationWall; // wall time since the clock last advanced
+    std::vector<int> m_movingSpheres; // motion::movingSpheres of m_scene
+    double m_shownTime = 0.0; // the time the renderer's spheres are placed at
 
     bool m_tracking = false;
     QPointF m_trackCentre;

@@ -1,10 +1,10 @@
-#include "BallPhysics.h"
+#include "motion/BallPhysics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace rt::bounce {
+namespace rt::motion {
 
 namespace {
 
@@ -91,4 +91,4 @@ double BallPhysics::velocity() const
     return m_launchSpeed - m_params.gravity * (m_time - m_launchTime);
 }
 
-} // namespace rt::bounce
+} // namespace rt::motion

@@ -1,7 +1,8 @@
 // The bouncing ball's vertical motion: free fall under gravity between bounces, and a
 // bounce with a coefficient of restitution when the ball's bottom meets the floor.
 //
-// Pure C++, no GL. Heights are of the ball's centre above the floor (y = 0), so the ball
+// Pure C++, no GL: one module shared by bounce_demo and the ray tracer's moving
+// scenes (motion/SceneAtTime), so both bounce the same ball. Heights are of the ball's centre above the floor (y = 0), so the ball
 // touches the floor at height == radius. The motion is solved exactly, event to event:
 // between bounces the ball follows the parabola of its last launch, and each bounce
 // happens at the time that parabola reaches the floor. A step of any length therefore
@@ -9,7 +10,7 @@
 // depends on the frame rate.
 #pragma once
 
-namespace rt::bounce {
+namespace rt::motion {
 
 struct BallParams {
     double radius = 0.5; // scene units (metres)
@@ -51,4 +52,4 @@ private:
     bool m_atRest = false;
 };
 
-} // namespace rt::bounce
+} // namespace rt::motion
