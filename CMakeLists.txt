@@ -42,6 +42,7 @@ add_subdirectory(raytrace_shaders)
 add_subdirectory(skyboxes)
 add_subdirectory(app)
 add_subdirectory(bounce_demo)
+add_subdirectory(tools)
 add_subdirectory(packaging)
 
 enable_testing()

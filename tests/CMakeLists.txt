@@ -22,6 +22,7 @@ endfunction()
 # --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 rt_add_test(test_image_file SOURCES test_image_file.cpp)
+rt_add_test(test_frame_strip SOURCES test_frame_strip.cpp)
 
 # --- shader features and source assembly (app/shader)
 rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader)
@@ -112,6 +113,17 @@ foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
 endforeach()
+
+# --- the RayWindow on a moving scene (app/window with app/motion), under Xvfb at scale 1;
+# its own display search from 180 up. It runs raytrace --render --time for its reference.
+add_executable(test_ray_window_animation test_ray_window_animation.cpp)
+target_link_libraries(test_ray_window_animation PRIVATE rt_test_support rt_warnings rt_window)
+add_dependencies(test_ray_window_animation raytrace)
+target_compile_definitions(test_ray_window_animation PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+add_test(NAME test_ray_window_animation
+  COMMAND xvfb-run -a -n 180 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_window_animation>)
+set_tests_properties(test_ray_window_animation PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_ray_window_animation")
 
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)

@@ -133,6 +133,32 @@ private slots:
             output(QStringLiteral("x.unknownformat")), QStringLiteral("--size"), QStringLiteral("8x8")};
         QTest::newRow("both modes") << QStringList {QStringLiteral("--render"), scene, QStringLiteral("--reference"),
             scene, QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("8x8")};
+        const QString moving = test::scenesDir() + QStringLiteral("/bouncing_ball.json");
+        const QStringList movingRender {
+            QStringLiteral("--render"), moving, QStringLiteral("--size"), QStringLiteral("8x8"), QStringLiteral("-o")};
+        QTest::newRow("negative time") << movingRender
+                + QStringList {png, QStringLiteral("--time"), QStringLiteral("-1")};
+        QTest::newRow("time not a number")
+            << movingRender + QStringList {png, QStringLiteral("--time"), QStringLiteral("soon")};
+        QTest::newRow("time in window mode") << QStringList {moving, QStringLiteral("--time"), QStringLiteral("1")};
+        const QString frames = output(QStringLiteral("bad-seq/f_%03d.png"));
+        QTest::newRow("sequence one value")
+            << movingRender + QStringList {frames, QStringLiteral("--sequence"), QStringLiteral("24")};
+        QTest::newRow("sequence zero fps") << movingRender
+                + QStringList {frames, QStringLiteral("--sequence"), QStringLiteral("0"), QStringLiteral("1")};
+        QTest::newRow("sequence negative duration") << movingRender
+                + QStringList {frames, QStringLiteral("--sequence"), QStringLiteral("24"), QStringLiteral("-2")};
+        QTest::newRow("sequence without a frame number") << movingRender
+                + QStringList {png, QStringLiteral("--sequence"), QStringLiteral("24"), QStringLiteral("1")};
+        QTest::newRow("sequence with two frame numbers") << movingRender
+                + QStringList {output(QStringLiteral("f_%d_%d.png")), QStringLiteral("--sequence"),
+                    QStringLiteral("24"), QStringLiteral("1")};
+        QTest::newRow("sequence with a string conversion") << movingRender
+                + QStringList {output(QStringLiteral("f_%s.png")), QStringLiteral("--sequence"), QStringLiteral("24"),
+                    QStringLiteral("1")};
+        QTest::newRow("sequence with --frames") << movingRender
+                + QStringList {frames, QStringLiteral("--sequence"), QStringLiteral("24"), QStringLiteral("1"),
+                    QStringLiteral("--frames"), QStringLiteral("2")};
         QTest::newRow("missing scene file")
             << QStringList {QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"), QStringLiteral("-o"),
                    png, QStringLiteral("--size"), QStringLiteral("8x8")};
@@ -203,6 +229,54 @@ private slots:
         QVERIFY2(run.status == 0, qPrintable(run.err));
         QCOMPARE(QJsonDocument::fromJson(run.out.toUtf8()).object().value(QStringLiteral("backend")).toString(),
             QStringLiteral("osmesa"));
+    }
+
+    void timeRendersTheMovingSceneAtThatTime()
+    {
+        // The ball is dropped from 2 m: at 0.5 s it is near the floor, another picture.
+        const QString scene = test::scenesDir() + QStringLiteral("/bouncing_ball.json");
+        const QString atZero = output(QStringLiteral("time-0.exr")), later = output(QStringLiteral("time-0.5.exr"));
+        const Run first = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), atZero,
+            QStringLiteral("--size"), QStringLiteral("48x36")});
+        const Run second
+            = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), later, QStringLiteral("--size"),
+                QStringLiteral("48x36"), QStringLiteral("--time"), QStringLiteral("0.5"), QStringLiteral("--stats")});
+        QVERIFY2(first.status == 0 && second.status == 0, qPrintable(first.err + second.err));
+        QCOMPARE(QJsonDocument::fromJson(second.out.toUtf8()).object().value(QStringLiteral("time")).toDouble(), 0.5);
+        const ImageDifference d
+            = compareImages(readImage(later.toStdString(), 64), readImage(atZero.toStdString(), 64), 0.1);
+        qInfo("--time 0.5 vs 0: %s", d.summary().c_str());
+        QVERIFY(d.fractionOver > 0.005);
+    }
+
+    void sequenceWritesTheExpectedFrames()
+    {
+        // 10 frames per second for 0.25 s from 0.2 s: k / 10 < 0.25 for k = 0, 1, 2, the
+        // frames at 0.2, 0.3 and 0.4 s, into a folder that does not exist yet. Each must
+        // be the --render --time of its time, exactly (one renderer, one scene).
+        const QString scene = test::scenesDir() + QStringLiteral("/bouncing_ball.json");
+        QDir(output(QStringLiteral("sequence"))).removeRecursively();
+        const QString pattern = output(QStringLiteral("sequence/ball_%03d.exr"));
+        const Run run = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), pattern,
+            QStringLiteral("--size"), QStringLiteral("48x36"), QStringLiteral("--time"), QStringLiteral("0.2"),
+            QStringLiteral("--sequence"), QStringLiteral("10"), QStringLiteral("0.25")});
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+        const QStringList written = QDir(output(QStringLiteral("sequence"))).entryList(QDir::Files, QDir::Name);
+        QCOMPARE(written,
+            QStringList(
+                {QStringLiteral("ball_000.exr"), QStringLiteral("ball_001.exr"), QStringLiteral("ball_002.exr")}));
+        for (const char *progress : {"frame 1/3 (t = 0.2 s)", "frame 2/3 (t = 0.3 s)", "frame 3/3 (t = 0.4 s)"})
+            QVERIFY2(run.err.contains(QLatin1String(progress)), qPrintable(run.err));
+        const QString single = output(QStringLiteral("sequence-single.exr"));
+        const Run alone = raytrace({QStringLiteral("--render"), scene, QStringLiteral("-o"), single,
+            QStringLiteral("--size"), QStringLiteral("48x36"), QStringLiteral("--time"), QStringLiteral("0.3")});
+        QVERIFY2(alone.status == 0, qPrintable(alone.err));
+        const Image frame1 = readImage(output(QStringLiteral("sequence/ball_001.exr")).toStdString(), 64);
+        const ImageDifference d = compareImages(frame1, readImage(single.toStdString(), 64), 0.0);
+        qInfo("sequence frame 1 vs --render --time 0.3: %s", d.summary().c_str());
+        QCOMPARE(d.maxAbs, 0.0);
+        const Image frame0 = readImage(output(QStringLiteral("sequence/ball_000.exr")).toStdString(), 64);
+        QVERIFY(compareImages(frame0, frame1, 0.1).fractionOver > 0.0);
     }
 
     void unwritableOutputExitsWith1()

@@ -20,7 +20,8 @@ Scene sceneWithSpheres(const char *spheres)
   "version": 1,
   "camera": { "position": [0, 1, 6], "target": [0, 1, 0], "up": [0, 1, 0], "fov_y": 45 },
   "materials": { "a": { "phong_factor": 1, "eta": 0 }, "b": { "phong_factor": 1, "eta": 0 } },
-  "spheres": )") + spheres + "}";
+  "spheres": )")
+        + spheres + "}";
     return parseScene(json, "motion.json", ".");
 }
 

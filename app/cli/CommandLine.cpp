@@ -40,8 +40,8 @@ struct Parser {
         QStringLiteral("no-specialize"), QStringLiteral("Compile every shader effect in, whatever the scene uses.")};
     QCommandLineOption threads {
         QStringLiteral("threads"), QStringLiteral("CPU reference threads (0: all cores)."), QStringLiteral("N")};
-    QCommandLineOption time {QStringLiteral("time"),
-        QStringLiteral("Trace a moving scene at T seconds (default 0)."), QStringLiteral("T")};
+    QCommandLineOption time {
+        QStringLiteral("time"), QStringLiteral("Trace a moving scene at T seconds (default 0)."), QStringLiteral("T")};
     // Two values (FPS DURATION): joinSequenceValues makes them one before parsing.
     QCommandLineOption sequence {QStringLiteral("sequence"),
         QStringLiteral("Write the frames of DURATION seconds at FPS frames per second from --time, to -o's "
@@ -132,10 +132,9 @@ void parseTime(const Parser &p, CliOptions &options)
     if (values.size() != 2)
         throw UsageError("--sequence needs two values: FPS DURATION, e.g. --sequence 24 2");
     constexpr double maxFps = 1000.0;
-    options.sequenceFps = numberOption(values[0], "--sequence FPS needs frames per second > 0 and <= 1000", 0.0,
-        false, maxFps);
-    options.sequenceDuration
-        = numberOption(values[1], "--sequence DURATION needs seconds > 0", 0.0, false, maxSeconds);
+    options.sequenceFps
+        = numberOption(values[0], "--sequence FPS needs frames per second > 0 and <= 1000", 0.0, false, maxFps);
+    options.sequenceDuration = numberOption(values[1], "--sequence DURATION needs seconds > 0", 0.0, false, maxSeconds);
     constexpr int maxFrames = 100000;
     const int frames = sequenceFrameCount(options.sequenceFps, options.sequenceDuration);
     if (frames > maxFrames)

@@ -1,4 +1,4 @@
 add_library(rt_image STATIC
-  ImageFile.cpp ImageHeader.cpp MetadataStripping.cpp ImageBudget.cpp ImageDecoder.cpp ChildProcessDecode.cpp ImageCompare.cpp)
+  ImageFile.cpp ImageHeader.cpp MetadataStripping.cpp ImageBudget.cpp ImageDecoder.cpp ChildProcessDecode.cpp ImageCompare.cpp FrameStrip.cpp)
 target_include_directories(rt_image PUBLIC ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt_image PUBLIC glm::glm PRIVATE PkgConfig::OIIO rt_warnings)

@@ -2,11 +2,10 @@
 // bounce with a coefficient of restitution when the ball's bottom meets the floor.
 //
 // Pure C++, no GL: one module shared by bounce_demo and the ray tracer's moving
-// scenes (motion/SceneAtTime), so both bounce the same ball. Heights are of the ball's centre above the floor (y = 0), so the ball
-// touches the floor at height == radius. The motion is solved exactly, event to event:
-// between bounces the ball follows the parabola of its last launch, and each bounce
-// happens at the time that parabola reaches the floor. A step of any length therefore
-// gives the same state as many short ones: nothing tunnels through the floor, nothing
+// scenes (motion/SceneAtTime), so both bounce the same ball. Heights are of the ball's centre above the floor (y = 0),
+// so the ball touches the floor at height == radius. The motion is solved exactly, event to event: between bounces the
+// ball follows the parabola of its last launch, and each bounce happens at the time that parabola reaches the floor. A
+// step of any length therefore gives the same state as many short ones: nothing tunnels through the floor, nothing
 // depends on the frame rate.
 #pragma once
 

@@ -13,8 +13,8 @@ namespace {
 // above a floor at y = 0; the scene's floor is at bounce.floor.
 glm::dvec3 bouncedCenter(const Sphere &sphere, const Bounce &bounce, double t)
 {
-    BallPhysics ball({sphere.radius, bounce.gravity, bounce.restitution}, sphere.center.y - bounce.floor,
-        bounce.velocity);
+    BallPhysics ball(
+        {sphere.radius, bounce.gravity, bounce.restitution}, sphere.center.y - bounce.floor, bounce.velocity);
     ball.advance(t);
     return {sphere.center.x, bounce.floor + ball.height(), sphere.center.z};
 }

@@ -336,10 +336,11 @@ void RayWindow::togglePause()
     if (!isAnimated())
         return;
     // Paused where the last frame put it: the picture shown is the one that converges.
+    // No message: the frame of a paused scene is the clean headless one (the info
+    // overlay says "paused").
     m_animation.togglePause();
     m_animationWall.invalidate();
-    showMessage(m_animation.isPaused() ? QStringLiteral("paused at %1 s").arg(m_animation.time(), 0, 'f', 3)
-                                       : QStringLiteral("running"));
+    renderLater();
 }
 
 void RayWindow::chooseMaterial(int choice)
@@ -917,6 +918,10 @@ void RayWindow::paintOverlay()
                 .arg(render.maxDepth)
                 .arg(render.samplesPerPixel),
             QStringLiteral("shader: ") + features.join(QLatin1Char(' ')),
+            isAnimated() ? QStringLiteral("t = %1 s, %2 (Space)")
+                               .arg(m_animation.time(), 0, 'f', 3)
+                               .arg(m_animation.isPaused() ? QStringLiteral("paused") : QStringLiteral("running"))
+                         : QStringLiteral("still scene"),
             QStringLiteral("F1 help"),
         };
         drawPanel(painter, bounds, Qt::AlignTop, lines, Qt::white);

@@ -1,0 +1,2 @@
+# Small tools for the project's documentation, built with it, not installed.
+add_subdirectory(frame_strip)
