@@ -15,7 +15,9 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
+#include <vector>
 
 using namespace rt;
 
@@ -124,6 +126,40 @@ private slots:
         QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
     }
 
+    void runningFramesRestartTheAccumulationAndAreGovernedAt640x480()
+    {
+        // While the ball moves every frame is a new picture (pass 1 of 1), traced at the
+        // scale the ResolutionGovernor gives a moving view. Times are reported, not
+        // asserted (a timed assertion flakes on a shared machine); as in test_ray_window,
+        // a full frame clearly over the budget must be traced smaller.
+        std::vector<double> times, scales;
+        std::vector<int> passes;
+        openWindow(
+            [&](RayWindow *window) {
+                if (window->animation().isPaused())
+                    return;
+                times.push_back(window->lastFrameMs());
+                scales.push_back(window->renderScale());
+                passes.push_back(window->accumulatedPasses());
+            },
+            QSize(640, 480));
+        QTRY_VERIFY_WITH_TIMEOUT(times.size() >= 30, 120000);
+        QVERIFY(m_window->isMoving());
+        // The first frames compile the shader and teach the governor the cost.
+        const std::size_t settled = 5;
+        for (std::size_t i = settled; i < passes.size(); ++i)
+            QCOMPARE(passes[i], 1);
+        std::vector<double> late(times.begin() + settled, times.end());
+        std::sort(late.begin(), late.end());
+        const double fullFrameMs = m_window->governor().fullFrameMs();
+        qInfo("640x480 running: %zu frames, median %.1f ms, scales %.2f to %.2f, full frame estimated %.1f ms, "
+              "budget %.0f ms",
+            late.size(), late[late.size() / 2], *std::min_element(scales.begin() + settled, scales.end()),
+            *std::max_element(scales.begin() + settled, scales.end()), fullFrameMs, m_window->governor().budgetMs());
+        if (fullFrameMs > 1.25 * m_window->governor().budgetMs())
+            QVERIFY(*std::max_element(scales.begin() + settled, scales.end()) < 1.0);
+    }
+
     void numberKeysChooseTheBallsMaterial()
     {
         openWindow();
@@ -145,14 +181,14 @@ private slots:
     }
 
 private:
-    // Opens the moving scene at testSize and waits for its first frame; onFrame runs
-    // after every frame.
-    void openWindow(const std::function<void(RayWindow *)> &onFrame = {})
+    // Opens the moving scene at size and waits for its first frame; onFrame runs after
+    // every frame.
+    void openWindow(const std::function<void(RayWindow *)> &onFrame = {}, const QSize &size = testSize)
     {
         const Scene scene = loadSceneFile(movingScenePath().toStdString());
         m_window = std::make_unique<RayWindow>(scene, movingScenePath());
         m_window->setOverlayVisible(false);
-        m_window->resize(testSize);
+        m_window->resize(size);
         m_window->setPosition(20, 20);
         RayWindow *window = m_window.get();
         if (onFrame)
