@@ -53,7 +53,7 @@ private slots:
         scene.materials.resize(4);
         scene.spheres.resize(2);
         scene.spheres[0].material = 0;
-        scene.spheres[0].keyMaterials = {0, 2, 3};
+        scene.keyMaterials = {{0, {0, 2, 3}}};
         scene.spheres[1].material = 1; // lists none: the keys leave it alone
         QVERIFY(hasKeyMaterials(scene));
         QVERIFY(chooseKeyMaterial(scene, 3));
@@ -64,7 +64,7 @@ private slots:
         QCOMPARE(scene.spheres[0].material, 3);
         QVERIFY(chooseKeyMaterial(scene, 1));
         QCOMPARE(scene.spheres[0].material, 0);
-        scene.spheres[0].keyMaterials.clear();
+        scene.keyMaterials.clear();
         QVERIFY(!hasKeyMaterials(scene));
     }
 };

@@ -34,14 +34,14 @@ private slots:
     {
         const Scene scene = sceneWithSpheres(R"([ { "center": [1, 2, 3], "radius": 0.5, "material": "a",
             "bounce": {} }, { "center": [0, 1, 0], "radius": 1, "material": "b" } ])");
-        QVERIFY(scene.spheres[0].bounce.has_value());
-        const Bounce &b = *scene.spheres[0].bounce;
+        QCOMPARE(scene.motions.size(), std::size_t(1));
+        QCOMPARE(scene.motions[0].sphere, 0);
+        const Bounce &b = scene.motions[0].bounce;
         QCOMPARE(b.velocity, 0.0);
         QCOMPARE(b.restitution, 1.0);
         QCOMPARE(b.gravity, 9.81);
         QCOMPARE(b.floor, 0.0);
-        QVERIFY(!scene.spheres[1].bounce.has_value());
-        QVERIFY(scene.spheres[0].keyMaterials.empty());
+        QVERIFY(scene.keyMaterials.empty());
         QVERIFY(motion::hasMotion(scene));
         QCOMPARE(motion::movingSpheres(scene), std::vector<int>({0}));
     }
@@ -49,9 +49,11 @@ private slots:
     void keyMaterialsAreReadAsMaterialIndices()
     {
         // Materials are numbered by name: a = 0, b = 1.
-        const Scene scene = sceneWithSpheres(
-            R"([ { "center": [0, 1, 0], "radius": 0.5, "material": "a", "key_materials": ["b", "a", "b"] } ])");
-        QCOMPARE(scene.spheres[0].keyMaterials, std::vector<int>({1, 0, 1}));
+        const Scene scene = sceneWithSpheres(R"([ { "center": [0, 1, 0], "radius": 0.5, "material": "a" },
+            { "center": [2, 1, 0], "radius": 0.5, "material": "a", "key_materials": ["b", "a", "b"] } ])");
+        QCOMPARE(scene.keyMaterials.size(), std::size_t(1));
+        QCOMPARE(scene.keyMaterials[0].sphere, 1);
+        QCOMPARE(scene.keyMaterials[0].materials, std::vector<int>({1, 0, 1}));
         QVERIFY(!motion::hasMotion(scene));
     }
 

@@ -23,16 +23,14 @@ glm::dvec3 bouncedCenter(const Sphere &sphere, const Bounce &bounce, double t)
 
 bool hasMotion(const Scene &scene)
 {
-    return !movingSpheres(scene).empty();
+    return !scene.motions.empty();
 }
 
 std::vector<int> movingSpheres(const Scene &scene)
 {
     std::vector<int> moving;
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-        if (scene.spheres[i].bounce)
-            moving.push_back(static_cast<int>(i));
-    }
+    for (const SphereMotion &motion : scene.motions)
+        moving.push_back(motion.sphere);
     return moving;
 }
 
@@ -41,9 +39,9 @@ std::vector<Sphere> spheresAtTime(const Scene &scene, double t)
     if (!(t >= 0.0) || !std::isfinite(t))
         throw std::invalid_argument("a scene's time must be finite and >= 0");
     std::vector<Sphere> spheres = scene.spheres;
-    for (Sphere &sphere : spheres) {
-        if (sphere.bounce)
-            sphere.center = bouncedCenter(sphere, *sphere.bounce, t);
+    for (const SphereMotion &motion : scene.motions) {
+        Sphere &sphere = spheres.at(static_cast<std::size_t>(motion.sphere));
+        sphere.center = bouncedCenter(sphere, motion.bounce, t);
     }
     return spheres;
 }

@@ -1,4 +1,4 @@
-// A moving scene at a time: where each sphere that carries a motion (Sphere::bounce)
+// A moving scene at a time: where each sphere that carries a motion (Scene::motions)
 // is t seconds after the scene's time 0, computed from scratch by the exact physics
 // (motion/BallPhysics), so any time can be asked for in any order and the answer does
 // not depend on the frames asked before. Pure: no GL, no clock.

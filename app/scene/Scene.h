@@ -70,7 +70,13 @@ struct Material {
     int texture = -1; // index into Scene::textures, or -1; the texture replaces diffuse
 };
 
-// A sphere's bounce (scene format, "Motion"): it falls under gravity from where
+struct Sphere {
+    glm::dvec3 center {0.0}; // at time 0 when the sphere moves (Scene::motions)
+    double radius = 1.0;
+    int material = 0;
+};
+
+// A sphere's bounce (scene format, "Motion"): it falls under gravity from where its
 // `center` puts it at time 0 and bounces on the floor y = floor with a coefficient of
 // restitution. motion/SceneAtTime turns it into the sphere's centre at a time.
 struct Bounce {
@@ -80,16 +86,17 @@ struct Bounce {
     double floor = 0.0; // the height of the floor the ball's bottom meets
 };
 
-struct Sphere {
-    glm::dvec3 center {0.0}; // at time 0 when the sphere moves
-    double radius = 1.0;
-    int material = 0;
-    // How the sphere moves; none: it stands still. Later kinds of motion join as
-    // further optional members, at most one of them set (the loader sees to it).
-    std::optional<Bounce> bounce;
-    // The materials keys 1, 2, ... choose for this sphere in the window (indices into
-    // Scene::materials); empty: the keys leave it alone.
-    std::vector<int> keyMaterials;
+// How one sphere moves. Later kinds of motion join as further members, at most one of
+// them set (the loader sees to it).
+struct SphereMotion {
+    int sphere = 0; // index into Scene::spheres
+    Bounce bounce;
+};
+
+// The materials the window's keys 1, 2, ... choose for one sphere (its key_materials).
+struct KeyMaterials {
+    int sphere = 0; // index into Scene::spheres
+    std::vector<int> materials; // indices into Scene::materials, 1 to 9 of them
 };
 
 // A bounded parallelogram from point spanned by width and height. Its outward
@@ -133,6 +140,11 @@ struct Scene {
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;
     std::vector<Box> boxes;
+    // The spheres that move, ascending by sphere index, one entry per moving sphere; the
+    // others stand still. Kept apart from Sphere so that still scenes and every
+    // renderer's sphere data are untouched by motion.
+    std::vector<SphereMotion> motions;
+    std::vector<KeyMaterials> keyMaterials; // ascending by sphere index
     RenderSettings render;
 };
 

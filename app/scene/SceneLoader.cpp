@@ -354,7 +354,9 @@ private:
     Material readMaterial(const QString &name, const QJsonValue &value, const std::string &path);
     int materialIndex(const QJsonObject &object, const std::string &path) const;
     int materialNamed(const QString &name, const std::string &materialPath) const;
-    Sphere readSphere(const QJsonValue &value, const std::string &path) const;
+    // A sphere, and its motion and key materials where it has them.
+    Sphere readSphere(const QJsonValue &value, const std::string &path, std::optional<Bounce> &bounce,
+        std::vector<int> &keyMaterials) const;
     Bounce readBounce(const QJsonValue &value, const std::string &path, const Sphere &sphere) const;
     std::vector<int> readKeyMaterials(const QJsonValue &value, const std::string &path) const;
     Plane readPlane(const QJsonValue &value, const std::string &path) const;
@@ -611,7 +613,8 @@ int SceneReader::materialNamed(const QString &name, const std::string &materialP
     return it->second;
 }
 
-Sphere SceneReader::readSphere(const QJsonValue &value, const std::string &path) const
+Sphere SceneReader::readSphere(const QJsonValue &value, const std::string &path, std::optional<Bounce> &bounce,
+    std::vector<int> &keyMaterials) const
 {
     const QJsonObject o = object(value, path);
     checkKeys(o, path, {"center", "radius", "material", "bounce", "key_materials"});
@@ -621,10 +624,10 @@ Sphere SceneReader::readSphere(const QJsonValue &value, const std::string &path)
     if (s.radius <= 0.0)
         fail(memberPath(path, "radius"), "must be > 0, got " + formatNumber(s.radius));
     if (o.contains("bounce"))
-        s.bounce = readBounce(o.value("bounce"), memberPath(path, "bounce"), s);
+        bounce = readBounce(o.value("bounce"), memberPath(path, "bounce"), s);
     s.material = materialIndex(o, path);
     if (o.contains("key_materials"))
-        s.keyMaterials = readKeyMaterials(o.value("key_materials"), memberPath(path, "key_materials"));
+        keyMaterials = readKeyMaterials(o.value("key_materials"), memberPath(path, "key_materials"));
     return s;
 }
 
@@ -840,8 +843,15 @@ Scene SceneReader::read(const QByteArray &json)
     }
 
     const QJsonArray spheres = list(root, "spheres", limits::maxSpheres, "spheres");
-    for (int i = 0; i < spheres.size(); ++i)
-        scene.spheres.push_back(readSphere(spheres[i], elementPath("spheres", i)));
+    for (int i = 0; i < spheres.size(); ++i) {
+        std::optional<Bounce> bounce;
+        std::vector<int> keyMaterials;
+        scene.spheres.push_back(readSphere(spheres[i], elementPath("spheres", i), bounce, keyMaterials));
+        if (bounce)
+            scene.motions.push_back({i, *bounce});
+        if (!keyMaterials.empty())
+            scene.keyMaterials.push_back({i, std::move(keyMaterials)});
+    }
     const QJsonArray planes = list(root, "planes", limits::maxPlanes, "planes");
     for (int i = 0; i < planes.size(); ++i)
         scene.planes.push_back(readPlane(planes[i], elementPath("planes", i)));
