@@ -99,7 +99,7 @@ private slots:
         // the scene at T, which the command line writes with --render --time T.
         constexpr double t = 0.437;
         QImage grabbed;
-        openWindow([&grabbed, t](RayWindow *window) {
+        openWindow([&grabbed](RayWindow *window) {
             if (grabbed.isNull() && window->animation().isPaused() && window->animation().time() == t
                 && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
                 grabbed = window->grabFramebuffer();
