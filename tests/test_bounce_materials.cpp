@@ -1,9 +1,13 @@
 // Tests for bounce_demo/Materials: the five materials are the design document's tables
-// §3.2 (1), (2), number for number. The numbers below are typed from the document.
+// §3.2 (1), (2), number for number (the numbers below are typed from the document),
+// and the ray-traced ball of scenes/bouncing_ball.json has them as its key materials.
 #include "Materials.h"
+#include "scene/SceneLoader.h"
+#include "support/TestSupport.h"
 
 #include <QtTest>
 
+using namespace rt;
 using namespace rt::bounce;
 
 namespace {
@@ -45,6 +49,31 @@ private slots:
         QCOMPARE(QString::fromLatin1(materialNames[1]), QStringLiteral("brass"));
         QCOMPARE(QString::fromLatin1(materialNames[2]), QStringLiteral("bronze"));
         QCOMPARE(QString::fromLatin1(materialNames[3]), QStringLiteral("obsidian"));
+    }
+
+    void rayTracedBallHasTheTablesAsItsKeyMaterials()
+    {
+        // scenes/bouncing_ball.json is bounce_demo's ball in the ray tracer: its keys 1 to 5
+        // must give the ball these tables' rows, in this order (the scene format has no
+        // alpha: the fifth diffuse's 0.6 is bounce_demo's translucency, not a colour).
+        const Scene scene
+            = loadSceneFile((rt::test::scenesDir() + QStringLiteral("/bouncing_ball.json")).toStdString());
+        QCOMPARE(scene.keyMaterials.size(), std::size_t(1));
+        const KeyMaterials &keys = scene.keyMaterials.front();
+        QCOMPARE(keys.materials.size(), std::size_t(materialCount));
+        QCOMPARE(scene.spheres[static_cast<std::size_t>(keys.sphere)].material, keys.materials.front());
+        for (int k = 0; k < materialCount; ++k) {
+            const Material &m = scene.materials[static_cast<std::size_t>(keys.materials[static_cast<std::size_t>(k)])];
+            for (int c = 0; c < 3; ++c) {
+                QCOMPARE(static_cast<float>(m.ambient[c]), m_amb[k][c]);
+                QCOMPARE(static_cast<float>(m.diffuse[c]), m_diff[k][c]);
+                QCOMPARE(static_cast<float>(m.specular[c]), m_spec[k][c]);
+            }
+            QCOMPARE(static_cast<float>(m.shininess), m_shinn[k][0]);
+            QCOMPARE(m.phongFactor, 1.0); // the tables are the whole of the local term
+        }
+        QCOMPARE(scene.motions.size(), std::size_t(1));
+        QCOMPARE(scene.motions.front().sphere, keys.sphere);
     }
 
     void shininessIsWithinWhatOpenGlAccepts()
