@@ -159,6 +159,12 @@ private slots:
         QTest::newRow("sequence with --frames") << movingRender
                 + QStringList {frames, QStringLiteral("--sequence"), QStringLiteral("24"), QStringLiteral("1"),
                     QStringLiteral("--frames"), QStringLiteral("2")};
+        QTest::newRow("unknown language") << QStringList {QStringLiteral("--lang"), QStringLiteral("fr")};
+        QTest::newRow("language for a headless render")
+            << QStringList {QStringLiteral("--render"), scene, QStringLiteral("-o"), png, QStringLiteral("--size"),
+                   QStringLiteral("8x8"), QStringLiteral("--lang"), QStringLiteral("zh_CN")};
+        QTest::newRow("language for the bench")
+            << QStringList {QStringLiteral("--bench"), scene, QStringLiteral("--lang"), QStringLiteral("en")};
         QTest::newRow("missing scene file")
             << QStringList {QStringLiteral("--render"), QStringLiteral("/no/such/scene.json"), QStringLiteral("-o"),
                    png, QStringLiteral("--size"), QStringLiteral("8x8")};

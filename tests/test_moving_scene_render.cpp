@@ -267,6 +267,33 @@ private slots:
         QVERIFY(compareImages(updated, atZero, 0.1).fractionOver > 0.001);
     }
 
+    void movingSphereInTheBoundingHierarchyRendersAsTheSceneSetAtThatTime()
+    {
+        // Past 48 spheres every sphere goes through the bounding hierarchy, whose leaves
+        // bound the ball where it was when the scene was set: updateSpheres must refit
+        // the tree, or the fallen ball is missed where it now is. The marker scene with
+        // a back row of 63 still spheres (64 in all); a refitted tree and a freshly built
+        // one find the same nearest hits, so the images agree to float rounding.
+        Scene scene = m_marker;
+        for (int k = 0; k < 63; ++k)
+            scene.spheres.push_back({glm::dvec3(-3.1 + 0.1 * k, 0.05 + 0.04 * (k % 5), -4.0), 0.05, 1});
+        RayRenderer &renderer = m_gl->renderer();
+        renderer.setScene(motion::sceneAtTime(scene, 0.0));
+        QVERIFY(renderer.features().sphereHierarchy);
+        const Image atZero = renderer.renderImage(96, 72);
+        constexpr double t = 0.5; // the ball low over the floor, far from its leaf at 0 s
+        renderer.updateSpheres(motion::movingSpheres(scene), motion::spheresAtTime(scene, t));
+        const Image updated = renderer.renderImage(96, 72);
+        renderer.setScene(motion::sceneAtTime(scene, t));
+        const Image uploaded = renderer.renderImage(96, 72);
+        const ImageDifference same = compareImages(updated, uploaded, 1e-4);
+        qInfo("hierarchy: updated vs set at %.2f s: %s", t, same.summary().c_str());
+        if (same.fractionOver != 0.0)
+            test::saveFailedComparison(QStringLiteral("hierarchy-updated-vs-set"), updated, uploaded);
+        QCOMPARE(same.fractionOver, 0.0);
+        QVERIFY(compareImages(updated, atZero, 0.1).fractionOver > 0.001);
+    }
+
     void cpuReferenceAtTimeTAgreesWithTheGlslTracer()
     {
         // The sample scene at a time the ball is low over the floor, its shadow, floor

@@ -4,23 +4,26 @@
 // Fails, never skips, when X, the window manager or GL is missing: a skip would pass
 // in ctest and hide a broken machine. Run twice by ctest: at scale 1 and, as
 // test_ray_window_hidpi, at QT_SCALE_FACTOR=2.
-#include "cli/BuiltinScene.h"
 #include "context/HeadlessContext.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageCompare.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
+#include "ui/Translations.h"
 #include "window/RayWindow.h"
 
 #include <QDir>
 #include <QFile>
+#include <QFontDatabase>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QProcess>
 #include <QScreen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -176,6 +179,76 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_R);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
         QVERIFY(m_window->accumulatedPasses() < RayWindow::convergedPasses);
+    }
+
+    void repaintsOfAConvergedViewTraceNoMorePasses()
+    {
+        // A repaint after convergence (the overlay turned on and off, a message, an
+        // expose) shows the converged picture again: the count stays at the target and
+        // the frame stays the same.
+        QImage converged;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (converged.isNull() && window->accumulatedPasses() == RayWindow::convergedPasses)
+                converged = window->grabFramebuffer();
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
+        const int frames = m_window->framesPainted();
+        QTest::keyClick(m_window.get(), Qt::Key_I);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+        QTest::keyClick(m_window.get(), Qt::Key_I);
+        for (int i = 0; i < 3; ++i) {
+            m_window->update();
+            QTest::qWait(100);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() >= frames + 2, frameTimeoutMs);
+        QTest::qWait(300);
+        qInfo("%d repaints after convergence, %d passes", m_window->framesPainted() - frames,
+            m_window->accumulatedPasses());
+        QCOMPARE(m_window->accumulatedPasses(), RayWindow::convergedPasses);
+        QVERIFY(m_window->isConverged());
+        const QImage again = m_window->grabFramebuffer();
+        QCOMPARE(again, converged);
+        m_window->setOverlayVisible(true);
+        const QString passText = QStringLiteral("pass %1/%1").arg(RayWindow::convergedPasses);
+        QVERIFY2(m_window->infoLines().join(QLatin1Char('\n')).contains(passText),
+            qPrintable(m_window->infoLines().join(QLatin1Char('\n'))));
+    }
+
+    void helpIsOneLinePerRowOfTheKeyTable()
+    {
+        // F1 is written from the table the keys are handled by: every row is a line, in
+        // order, and every key of a row that acts on a press is handled by the window.
+        openWindow(m_scene, QString(), m_testSize);
+        const KeyBindings &keys = m_window->keyBindings();
+        const QStringList help = m_window->helpLines();
+        QCOMPARE(help.size(), static_cast<int>(keys.rows().size()) + 1);
+        for (std::size_t i = 0; i < keys.rows().size(); ++i)
+            QCOMPARE(help[static_cast<int>(i) + 1], keys.helpLine(keys.rows()[i]));
+        for (const int key : {Qt::Key_R, Qt::Key_N, Qt::Key_F1, Qt::Key_I, Qt::Key_P})
+            QVERIFY2(std::any_of(keys.rows().begin(), keys.rows().end(),
+                         [key](const KeyBindings::Row &row) {
+                             return row.onPress && std::find(row.keys.begin(), row.keys.end(), key) != row.keys.end();
+                         }),
+                qPrintable(QString::number(key, 16)));
+        QVERIFY(keys.isHeld(Qt::Key_W));
+    }
+
+    void galleryShowsTheScenesTitleAndDescription()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("gallery.json"));
+        QByteArray json = reloadJson();
+        json.replace(R"("version": 1,)",
+            R"("version": 1, "extra": { "title": "Lake glass", "description": "One glass ball." },)");
+        writeFile(path, json);
+        openWindow(loadSceneFile(path.toStdString()), path, m_testSize);
+        const QStringList info = m_window->infoLines();
+        QCOMPARE(info.value(0), QStringLiteral("Lake glass (gallery.json)"));
+        QCOMPARE(info.value(1), QStringLiteral("One glass ball."));
+        // The built-in scene has its own.
+        m_window.reset();
+        openWindow(m_scene, QString(), m_testSize);
+        QVERIFY(m_window->infoLines().value(0).startsWith(QString::fromStdString(m_scene.title)));
     }
 
     void horizontalDragOrbitsAtConstantDistance()
@@ -426,15 +499,71 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_F1);
         QTest::keyClick(m_window.get(), Qt::Key_R);
         QTRY_VERIFY_WITH_TIMEOUT(!help.isNull(), 60000);
-        QVERIFY(info != plain);
-        QVERIFY(help != info);
-        // The overlay sits in the top-left corner; the rest of the frame is the scene.
-        QCOMPARE(info.copy(0, 400, 640, 80), plain.copy(0, 400, 640, 80));
-        QVERIFY(info.copy(0, 0, 200, 40) != plain.copy(0, 0, 200, 40));
         for (const auto &[name, image] :
             {std::pair {"window_default", plain}, {"window_info", info}, {"window_help", help}})
             QVERIFY(image.save(test::outputDir() + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
         qInfo("overlay screenshots in %s", qPrintable(test::outputDir()));
+        QVERIFY(info != plain);
+        QVERIFY(help != info);
+        // The overlay sits in the top-left corner, within the window's 8-pixel margin; the
+        // rest of the frame is the scene. (At a device pixel ratio of 2 the window is 320x240
+        // logical pixels and the panels reach its bottom: only the margin is checked there.)
+        const int margin = static_cast<int>(8 * m_dpr);
+        QCOMPARE(info.copy(640 - margin, 0, margin, 480), plain.copy(640 - margin, 0, margin, 480));
+        if (m_dpr == 1.0)
+            QCOMPARE(info.copy(0, 400, 640, 80), plain.copy(0, 400, 640, 80));
+        QVERIFY(info.copy(0, 0, 200, 40) != plain.copy(0, 0, 200, 40));
+    }
+
+    void chineseOverlayAndHelpRenderChineseText()
+    {
+        // The zh_CN translation on the rendered frame: the help and info panels say what
+        // the .ts file says, and the pixels differ from the English panels. A font with
+        // CJK glyphs must be there, or Chinese comes out as boxes.
+        QVERIFY2(!QFontDatabase().families(QFontDatabase::SimplifiedChinese).isEmpty(),
+            "no font with Chinese glyphs (fc-list :lang=zh): apt-get install fonts-wqy-microhei");
+        std::unique_ptr<QTranslator> chinese = loadUiTranslation(QStringLiteral("zh_CN"));
+        QVERIFY(chinese);
+        openWindow(m_scene, QString(), logical(QSize(640, 480)));
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->isConverged(), 60000);
+        m_window->setOverlayVisible(true);
+        // A converged window repaints without tracing: the frames differ in text only.
+        const auto frame = [this](QImage &grabbed) {
+            const int frames = m_window->framesPainted();
+            m_window->update();
+            QTRY_VERIFY_WITH_TIMEOUT(m_window->framesPainted() > frames, frameTimeoutMs);
+            grabbed = m_window->grabFramebuffer();
+        };
+        QImage englishInfo, englishHelpFrame, chineseHelpFrame, chineseInfo;
+        frame(englishInfo);
+        const QStringList englishHelp = m_window->helpLines();
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        frame(englishHelpFrame);
+        QVERIFY(QCoreApplication::installTranslator(chinese.get()));
+        frame(chineseHelpFrame);
+        const QStringList chineseHelp = m_window->helpLines();
+        QTest::keyClick(m_window.get(), Qt::Key_F1);
+        frame(chineseInfo);
+        const QStringList chineseInfoLines = m_window->infoLines();
+        QCoreApplication::removeTranslator(chinese.get());
+        for (const QImage *image : {&englishInfo, &englishHelpFrame, &chineseHelpFrame, &chineseInfo})
+            QVERIFY(!image->isNull());
+        for (const auto &[name, image] :
+            {std::pair {"window_info_zh_CN", chineseInfo}, {"window_help_zh_CN", chineseHelpFrame}})
+            QVERIFY(image.save(test::outputDir() + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
+        qInfo("%s", qPrintable(chineseHelp.join(QLatin1Char('\n'))));
+
+        QCOMPARE(chineseHelp.size(), englishHelp.size());
+        QCOMPARE(chineseHelp.first(), QStringLiteral("操作说明"));
+        QVERIFY(chineseHelp.contains(QStringLiteral("T\t光线追踪 / 仅 Phong 模型")));
+        QVERIFY(chineseInfoLines.join(QLatin1Char('\n')).contains(QStringLiteral("光线追踪，最大深度")));
+        QVERIFY(chineseHelpFrame != englishHelpFrame);
+        QVERIFY(chineseInfo != englishInfo);
+        // Only the panels changed: outside the window's margin the frame is the same picture.
+        const int margin = static_cast<int>(8 * m_dpr);
+        QCOMPARE(chineseInfo.copy(640 - margin, 0, margin, 480), englishInfo.copy(640 - margin, 0, margin, 480));
+        // And back in English after the translator is removed.
+        QCOMPARE(m_window->helpLines(), englishHelp);
     }
 
     void hotReloadShowsValidEditsAndKeepsTheLastGoodScene()

@@ -288,6 +288,14 @@ private slots:
         QCOMPARE(QString::fromStdString(s.materials[0].name), QStringLiteral("red"));
         QCOMPARE(s.spheres.size(), std::size_t(1));
         QVERIFY(s.render.shading == Shading::RayTrace);
+        // The top-level title is kept for the window's gallery; a title of another type
+        // is no title.
+        QCOMPARE(QString::fromStdString(s.title), QStringLiteral("t"));
+        QVERIFY(s.description.empty());
+        const Scene numbered = parseScene(
+            minimalScene(R"("extra": { "title": 7, "description": "d" })"), "extra.json", fixturesDir().toStdString());
+        QVERIFY(numbered.title.empty());
+        QCOMPARE(QString::fromStdString(numbered.description), QStringLiteral("d"));
     }
 
     void materialsAreIndexedInNameOrder()
@@ -351,6 +359,73 @@ private slots:
             QString::fromStdString(e->jsonPath()), QStringLiteral("materials.t%1.texture").arg(limits::maxTextures));
         QVERIFY2(QString::fromStdString(e->problem()).contains(QStringLiteral("more than 16 distinct texture files")),
             e->what());
+    }
+
+    // The object limits are the bounding hierarchy's (docs/scene-format.md): a scene at
+    // the sphere limit loads; one more sphere, plane or box is refused with the count and
+    // the limit.
+    void objectLimitsAreAcceptedAndOneMoreRefused()
+    {
+        const auto spheres = [](int count) {
+            QByteArray list;
+            list.reserve(count * 48);
+            for (int i = 0; i < count; ++i) {
+                list += i ? ", " : "";
+                list += QStringLiteral(R"({"center": [%1, 0, %2], "radius": 0.1, "material": "red"})")
+                            .arg(i % 512)
+                            .arg(i / 512)
+                            .toUtf8();
+            }
+            return minimalScene(R"("spheres": [)" + list + "]");
+        };
+        QElapsedTimer timer;
+        timer.start();
+        const QByteArray atLimit = spheres(limits::maxSpheres);
+        QVERIFY2(atLimit.size() <= limits::maxSceneFileBytes, "the file limit holds the sphere limit");
+        QCOMPARE(parseScene(atLimit, "inline.json", fixturesDir().toStdString()).spheres.size(),
+            std::size_t(limits::maxSpheres));
+        qInfo("%d spheres (%lld bytes) parsed in %lld ms", limits::maxSpheres, static_cast<long long>(atLimit.size()),
+            static_cast<long long>(timer.elapsed()));
+        // One more of each kind: refused on the count, before any element is read.
+        const std::pair<const char *, int> kinds[]
+            = {{"spheres", limits::maxSpheres}, {"planes", limits::maxPlanes}, {"boxes", limits::maxBoxes}};
+        for (const auto &[kind, limit] : kinds) {
+            QByteArray list = "{}";
+            for (int i = 0; i < limit; ++i)
+                list += ", {}";
+            const auto e = refusal(minimalScene("\"" + QByteArray(kind) + "\": [" + list + "]"));
+            QVERIFY(e);
+            QCOMPARE(QString::fromStdString(e->jsonPath()), QString::fromLatin1(kind));
+            QVERIFY2(
+                QString::fromStdString(e->problem())
+                    .contains(
+                        QStringLiteral("has %1 %2, more than the limit of %3").arg(limit + 1).arg(kind).arg(limit)),
+                e->what());
+        }
+    }
+
+    void skyboxValueOutsideAFileGoesThroughTheSameRule()
+    {
+        // The window's skybox key: loadSceneSkybox, the "skybox" key's rule and refusal.
+        const QByteArray saved = qgetenv("RAYTRACE_SKYBOX_DIR");
+        qputenv("RAYTRACE_SKYBOX_DIR", (fixturesDir() + QStringLiteral("/skyboxes")).toUtf8());
+        std::optional<CubeMap> sky;
+        std::optional<SceneError> unknown;
+        try {
+            sky = loadSceneSkybox("tiny", "window.json", badScenesDir().toStdString());
+            loadSceneSkybox("lake_typo", "window.json", badScenesDir().toStdString());
+        } catch (const SceneError &e) {
+            unknown = e;
+        }
+        if (saved.isNull())
+            qunsetenv("RAYTRACE_SKYBOX_DIR");
+        else
+            qputenv("RAYTRACE_SKYBOX_DIR", saved);
+        QVERIFY(sky);
+        QCOMPARE(sky->size(), 4);
+        QVERIFY(unknown);
+        QCOMPARE(QString::fromStdString(unknown->file()), QStringLiteral("window.json"));
+        QCOMPARE(QString::fromStdString(unknown->jsonPath()), QStringLiteral("skybox"));
     }
 
     void skyboxIsFoundByItsBundledName()
@@ -417,7 +492,7 @@ private slots:
             } catch (const SceneError &e) {
                 QVERIFY(e.jsonPath().empty());
                 QVERIFY2(QString::fromStdString(e.problem())
-                             .contains(QStringLiteral("more than the limit of 4194304 bytes")),
+                             .contains(QStringLiteral("more than the limit of 33554432 bytes")),
                     e.what());
             }
         }
@@ -486,6 +561,10 @@ private slots:
         const QJsonObject extra = QJsonDocument::fromJson(f.readAll()).object().value("extra").toObject();
         QVERIFY2(!extra.value("title").toString().isEmpty(), "a sample scene has a title for people");
         QVERIFY2(!extra.value("description").toString().isEmpty(), "a sample scene has a description for people");
+        // What the window's gallery shows is the file's own text.
+        const Scene s = loadSceneFile(path.toStdString());
+        QCOMPARE(QString::fromStdString(s.title), extra.value("title").toString());
+        QCOMPARE(QString::fromStdString(s.description), extra.value("description").toString());
     }
 };
 

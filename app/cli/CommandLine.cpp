@@ -1,10 +1,11 @@
 #include "cli/CommandLine.h"
 
-#include "cli/BuiltinScene.h"
 #include "cli/FramePattern.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
 #include "scene/Scene.h"
 #include "skybox/SkyboxLoader.h"
+#include "ui/Translations.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -47,6 +48,9 @@ struct Parser {
         QStringLiteral("Write the frames of DURATION seconds at FPS frames per second from --time, to -o's "
                        "frame-number pattern (e.g. frames/ball_%04d.png)."),
         QStringLiteral("FPS DURATION")};
+    QCommandLineOption lang {QStringLiteral("lang"),
+        QStringLiteral("The window's language: zh_CN (Chinese) or en (default: the system locale's)."),
+        QStringLiteral("zh_CN|en")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -64,7 +68,7 @@ struct Parser {
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
         parser.addOptions(
-            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, help, version});
+            {render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, help, version});
         parser.addOptions({time, sequence});
         parser.addOptions({bench, out, rounds, knobs});
         parser.addPositionalArgument(
@@ -164,7 +168,8 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.time, &p.sequence})
+    for (const auto *notBench :
+        {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.time, &p.sequence, &p.lang})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
@@ -263,8 +268,16 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.mode = CliOptions::Mode::Window;
         options.scenePath = positional.isEmpty() ? std::string() : positional.first().toStdString();
         options.specialize = !p.parser.isSet(p.noSpecialize);
+        if (p.parser.isSet(p.lang)) {
+            const QString language = p.parser.value(p.lang);
+            if (!isUiLanguage(language))
+                throw UsageError("--lang is zh_CN or en, got \"" + language.toStdString() + "\"");
+            options.language = language.toStdString();
+        }
         return options;
     }
+    if (p.parser.isSet(p.lang))
+        throw UsageError("--lang is the window's language; --render and --reference write no text");
 
     options.mode = render ? CliOptions::Mode::Render : CliOptions::Mode::Reference;
     options.scenePath = p.parser.value(render ? p.render : p.reference).toStdString();

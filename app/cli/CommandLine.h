@@ -34,6 +34,7 @@ struct CliOptions {
     double time = 0.0;
     double sequenceFps = 0.0; // 0: one image, no sequence
     double sequenceDuration = 0.0;
+    std::string language; // --lang zh_CN|en: the window's language; empty: the locale's
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
     std::vector<std::string> benchScenes;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "context/GlProcResolver.h"
+#include "hierarchy/SceneHierarchy.h"
 #include "image/Image.h"
 #include "scene/Scene.h"
 #include "shader/ShaderFeatures.h"
@@ -31,6 +32,9 @@ public:
     // every feature when specialize is false, and uploads scene, textures and skybox.
     // Throws GlError (with the compiler's log) or ShaderSourceError.
     void setScene(const Scene &scene, bool specialize = true);
+    // The same with the effects given (featuresFor's, some switched off or on: the
+    // window's effect toggles, the tests that force the hierarchy or the loops).
+    void setScene(const Scene &scene, ShaderFeatures features);
 
     // Moves the viewpoint without re-uploading images: geometry is re-packed relative
     // to the new camera position.
@@ -39,6 +43,8 @@ public:
     // A moving scene's next frame (motion/SceneAtTime): the spheres at the given
     // indices take the values of those in `spheres` (the scene's spheres, all of them,
     // at the new time), and only their entries of the sphere block are re-uploaded.
+    // With the spheres in the bounding hierarchy (features().sphereHierarchy) the tree
+    // is refitted to them instead and its nodes and spheres uploaded again.
     // The others, the materials, planes and images stay as uploaded; the program too
     // (which program a scene needs does not depend on where its spheres are).
     // Restarts the accumulation. Throws std::out_of_range for an index not in the scene
@@ -58,6 +64,9 @@ public:
     // soft-shadow samples, so the mean converges to the anti-aliased picture.
     // Changing the scene, the camera or the render size restarts the accumulation.
     void drawProgressive(unsigned framebuffer, int width, int height, int renderWidth, int renderHeight);
+    // Shows the mean of the passes so far again, without tracing another (a converged
+    // window repainting its overlay). False when nothing is accumulated.
+    bool showAccumulation(unsigned framebuffer, int width, int height);
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
 
@@ -92,6 +101,7 @@ private:
     std::size_t m_maxTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
     Scene m_scene;
     ShaderFeatures m_features;
+    SceneHierarchy m_hierarchy; // built when m_features.hierarchy
     int m_passes = 0;
 };
 

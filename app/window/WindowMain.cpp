@@ -1,7 +1,8 @@
 #include "window/WindowMain.h"
 
-#include "cli/RenderCommands.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
+#include "ui/Translations.h"
 #include "window/RayWindow.h"
 
 #include <QGuiApplication>
@@ -11,7 +12,7 @@
 
 namespace rt {
 
-int runWindow(const CliOptions &options, int argc, char **argv)
+int runWindow(const WindowOptions &options, int argc, char **argv)
 {
     // Device pixels follow the screen's scale (HiDPI); fractional scales are kept, not
     // rounded, so a 1.5x screen gets a sharp 1.5x frame.
@@ -19,6 +20,10 @@ int runWindow(const CliOptions &options, int argc, char **argv)
     QGuiApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("raytrace"));
+    const QString language = chooseUiLanguage(options.language);
+    if (!installUiTranslation(language))
+        std::cerr << "raytrace: the " << language.toStdString() << " translation is not built in; showing English"
+                  << std::endl;
 
     Scene scene;
     try {
