@@ -1,6 +1,7 @@
-// The bounding hierarchy's build (app/hierarchy): its invariants on random and degenerate
-// inputs, and the stackless layouts' walks. The traversal itself is checked against brute
-// force in both tracers by test_ray_renderer and test_shader_numerics.
+// The bounding hierarchy's build and refit (app/hierarchy): its invariants on random and
+// degenerate inputs and after spheres move, and the stackless layouts' walks. The traversal
+// itself is checked against brute force in both tracers by test_ray_renderer and
+// test_shader_numerics.
 #include "hierarchy/BoundingHierarchy.h"
 #include "hierarchy/SceneHierarchy.h"
 
@@ -18,6 +19,7 @@ std::vector<Bounds> randomSpheres(int count, unsigned seed)
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> position(-50.0, 50.0), radius(0.01, 2.0);
     std::vector<Bounds> result;
+    result.reserve(static_cast<std::size_t>(count));
     for (int i = 0; i < count; ++i)
         result.push_back(sphereBounds({{position(random), position(random), position(random)}, radius(random), 0}));
     return result;
@@ -120,6 +122,7 @@ private slots:
         QVERIFY(buildHierarchy({}, 4).nodes.empty());
         // Zero-volume bounds (planes in a coordinate plane), all in one plane.
         std::vector<Bounds> flat;
+        flat.reserve(300);
         for (int i = 0; i < 300; ++i)
             flat.push_back(planeBounds({{i * 1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0}));
         const BoundingHierarchy h = buildHierarchy(flat, 2);
@@ -167,6 +170,36 @@ private slots:
             QCOMPARE(boxSlots, 90);
             QCOMPARE(planeSlots, 1);
         }
+    }
+
+    void refitAfterSpheresMoveKeepsEveryInvariant()
+    {
+        // A moving scene's tree (RayRenderer::updateSpheres): refitted to spheres that
+        // moved, every leaf and inner node again bounds what is under it; refitted to
+        // spheres that did not move, it is the build's own tree, bound for bound.
+        Scene scene;
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> position(-20.0, 20.0), step(-8.0, 8.0);
+        for (int i = 0; i < 200; ++i)
+            scene.spheres.push_back({{position(random), position(random), position(random)}, 0.5, 0});
+        SceneHierarchy h = buildSceneHierarchy(scene, {true, false, false});
+        const SceneHierarchy built = h;
+        refitSceneHierarchy(h, scene);
+        for (std::size_t i = 0; i < h.nodes.size(); ++i) {
+            QCOMPARE(h.nodes[i].bounds.lo, built.nodes[i].bounds.lo);
+            QCOMPARE(h.nodes[i].bounds.hi, built.nodes[i].bounds.hi);
+        }
+        for (int i = 0; i < 200; i += 7)
+            scene.spheres[static_cast<std::size_t>(i)].center += glm::dvec3(step(random), step(random), step(random));
+        refitSceneHierarchy(h, scene);
+        std::vector<Bounds> moved;
+        moved.reserve(scene.spheres.size());
+        for (const Sphere &sphere : scene.spheres)
+            moved.push_back(sphereBounds(sphere));
+        const QString broken = brokenInvariant({h.nodes, h.sphereOrder}, moved, sceneLeafSize);
+        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+        // The build's tree no longer bounds them: the refit was needed.
+        QVERIFY(!brokenInvariant({built.nodes, built.sphereOrder}, moved, sceneLeafSize).isEmpty());
     }
 
     void buildOfAHundredThousandSpheresIsQuick()

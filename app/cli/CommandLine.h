@@ -33,6 +33,12 @@ struct CliOptions {
     FrameView view = FrameView::Shaded; // --view NAME (docs/views.md)
     Effects effects; // --effects-off LIST (docs/views.md, "Effect toggles")
     std::string cameraPath; // --camera FILE: a kept view's camera instead of the scene's
+    // A moving scene (docs/scene-format.md, Motion) at --time T seconds; with
+    // --sequence FPS DURATION the frames at T + k / FPS for every k with k / FPS <
+    // DURATION, written to outputPath's frame-number pattern.
+    double time = 0.0;
+    double sequenceFps = 0.0; // 0: one image, no sequence
+    double sequenceDuration = 0.0;
     std::string language; // --lang zh_CN|en: the window's language; empty: the locale's
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
@@ -49,6 +55,9 @@ struct CliOptions {
     // --ball-field N -o OUT.json: writes the generated sample scene (app/bench/ScalingScene.h).
     int ballFieldBalls = 0;
 };
+
+// The number of frames --sequence FPS DURATION writes: the k >= 0 with k / FPS < DURATION.
+int sequenceFrameCount(double fps, double duration);
 
 // Throws UsageError for anything the contract does not allow.
 CliOptions parseCommandLine(const QStringList &arguments);

@@ -1,8 +1,10 @@
 #include "cli/RenderCommands.h"
 
+#include "cli/FramePattern.h"
 #include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
+#include "motion/SceneAtTime.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/BuiltinScene.h"
 #include "scene/KeptView.h"
@@ -11,6 +13,8 @@
 #include "shader/ShaderSource.h"
 #include "views/ViewColours.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -94,7 +98,7 @@ QJsonObject commonStats(const CliOptions &options, const TracedFrames &traced, c
     return {{QStringLiteral("width"), options.width}, {QStringLiteral("height"), options.height},
         {QStringLiteral("frames"), options.frames},
         {QStringLiteral("ms_per_frame_median"), medianOfWarmFrames(traced.milliseconds)},
-        {QStringLiteral("features"), featureList(features)},
+        {QStringLiteral("features"), featureList(features)}, {QStringLiteral("time"), options.time},
         {QStringLiteral("output"), QString::fromStdString(options.outputPath)}};
 }
 
@@ -119,6 +123,24 @@ int withScene(const CliOptions &options, const std::function<void(const Scene &)
     }
 }
 
+// --sequence: frame k is the scene at options.time + k / fps, written to the pattern's
+// k-th name, with one progress line per frame on stderr. traceAt(t) traces time t.
+void writeSequence(const CliOptions &options, const std::function<Image(double)> &traceAt)
+{
+    const FramePattern pattern(options.outputPath);
+    const int frames = sequenceFrameCount(options.sequenceFps, options.sequenceDuration);
+    for (int frame = 0; frame < frames; ++frame) {
+        const double t = options.time + frame / options.sequenceFps;
+        const std::string file = pattern.fileName(frame);
+        // A sequence goes to a folder of its own, made when it is missing.
+        const QString folder = QFileInfo(QString::fromStdString(file)).absolutePath();
+        if (!QDir().mkpath(folder))
+            throw ImageError("cannot make the folder " + folder.toStdString() + " for " + file);
+        writeImage(file, traceAt(t));
+        std::cerr << "raytrace: frame " << frame + 1 << "/" << frames << " (t = " << t << " s) " << file << std::endl;
+    }
+}
+
 } // namespace
 
 int runRender(const CliOptions &options)
@@ -126,9 +148,18 @@ int runRender(const CliOptions &options)
     return withScene(options, [&](const Scene &scene) {
         auto context = createHeadlessContext(options.backend, GlProfile::Core45);
         RayRenderer renderer(context->resolver());
-        renderer.setScene(scene, options.specialize);
+        renderer.setScene(motion::sceneAtTime(scene, options.time), options.specialize);
         renderer.setView(options.view);
         renderer.setEffects(options.effects);
+        if (options.sequenceFps > 0.0) {
+            // The program and the images are uploaded once; each frame moves the spheres.
+            const std::vector<int> moving = motion::movingSpheres(scene);
+            writeSequence(options, [&](double t) {
+                renderer.updateSpheres(moving, motion::spheresAtTime(scene, t));
+                return colourView(options.view, renderer.renderImage(options.width, options.height));
+            });
+            return;
+        }
         // renderImage ends with a readback, so the GPU has finished when it returns.
         const TracedFrames traced
             = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
@@ -154,11 +185,18 @@ int runReference(const CliOptions &options)
                                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         ReferenceStats referenceStats;
         const bool plain = options.view == FrameView::Shaded && options.effects == Effects {};
-        const TracedFrames traced = traceFrames(options.frames, [&] {
-            return plain
-                ? renderReference(scene, options.width, options.height, threads, &referenceStats)
-                : renderReferenceView(scene, options.view, options.width, options.height, threads, options.effects);
-        });
+        const auto trace = [&](const Scene &placed, ReferenceStats *stats) {
+            return plain ? renderReference(placed, options.width, options.height, threads, stats)
+                         : renderReferenceView(
+                             placed, options.view, options.width, options.height, threads, options.effects);
+        };
+        if (options.sequenceFps > 0.0) {
+            writeSequence(options,
+                [&](double t) { return colourView(options.view, trace(motion::sceneAtTime(scene, t), nullptr)); });
+            return;
+        }
+        const Scene placed = motion::sceneAtTime(scene, options.time);
+        const TracedFrames traced = traceFrames(options.frames, [&] { return trace(placed, &referenceStats); });
         writeImage(options.outputPath, colourView(options.view, traced.image));
         if (!options.stats)
             return;

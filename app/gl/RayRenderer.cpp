@@ -13,6 +13,8 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace rt {
@@ -288,6 +290,36 @@ void RayRenderer::setCamera(const Camera &camera)
 {
     m_scene.camera = camera;
     uploadGeometry();
+    restartAccumulation();
+}
+
+void RayRenderer::updateSpheres(const std::vector<int> &moved, const std::vector<Sphere> &spheres)
+{
+    if (spheres.size() != m_scene.spheres.size())
+        throw std::out_of_range("updateSpheres: the scene has " + std::to_string(m_scene.spheres.size())
+            + " spheres, got " + std::to_string(spheres.size()));
+    for (const int index : moved)
+        m_scene.spheres.at(static_cast<std::size_t>(index)) = spheres.at(static_cast<std::size_t>(index));
+    const GlFunctions &gl = m_gl->gl;
+    if (m_features.sphereHierarchy) {
+        // The spheres live in the hierarchy's buffers, in leaf order, and a moved one's
+        // leaf and ancestors would no longer bound it: refit the tree (same leaves, new
+        // bounds) and upload its nodes and spheres again (docs/performance.md).
+        refitSceneHierarchy(m_hierarchy, m_scene);
+        const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
+        uploadStorage(gl, m_gl->hierarchy[HierarchyNodes], hierarchy.nodes);
+        uploadStorage(gl, m_gl->hierarchy[HierarchySpheres], hierarchy.spheres);
+    } else {
+        gl.glBindBuffer(GL_UNIFORM_BUFFER, m_gl->blocks[Spheres].name());
+        for (const int index : moved) {
+            // Relative to the camera, as uploadGeometry packs every sphere.
+            const GpuSphere packed
+                = packSphere(m_scene.spheres[static_cast<std::size_t>(index)], m_scene.camera.position);
+            gl.glBufferSubData(GL_UNIFORM_BUFFER,
+                static_cast<GLintptr>(static_cast<std::size_t>(index) * sizeof packed), sizeof packed, &packed);
+        }
+    }
+    gl.check("uploading the moved spheres");
     restartAccumulation();
 }
 

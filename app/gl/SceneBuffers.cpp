@@ -29,11 +29,6 @@ void appendTexels(std::vector<glm::vec4> &texels, const Image &image)
         texels.emplace_back(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 1.0f);
 }
 
-GpuSphere packSphere(const Sphere &s, const glm::dvec3 &origin)
-{
-    return {relative(s.center, origin, static_cast<float>(s.radius)), glm::ivec4(s.material, 0, 0, 0)};
-}
-
 GpuBox packBox(const Box &box, const glm::dvec3 &origin)
 {
     return {relative(box.min, origin, static_cast<float>(box.material)), relative(box.max, origin, 0.0f)};
@@ -66,6 +61,11 @@ GpuNode packNode(const HierarchyNode &node, const glm::dvec3 &origin)
 }
 
 } // namespace
+
+GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
+{
+    return {relative(sphere.center, origin, static_cast<float>(sphere.radius)), glm::ivec4(sphere.material, 0, 0, 0)};
+}
 
 PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin)
 {

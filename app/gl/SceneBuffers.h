@@ -83,6 +83,8 @@ struct PackedScene {
 // are: re-packed whenever the camera moves. Only the kinds of object asked for: the
 // others go through the hierarchy (packHierarchy).
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds objects = {});
+// One sphere as packScene and packHierarchy pack it: a moving sphere is re-packed alone.
+GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin);
 
 // The hierarchy's nodes and the objects in leaf order (hierarchy.glsl's buffers),
 // relative to origin like packScene's. A node's float bounds contain its float objects:

@@ -134,13 +134,12 @@ private:
             for (int bin = 0; bin < binCount - 1; ++bin) {
                 left.grow(binBounds[static_cast<std::size_t>(bin)]);
                 leftTotal += binCounts[static_cast<std::size_t>(bin)];
-                const int rightOf = rightCount[static_cast<std::size_t>(bin + 1)];
+                const std::size_t next = static_cast<std::size_t>(bin) + 1;
+                const int rightOf = rightCount[next];
                 if (leftTotal == 0 || rightOf == 0)
                     continue;
                 const double cost = traversalCost
-                    + intersectionCost
-                        * (left.halfArea() * leftTotal + rightArea[static_cast<std::size_t>(bin + 1)] * rightOf)
-                        / parentArea;
+                    + intersectionCost * (left.halfArea() * leftTotal + rightArea[next] * rightOf) / parentArea;
                 if (best.axis < 0 || cost < best.cost)
                     best = {axis, bin, cost};
             }

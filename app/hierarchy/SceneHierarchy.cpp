@@ -69,4 +69,46 @@ SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int le
     return hierarchy;
 }
 
+namespace {
+
+Bounds leafBounds(const HierarchyNode &leaf, const SceneHierarchy &hierarchy, const Scene &scene)
+{
+    Bounds bounds;
+    for (int k = 0; k < leaf.count; ++k) {
+        const std::size_t position = static_cast<std::size_t>(leaf.first) + static_cast<std::size_t>(k);
+        switch (static_cast<PrimitiveKind>(leaf.kind)) {
+        case PrimitiveKind::Sphere:
+            bounds.grow(sphereBounds(scene.spheres.at(static_cast<std::size_t>(hierarchy.sphereOrder.at(position)))));
+            break;
+        case PrimitiveKind::Plane:
+            bounds.grow(planeBounds(scene.planes.at(static_cast<std::size_t>(hierarchy.planeOrder.at(position)))));
+            break;
+        case PrimitiveKind::Box:
+            bounds.grow(boxBounds(scene.boxes.at(static_cast<std::size_t>(hierarchy.boxOrder.at(position)))));
+            break;
+        }
+    }
+    return bounds;
+}
+
+} // namespace
+
+void refitSceneHierarchy(SceneHierarchy &hierarchy, const Scene &scene)
+{
+    std::vector<HierarchyNode> &nodes = hierarchy.nodes;
+    // Depth-first order puts every child after its parent: a walk from the back meets
+    // the children first. An inner node's children are the next node and that one's skip.
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        HierarchyNode &node = nodes[i];
+        if (node.count > 0) {
+            node.bounds = leafBounds(node, hierarchy, scene);
+            continue;
+        }
+        const HierarchyNode &lower = nodes.at(i + 1);
+        Bounds bounds = lower.bounds;
+        bounds.grow(nodes.at(static_cast<std::size_t>(lower.skip)).bounds);
+        node.bounds = bounds;
+    }
+}
+
 } // namespace rt

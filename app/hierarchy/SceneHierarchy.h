@@ -37,4 +37,12 @@ struct ObjectKinds {
 
 SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds = {}, int leafSize = sceneLeafSize);
 
+// The same tree with every node's bounds recomputed, bottom up, from the objects as they
+// are now in scene (moved spheres): a leaf's from its objects, an inner node's from its
+// two children. The topology and the leaf order stay, so the tree stays correct (every
+// object inside its leaf's and its ancestors' bounds) though no longer SAH-optimal; a
+// moving scene refits it each frame instead of rebuilding. scene must be the one the
+// hierarchy was built for, up to where its objects are.
+void refitSceneHierarchy(SceneHierarchy &hierarchy, const Scene &scene);
+
 } // namespace rt

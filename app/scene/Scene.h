@@ -73,9 +73,32 @@ struct Material {
 };
 
 struct Sphere {
-    glm::dvec3 center {0.0};
+    glm::dvec3 center {0.0}; // at time 0 when the sphere moves (Scene::motions)
     double radius = 1.0;
     int material = 0;
+};
+
+// A sphere's bounce (scene format, "Motion"): it falls under gravity from where its
+// `center` puts it at time 0 and bounces on the floor y = floor with a coefficient of
+// restitution. motion/SceneAtTime turns it into the sphere's centre at a time.
+struct Bounce {
+    double velocity = 0.0; // upward speed at time 0
+    double restitution = 1.0; // rebound speed / impact speed, in [0, 1]
+    double gravity = 9.81; // downward acceleration, > 0
+    double floor = 0.0; // the height of the floor the ball's bottom meets
+};
+
+// How one sphere moves. Later kinds of motion join as further members, at most one of
+// them set (the loader sees to it).
+struct SphereMotion {
+    int sphere = 0; // index into Scene::spheres
+    Bounce bounce;
+};
+
+// The materials the window's keys 1, 2, ... choose for one sphere (its key_materials).
+struct KeyMaterials {
+    int sphere = 0; // index into Scene::spheres
+    std::vector<int> materials; // indices into Scene::materials, 1 to 9 of them
 };
 
 // A bounded parallelogram from point spanned by width and height. Its outward
@@ -122,6 +145,11 @@ struct Scene {
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;
     std::vector<Box> boxes;
+    // The spheres that move, ascending by sphere index, one entry per moving sphere; the
+    // others stand still. Kept apart from Sphere so that still scenes and every
+    // renderer's sphere data are untouched by motion.
+    std::vector<SphereMotion> motions;
+    std::vector<KeyMaterials> keyMaterials; // ascending by sphere index
     RenderSettings render;
 };
 

@@ -250,6 +250,182 @@
         <source>F1 help</source>
         <translation>F1 帮助</translation>
     </message>
+    <message>
+        <source>material %1</source>
+        <translation>材质 %1</translation>
+    </message>
+    <message>
+        <source>Space</source>
+        <translation>空格</translation>
+    </message>
+    <message>
+        <source>pause / resume a moving scene</source>
+        <translation>暂停 / 继续运动的场景</translation>
+    </message>
+    <message>
+        <source>1 - 9</source>
+        <translation>1 - 9</translation>
+    </message>
+    <message>
+        <source>a moving ball&apos;s material (the scene&apos;s key_materials)</source>
+        <translation>运动小球的材质（场景的 key_materials）</translation>
+    </message>
+    <message>
+        <source>still scene</source>
+        <translation>静止场景</translation>
+    </message>
+    <message>
+        <source>t = %1 s, %2 (Space)</source>
+        <translation>t = %1 秒，%2（空格）</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>已暂停</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>keeping the view failed: %1: %2</source>
+        <translation>保存视点失败：%1：%2</translation>
+    </message>
+    <message>
+        <source>view kept in %1 (raytrace --render SCENE --camera FILE)</source>
+        <translation>视点已保存到 %1（raytrace --render SCENE --camera FILE）</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>next view: picture, cost heatmap, normals, depth, object id</source>
+        <translation>下一个视图：画面、代价热图、法向量、深度、物体编号</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>split: Phong only left, ray tracing right (drag the divider)</source>
+        <translation>分屏：左边仅 Phong，右边光线追踪（拖动分隔线）</translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation>F5</translation>
+    </message>
+    <message>
+        <source>reflection on / off (all secondary rays)</source>
+        <translation>反射 开 / 关（全部次级光线）</translation>
+    </message>
+    <message>
+        <source>reflection</source>
+        <translation>反射</translation>
+    </message>
+    <message>
+        <source>F6</source>
+        <translation>F6</translation>
+    </message>
+    <message>
+        <source>refraction on / off (glass reflects as a mirror)</source>
+        <translation>折射 开 / 关（玻璃按镜面反射）</translation>
+    </message>
+    <message>
+        <source>refraction</source>
+        <translation>折射</translation>
+    </message>
+    <message>
+        <source>F7</source>
+        <translation>F7</translation>
+    </message>
+    <message>
+        <source>shadows on / off</source>
+        <translation>阴影 开 / 关</translation>
+    </message>
+    <message>
+        <source>shadows</source>
+        <translation>阴影</translation>
+    </message>
+    <message>
+        <source>F8</source>
+        <translation>F8</translation>
+    </message>
+    <message>
+        <source>local term on / off (ambient, diffuse, specular)</source>
+        <translation>局部光照 开 / 关（环境光、漫反射、镜面反射）</translation>
+    </message>
+    <message>
+        <source>local term</source>
+        <translation>局部光照</translation>
+    </message>
+    <message>
+        <source>C</source>
+        <translation>C</translation>
+    </message>
+    <message>
+        <source>keep this view: camera and settings to a .view.json (--camera)</source>
+        <translation>保存当前视点：相机与设置写入 .view.json（--camera）</translation>
+    </message>
+    <message>
+        <source>split comparison off</source>
+        <translation>分屏对比 关</translation>
+    </message>
+    <message>
+        <source>split: Phong only | ray tracing</source>
+        <translation>分屏：仅 Phong | 光线追踪</translation>
+    </message>
+    <message>
+        <source>split: left Phong only (document 5.6), right ray tracing; drag the divider</source>
+        <translation>分屏：左边仅 Phong（文档 5.6），右边光线追踪；拖动分隔线</translation>
+    </message>
+    <message>
+        <source>Phong only is the local term of the first hit times phong_factor, and no ray leaves it: a mirror or glass ball (phong_factor 0) has no local term there and is black, a partly local one is dimmed</source>
+        <translation>仅 Phong 模式只计算第一个交点的局部光照乘以 phong_factor，且不再发出任何光线：镜面球或玻璃球（phong_factor 为 0）在此没有局部光照，显示为黑色，部分局部光照的物体变暗</translation>
+    </message>
+    <message>
+        <source>picture</source>
+        <translation>画面</translation>
+    </message>
+    <message>
+        <source>cost heatmap (rays per pixel)</source>
+        <translation>代价热图（每像素光线数）</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>法向量</translation>
+    </message>
+    <message>
+        <source>depth</source>
+        <translation>深度</translation>
+    </message>
+    <message>
+        <source>object id</source>
+        <translation>物体编号</translation>
+    </message>
+    <message>
+        <source>view: %1</source>
+        <translation>视图：%1</translation>
+    </message>
+    <message>
+        <source>%1 on</source>
+        <translation>%1 开</translation>
+    </message>
+    <message>
+        <source>%1 off</source>
+        <translation>%1 关</translation>
+    </message>
+    <message>
+        <source>view: %1 (V: next view)</source>
+        <translation>视图：%1（V：下一个视图）</translation>
+    </message>
+    <message>
+        <source>rays this frame: %1 queue + %2 shadow = %3; costliest pixel %4</source>
+        <translation>本帧光线：%1 队列 + %2 阴影 = %3；最昂贵像素 %4</translation>
+    </message>
+    <message>
+        <source>effects off: %1 (F5-F8)</source>
+        <translation>已关闭的效果：%1（F5-F8）</translation>
+    </message>
 </context>
 <context>
     <name>rt::bounce::BounceWindow</name>

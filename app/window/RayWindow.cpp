@@ -2,11 +2,13 @@
 
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
+#include "motion/SceneAtTime.h"
 #include "scene/BuiltinScene.h"
 #include "scene/KeptView.h"
 #include "scene/RenderSettingRanges.h"
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
+#include "window/KeyMaterials.h"
 
 #include <QCursor>
 #include <QDateTime>
@@ -55,6 +57,7 @@ RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
     , m_browser(QString::fromStdString(sampleSceneDir()))
     , m_keys("rt::RayWindow")
     , m_camera(scene.camera)
+    , m_movingSpheres(motion::movingSpheres(scene))
 {
     m_browser.setCurrent(m_scenePath);
     bindKeys();
@@ -112,9 +115,10 @@ void RayWindow::initializeGL()
     try {
         auto renderer = std::make_unique<RayRenderer>(
             [ctx](const char *n) { return reinterpret_cast<rt::GlProc>(ctx->getProcAddress(n)); });
-        Scene shown = m_scene;
+        Scene shown = motion::sceneAtTime(m_scene, m_animation.time());
         shown.camera = m_camera.camera();
         renderer->setScene(shown);
+        m_shownTime = m_animation.time();
         m_renderer = std::move(renderer);
     } catch (const std::exception &e) {
         m_glFailed = true;
@@ -169,6 +173,7 @@ void RayWindow::paintGL()
     m_renderSize = QSize(std::max(1, static_cast<int>(std::lround(m_deviceSize.width() * m_renderScale))),
         std::max(1, static_cast<int>(std::lround(m_deviceSize.height() * m_renderScale))));
     try {
+        advanceAnimation();
         if (m_cameraChanged) {
             m_renderer->setCamera(m_camera.camera());
             m_renderer->restartAccumulation();
@@ -208,13 +213,15 @@ void RayWindow::renderLater()
 
 bool RayWindow::isConverged() const
 {
-    return m_renderer && !m_cameraChanged && !isMoving() && accumulatedPasses() >= convergedPasses
+    // A paused scene set to another time (setAnimationTime) has its spheres still to move.
+    const bool spheresPlaced = !isAnimated() || m_animation.time() == m_shownTime;
+    return m_renderer && !m_cameraChanged && !isMoving() && spheresPlaced && accumulatedPasses() >= convergedPasses
         && m_renderSize == m_deviceSize && m_deviceSize == size() * devicePixelRatio();
 }
 
 bool RayWindow::isMoving() const
 {
-    return flyDirection() != glm::dvec3(0.0) || m_camera.isZooming()
+    return (isAnimated() && !m_animation.isPaused()) || flyDirection() != glm::dvec3(0.0) || m_camera.isZooming()
         || (m_sinceCameraChange.isValid() && m_sinceCameraChange.elapsed() < restDelayMs);
 }
 
@@ -225,6 +232,51 @@ void RayWindow::cameraChanged()
     renderLater();
 }
 
+// ---- a moving scene ----------------------------------------------------------------
+
+void RayWindow::advanceAnimation()
+{
+    if (!isAnimated())
+        return;
+    // The wall clock runs from the first frame on, and again from each resume.
+    const double wallSeconds
+        = m_animationWall.isValid() ? static_cast<double>(m_animationWall.nsecsElapsed()) / 1e9 : 0.0;
+    m_animationWall.start();
+    m_animation.advance(wallSeconds);
+    if (m_animation.time() == m_shownTime)
+        return;
+    m_renderer->updateSpheres(m_movingSpheres, motion::spheresAtTime(m_scene, m_animation.time()));
+    m_shownTime = m_animation.time();
+}
+
+void RayWindow::setAnimationTime(double seconds)
+{
+    m_animation.setTime(seconds);
+    m_animationWall.invalidate();
+    renderLater();
+}
+
+void RayWindow::togglePause()
+{
+    if (!isAnimated())
+        return;
+    // Paused where the last frame put it: the picture shown is the one that converges.
+    // No message: the frame of a paused scene is the clean headless one (the info
+    // overlay says "paused").
+    m_animation.togglePause();
+    m_animationWall.invalidate();
+    renderLater();
+}
+
+void RayWindow::chooseMaterial(int choice)
+{
+    Scene changed = m_scene;
+    if (!chooseKeyMaterial(changed, choice))
+        return;
+    if (showScene(changed, m_scenePath, QString()))
+        showMessage(tr("material %1").arg(choice));
+}
+
 // ---- the scene ---------------------------------------------------------------------
 
 bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QString &refusalContext)
@@ -232,8 +284,10 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     const QString path = absolutePath(anyPath);
     const bool newFileCamera = path != m_scenePath || !sameCamera(scene.camera, m_scene.camera);
     const OrbitCamera camera = newFileCamera ? OrbitCamera(scene.camera) : m_camera;
+    // Another file starts at its time 0; a reload or a change of this one keeps the time.
+    const AnimationClock animation = path != m_scenePath ? AnimationClock() : m_animation;
     if (m_renderer) {
-        Scene shown = scene;
+        Scene shown = motion::sceneAtTime(scene, animation.time());
         shown.camera = camera.camera();
         makeCurrent();
         try {
@@ -250,6 +304,9 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     m_phongStale = true;
     m_camera = camera;
     m_cameraChanged = false;
+    m_animation = animation;
+    m_shownTime = animation.time();
+    m_movingSpheres = motion::movingSpheres(scene);
     m_scenePath = path;
     // A window without a renderer keeps saying why; a scene shown clears any other error.
     if (!m_glFailed)

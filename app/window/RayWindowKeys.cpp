@@ -59,6 +59,13 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_R}, QT_TRANSLATE_NOOP("rt::RayWindow", "R"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "reset the view to the scene's camera"),
         [this](const KeyPress &) { resetView(); });
+    k.addPress({Qt::Key_Space}, QT_TRANSLATE_NOOP("rt::RayWindow", "Space"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "pause / resume a moving scene"),
+        [this](const KeyPress &) { togglePause(); });
+    k.addPress({Qt::Key_1, Qt::Key_2, Qt::Key_3, Qt::Key_4, Qt::Key_5, Qt::Key_6, Qt::Key_7, Qt::Key_8, Qt::Key_9},
+        QT_TRANSLATE_NOOP("rt::RayWindow", "1 - 9"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "a moving ball's material (the scene's key_materials)"),
+        [this](const KeyPress &press) { chooseMaterial(press.key - Qt::Key_0); });
     k.addPress({Qt::Key_T}, QT_TRANSLATE_NOOP("rt::RayWindow", "T"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](const KeyPress &) { toggleShading(); });
     k.addPress({Qt::Key_Plus, Qt::Key_Equal}, QT_TRANSLATE_NOOP("rt::RayWindow", "+"),

@@ -71,10 +71,20 @@ QStringList RayWindow::settingsSection() const
     };
 }
 
+// A moving scene's clock (Space pauses it); a still scene says so.
+QStringList RayWindow::animationSection() const
+{
+    if (!isAnimated())
+        return {tr("still scene")};
+    return {tr("t = %1 s, %2 (Space)")
+                .arg(m_animation.time(), 0, 'f', 3)
+                .arg(m_animation.isPaused() ? tr("paused") : tr("running"))};
+}
+
 // The panels paintOverlay draws, in its order.
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + viewSection() + splitSection()
+    return gallerySection() + frameSection() + settingsSection() + animationSection() + viewSection() + splitSection()
         + QStringList {tr("F1 help")};
 }
 
@@ -92,7 +102,7 @@ void RayWindow::paintOverlay()
         overlay.addTop(helpLines());
     else if (m_overlayVisible) {
         overlay.addTop(gallerySection(), Qt::white, descriptionLines);
-        overlay.addTop(frameSection() + settingsSection() + QStringList {tr("F1 help")});
+        overlay.addTop(frameSection() + settingsSection() + animationSection() + QStringList {tr("F1 help")});
     }
     QStringList bottom;
     if (!m_message.isEmpty())
