@@ -70,6 +70,7 @@ rt_add_test(test_resolution_governor SOURCES test_resolution_governor.cpp LIBS r
 rt_add_test(test_scene_watcher SOURCES test_scene_watcher.cpp LIBS rt_window)
 rt_add_test(test_background_scene_loader SOURCES test_background_scene_loader.cpp LIBS rt_window)
 rt_add_test(test_scene_browser SOURCES test_scene_browser.cpp LIBS rt_window)
+rt_add_test(test_accuracy_panel SOURCES test_accuracy_panel.cpp LIBS rt_window)
 
 # --- what both windows draw over their frame (app/ui): the key table and its F1 help,
 # the frame rate, the Chinese translation

@@ -577,6 +577,68 @@ private slots:
         QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_heatmap.png")));
     }
 
+    void accuracyPanelShowsTheErrorTimeAndRaysOfAChangedSetting()
+    {
+        // F2 takes the converged 32-pass mean at the scene's settings as the reference;
+        // the first pass after a change is one frame at the new settings, compared with it.
+        QImage withPanel;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            // The overlay of pass n shows what pass n - 1 measured: from pass 3 on, the
+            // PSNR of pass 1 and the time of pass 2.
+            if (window->isAccuracyVisible() && window->quality().resolutionDivisor == 4
+                && window->accumulatedPasses() >= 3 && withPanel.isNull())
+                withPanel = window->grabFramebuffer();
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->isConverged(), 60000);
+        const QImage withoutPanel = m_window->grabFramebuffer();
+        QTest::keyClick(m_window.get(), Qt::Key_F2);
+        QVERIFY(m_window->isAccuracyVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->accuracyPanel().hasReference(), 60000);
+        const AccuracyPanel &panel = m_window->accuracyPanel();
+        QVERIFY(!panel.psnr());
+        // U at full resolution changes nothing but starts a new frame at the scene's settings.
+        QTest::keyClick(m_window.get(), Qt::Key_U);
+        QTRY_VERIFY_WITH_TIMEOUT(panel.psnr().has_value(), frameTimeoutMs);
+        QVERIFY(panel.measuredSettings() == panel.referenceSettings());
+        const double atSceneSettings = *panel.psnr();
+        // Shift+U twice: a quarter of the resolution each way.
+        QTest::keyClick(m_window.get(), Qt::Key_U, Qt::ShiftModifier);
+        QTest::keyClick(m_window.get(), Qt::Key_U, Qt::ShiftModifier);
+        QCOMPARE(m_window->quality().resolutionDivisor, 4);
+        QTRY_VERIFY_WITH_TIMEOUT(panel.measuredSettings().resolutionDivisor == 4 && panel.psnr(), frameTimeoutMs);
+        const double atQuarter = *panel.psnr();
+        QTRY_VERIFY_WITH_TIMEOUT(panel.frameMs() > 0.0, frameTimeoutMs);
+        qInfo("PSNR of one frame against the reference: %.2f dB at the scene's settings, %.2f dB at 1/4 resolution;"
+              " %.1f ms, %lld rays, %.2f Mrays/s",
+            atSceneSettings, atQuarter, panel.frameMs(), panel.raysPerFrame(), panel.raysPerSecond() / 1e6);
+        QVERIFY(std::isfinite(atSceneSettings));
+        QVERIFY(std::isfinite(atQuarter));
+        QVERIFY(atQuarter < atSceneSettings);
+        // At least the primary rays of the quarter-size frame, at most what the heatmap allows.
+        const QSize traced = scaledSize(deviceTestSize, 0.25);
+        QVERIFY(panel.raysPerFrame() >= static_cast<long long>(traced.width()) * traced.height());
+        QVERIFY(panel.raysPerSecond() > 0.0);
+        const QString text = m_window->infoLines().join(QLatin1Char('\n'));
+        QVERIFY2(text.contains(QStringLiteral("%1 dB").arg(atQuarter, 0, 'f', 1)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("Mrays/s")), qPrintable(text));
+        // On the frame: the panel's text in its own colour at the top left, absent before.
+        QTRY_VERIFY_WITH_TIMEOUT(!withPanel.isNull(), frameTimeoutMs);
+        QVERIFY(withPanel.save(test::outputDir() + QStringLiteral("/window_accuracy.png")));
+        const auto panelPixels = [](const QImage &image) {
+            int count = 0;
+            for (int y = 0; y < image.height() / 2; ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    count += std::abs(c.red() - 255) < 20 && std::abs(c.green() - 230) < 20
+                        && std::abs(c.blue() - 140) < 20;
+                }
+            return count;
+        };
+        qInfo(
+            "panel-coloured pixels: %d with the panel, %d without", panelPixels(withPanel), panelPixels(withoutPanel));
+        QVERIFY(panelPixels(withPanel) > panelPixels(withoutPanel) + 20);
+    }
+
     void splitShowsPhongLeftAndRayTracingRight()
     {
         // X: left of the divider the headless render in the document's Phong mode, right

@@ -89,6 +89,7 @@ void RayWindow::releaseGL()
         return;
     makeCurrent();
     m_phongRenderer.reset();
+    m_countRenderer.reset();
     m_renderer.reset();
     doneCurrent();
 }
@@ -165,9 +166,11 @@ void RayWindow::paintGL()
         return;
     }
     const bool moving = isMoving();
-    m_renderScale = moving ? m_governor.scale() : 1.0;
-    m_renderSize = QSize(std::max(1, static_cast<int>(std::lround(m_deviceSize.width() * m_renderScale))),
-        std::max(1, static_cast<int>(std::lround(m_deviceSize.height() * m_renderScale))));
+    // Still frames are traced at the accuracy panel's resolution; moving ones at the
+    // governor's, never finer than that.
+    const double stillScale = 1.0 / m_resolutionDivisor;
+    m_renderScale = moving ? std::min(m_governor.scale(), stillScale) : stillScale;
+    m_renderSize = scaledSize(m_deviceSize, m_renderScale);
     try {
         if (m_cameraChanged) {
             m_renderer->setCamera(m_camera.camera());
@@ -193,6 +196,7 @@ void RayWindow::paintGL()
     m_lastFrameMs = static_cast<double>(frameClock.nsecsElapsed()) / 1e6;
     if (m_timeNextFrame)
         m_governor.addFrame(m_lastFrameMs, m_renderScale);
+    measureAccuracy(m_timeNextFrame);
     m_timeNextFrame = true;
     ++m_framesPainted;
     if (isMoving() || accumulatedPasses() < convergedPasses)
@@ -209,7 +213,7 @@ void RayWindow::renderLater()
 bool RayWindow::isConverged() const
 {
     return m_renderer && !m_cameraChanged && !isMoving() && accumulatedPasses() >= convergedPasses
-        && m_renderSize == m_deviceSize && m_deviceSize == size() * devicePixelRatio();
+        && m_deviceSize == size() * devicePixelRatio() && m_renderSize == stillRenderSize();
 }
 
 bool RayWindow::isMoving() const
@@ -315,18 +319,6 @@ void RayWindow::stepSkybox(bool backwards)
     }
     if (showScene(changed, m_scenePath, QString()))
         showMessage(tr("skybox %1").arg(QString::fromStdString(name)));
-}
-
-void RayWindow::changeQuality(int depthChange, int samplesFactorLog2)
-{
-    Scene changed = m_scene;
-    RenderSettings &render = changed.render;
-    render.maxDepth = renderRange::maxDepth.clamp(render.maxDepth + depthChange);
-    const int samples = samplesFactorLog2 >= 0 ? render.samplesPerPixel << samplesFactorLog2
-                                               : render.samplesPerPixel >> -samplesFactorLog2;
-    render.samplesPerPixel = renderRange::samplesPerPixel.clamp(samples);
-    if (showScene(changed, m_scenePath, QString()))
-        showMessage(tr("max depth %1, %2 samples per pixel").arg(render.maxDepth).arg(render.samplesPerPixel));
 }
 
 void RayWindow::toggleShading()

@@ -30,6 +30,7 @@
 #include "scene/Scene.h"
 #include "ui/KeyBindings.h"
 #include "views/ViewColours.h"
+#include "window/AccuracyPanel.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
 #include "window/ResolutionGovernor.h"
@@ -51,6 +52,9 @@ class QPainter;
 namespace rt {
 
 class RayRenderer;
+
+// size scaled and rounded, at least one pixel each way: the traced size of a frame.
+QSize scaledSize(const QSize &size, double scale);
 
 class RayWindow : public QOpenGLWindow {
     Q_OBJECT
@@ -116,6 +120,16 @@ public:
     void setSplit(double position);
     double splitPosition() const { return m_split; }
 
+    // The live accuracy panel (key F2, RayWindowAccuracy.cpp): the quality settings the
+    // keys step, the frame's time, rays per second and PSNR against the converged
+    // reference of the view (window/AccuracyPanel.h).
+    void setAccuracyVisible(bool visible);
+    bool isAccuracyVisible() const { return m_accuracyVisible; }
+    const AccuracyPanel &accuracyPanel() const { return m_accuracy; }
+    // The settings shown: the scene's render settings and light samples, the resolution divisor.
+    QualitySettings quality() const;
+    void setQuality(const QualitySettings &quality);
+
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
 
@@ -155,7 +169,7 @@ private:
     void reloadScene(const QString &path);
     void stepScene(bool backwards);
     void stepSkybox(bool backwards);
-    void changeQuality(int depthChange, int samplesFactorLog2);
+    void changeQuality(QualitySettings (*step)(QualitySettings, int), int direction);
     void toggleShading();
     void resetView();
     void toggleFullScreen();
@@ -190,6 +204,14 @@ private:
     bool splitMousePress(QMouseEvent *ev);
     bool splitMouseMove(QMouseEvent *ev);
     bool splitMouseRelease(QMouseEvent *ev);
+
+    // The accuracy panel (RayWindowAccuracy.cpp): the still frame's traced size, the
+    // reference and measurements after each pass, the rays a frame traces (a heatmap
+    // pass of a second renderer, once per settings and view) and the overlay's lines.
+    QSize stillRenderSize() const;
+    void measureAccuracy(bool timed);
+    long long countFrameRays(int width, int height);
+    QStringList accuracySection() const;
 
     void saveScreenshot();
     // Writes the kept view beside the screenshots; its path, or empty when it failed.
@@ -239,6 +261,11 @@ private:
     double m_split = -1.0;
     bool m_draggingSplit = false;
     QSize m_renderSize, m_deviceSize;
+    bool m_accuracyVisible = false;
+    AccuracyPanel m_accuracy;
+    int m_resolutionDivisor = 1; // the panel's resolution: 1 full, 2 half, ...
+    std::unique_ptr<RayRenderer> m_countRenderer; // the heatmap pass that counts a frame's rays
+    long long m_raysPerFrame = 0;
 };
 
 } // namespace rt

@@ -62,13 +62,32 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_T}, QT_TRANSLATE_NOOP("rt::RayWindow", "T"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "ray tracing / Phong only"), [this](const KeyPress &) { toggleShading(); });
     k.addPress({Qt::Key_Plus, Qt::Key_Equal}, QT_TRANSLATE_NOOP("rt::RayWindow", "+"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth up"), [this](const KeyPress &) { changeQuality(+1, 0); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth up"),
+        [this](const KeyPress &) { changeQuality(qualityStep::maxDepth, +1); });
     k.addPress({Qt::Key_Minus}, QT_TRANSLATE_NOOP("rt::RayWindow", "-"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth down"), [this](const KeyPress &) { changeQuality(-1, 0); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "max depth down"),
+        [this](const KeyPress &) { changeQuality(qualityStep::maxDepth, -1); });
     k.addPress({Qt::Key_BracketRight}, QT_TRANSLATE_NOOP("rt::RayWindow", "]"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"), [this](const KeyPress &) { changeQuality(0, +1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel up"),
+        [this](const KeyPress &) { changeQuality(qualityStep::samplesPerPixel, +1); });
     k.addPress({Qt::Key_BracketLeft}, QT_TRANSLATE_NOOP("rt::RayWindow", "["),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"), [this](const KeyPress &) { changeQuality(0, -1); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "samples per pixel down"),
+        [this](const KeyPress &) { changeQuality(qualityStep::samplesPerPixel, -1); });
+    k.addPress({Qt::Key_G}, QT_TRANSLATE_NOOP("rt::RayWindow", "G, Shift+G"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "queue size up / down"),
+        [this](const KeyPress &press) { changeQuality(qualityStep::queueSize, press.shifted ? -1 : +1); });
+    k.addPress({Qt::Key_M}, QT_TRANSLATE_NOOP("rt::RayWindow", "M, Shift+M"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "min power x10 / /10"),
+        [this](const KeyPress &press) { changeQuality(qualityStep::minPower, press.shifted ? -1 : +1); });
+    k.addPress({Qt::Key_L}, QT_TRANSLATE_NOOP("rt::RayWindow", "L, Shift+L"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "light samples up / down (area lights)"),
+        [this](const KeyPress &press) { changeQuality(qualityStep::lightSamples, press.shifted ? -1 : +1); });
+    k.addPress({Qt::Key_U}, QT_TRANSLATE_NOOP("rt::RayWindow", "U, Shift+U"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "resolution up / down (still frames)"),
+        [this](const KeyPress &press) { changeQuality(qualityStep::resolution, press.shifted ? -1 : +1); });
+    k.addPress({Qt::Key_F2}, QT_TRANSLATE_NOOP("rt::RayWindow", "F2"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "accuracy panel: frame time, rays/s, PSNR against the converged view"),
+        [this](const KeyPress &) { setAccuracyVisible(!m_accuracyVisible); });
     k.addPress({Qt::Key_V}, QT_TRANSLATE_NOOP("rt::RayWindow", "V"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next view: picture, cost heatmap, normals, depth, object id"),
         [this](const KeyPress &) { stepView(); });
@@ -76,11 +95,14 @@ void RayWindow::bindKeys()
         QT_TRANSLATE_NOOP("rt::RayWindow", "split: Phong only left, ray tracing right (drag the divider)"),
         [this](const KeyPress &) { toggleSplit(); });
     k.addPress({Qt::Key_F5}, QT_TRANSLATE_NOOP("rt::RayWindow", "F5"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "reflection on / off (all secondary rays)"),
-        [this](const KeyPress &) { toggleEffect(&Effects::reflection, QT_TRANSLATE_NOOP("rt::RayWindow", "reflection")); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "reflection on / off (all secondary rays)"), [this](const KeyPress &) {
+            toggleEffect(&Effects::reflection, QT_TRANSLATE_NOOP("rt::RayWindow", "reflection"));
+        });
     k.addPress({Qt::Key_F6}, QT_TRANSLATE_NOOP("rt::RayWindow", "F6"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "refraction on / off (glass reflects as a mirror)"),
-        [this](const KeyPress &) { toggleEffect(&Effects::refraction, QT_TRANSLATE_NOOP("rt::RayWindow", "refraction")); });
+        [this](const KeyPress &) {
+            toggleEffect(&Effects::refraction, QT_TRANSLATE_NOOP("rt::RayWindow", "refraction"));
+        });
     k.addPress({Qt::Key_F7}, QT_TRANSLATE_NOOP("rt::RayWindow", "F7"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "shadows on / off"),
         [this](const KeyPress &) { toggleEffect(&Effects::shadows, QT_TRANSLATE_NOOP("rt::RayWindow", "shadows")); });
@@ -94,7 +116,8 @@ void RayWindow::bindKeys()
         QT_TRANSLATE_NOOP("rt::RayWindow", "next / previous skybox"),
         [this](const KeyPress &press) { stepSkybox(press.shifted); });
     k.addPress({Qt::Key_P}, QT_TRANSLATE_NOOP("rt::RayWindow", "P"),
-        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"), [this](const KeyPress &) { saveScreenshot(); });
+        QT_TRANSLATE_NOOP("rt::RayWindow", "screenshot (PNG, the traced frame)"),
+        [this](const KeyPress &) { saveScreenshot(); });
     k.addPress({Qt::Key_C}, QT_TRANSLATE_NOOP("rt::RayWindow", "C"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "keep this view: camera and settings to a .view.json (--camera)"),
         [this](const KeyPress &) { keepView(); });

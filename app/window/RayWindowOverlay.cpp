@@ -21,6 +21,8 @@ namespace {
 
 // Lines a scene's description may wrap to on screen (infoLines() has it whole).
 constexpr int descriptionLines = 3;
+// The accuracy panel's text, apart from the info overlay's white (tests look for it).
+const QColor accuracyTextColour(255, 230, 140);
 
 } // namespace
 
@@ -74,13 +76,13 @@ QStringList RayWindow::settingsSection() const
 // The panels paintOverlay draws, in its order.
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + viewSection() + splitSection()
+    return gallerySection() + frameSection() + settingsSection() + accuracySection() + viewSection() + splitSection()
         + QStringList {tr("F1 help")};
 }
 
 void RayWindow::paintOverlay()
 {
-    if (!m_overlayVisible && !m_helpVisible && m_error.isEmpty() && m_message.isEmpty())
+    if (!m_overlayVisible && !m_helpVisible && !m_accuracyVisible && m_error.isEmpty() && m_message.isEmpty())
         return;
     // The renderer uploads tightly packed images (unpack alignment 1); QPainter's glyph
     // cache uploads rows padded to 4 bytes and assumes GL's default, or text comes out
@@ -94,6 +96,9 @@ void RayWindow::paintOverlay()
         overlay.addTop(gallerySection(), Qt::white, descriptionLines);
         overlay.addTop(frameSection() + settingsSection() + QStringList {tr("F1 help")});
     }
+    // The accuracy panel has its own key (F2): it shows with the info overlay off too.
+    if (!m_helpVisible)
+        overlay.addTop(accuracySection(), accuracyTextColour);
     QStringList bottom;
     if (!m_message.isEmpty())
         bottom << m_message;
