@@ -9,6 +9,37 @@
     </message>
 </context>
 <context>
+    <name>rt::AccuracyPanel</name>
+    <message>
+        <source>accuracy (F2): max depth %1 (+/-), queue %2 (G), min power %3 (M)</source>
+        <translation>精度面板（F2）：最大深度 %1（+/-），队列 %2（G），最小能量 %3（M）</translation>
+    </message>
+    <message>
+        <source>light samples %1 (L), %2 spp ([ ]), resolution 1/%3 (U); Shift+key: down</source>
+        <translation>光源采样 %1（L），每像素 %2 次采样（[ ]），分辨率 1/%3（U）；Shift+键：减小</translation>
+    </message>
+    <message>
+        <source>frame %1 ms, %2 rays, %3 Mrays/s</source>
+        <translation>每帧 %1 毫秒，%2 条光线，每秒 %3 百万条光线</translation>
+    </message>
+    <message>
+        <source>reference: converging at the scene&apos;s settings, pass %1/%2</source>
+        <translation>参考图像：按场景设置收敛中，第 %1/%2 遍</translation>
+    </message>
+    <message>
+        <source>PSNR: waiting for a frame</source>
+        <translation>PSNR：等待新的一帧</translation>
+    </message>
+    <message>
+        <source>PSNR: identical to the reference</source>
+        <translation>PSNR：与参考图像相同</translation>
+    </message>
+    <message>
+        <source>PSNR %1 dB against the %2-pass reference</source>
+        <translation>PSNR %1 dB（对照 %2 遍收敛的参考图像）</translation>
+    </message>
+</context>
+<context>
     <name>rt::RayWindow</name>
     <message>
         <source>built-in scene</source>
@@ -33,10 +64,6 @@
     <message>
         <source>skybox %1</source>
         <translation>天空盒 %1</translation>
-    </message>
-    <message>
-        <source>max depth %1, %2 samples per pixel</source>
-        <translation>最大深度 %1，每像素 %2 次采样</translation>
     </message>
     <message>
         <source>Phong only</source>
@@ -249,6 +276,194 @@
     <message>
         <source>F1 help</source>
         <translation>F1 帮助</translation>
+    </message>
+    <message>
+        <source>keeping the view failed: %1: %2</source>
+        <translation>保存视点失败：%1：%2</translation>
+    </message>
+    <message>
+        <source>view kept in %1 (raytrace --render SCENE --camera FILE)</source>
+        <translation>视点已保存到 %1（raytrace --render 场景 --camera 文件）</translation>
+    </message>
+    <message>
+        <source>max depth %1, queue %2, min power %3, %4 light samples, %5 spp, resolution 1/%6</source>
+        <translation>最大深度 %1，队列 %2，最小能量 %3，光源采样 %4，每像素 %5 次采样，分辨率 1/%6</translation>
+    </message>
+    <message>
+        <source>reference: none for this view; F2 twice takes one at the settings shown</source>
+        <translation>参考图像：此视点尚无；按两次 F2 以当前设置重新生成</translation>
+    </message>
+    <message>
+        <source>G, Shift+G</source>
+        <translation>G、Shift+G</translation>
+    </message>
+    <message>
+        <source>queue size up / down</source>
+        <translation>队列长度加倍 / 减半</translation>
+    </message>
+    <message>
+        <source>M, Shift+M</source>
+        <translation>M、Shift+M</translation>
+    </message>
+    <message>
+        <source>min power x10 / /10</source>
+        <translation>最小能量乘以 10 / 除以 10</translation>
+    </message>
+    <message>
+        <source>L, Shift+L</source>
+        <translation>L、Shift+L</translation>
+    </message>
+    <message>
+        <source>light samples up / down (area lights)</source>
+        <translation>光源采样数加倍 / 减半（面光源）</translation>
+    </message>
+    <message>
+        <source>U, Shift+U</source>
+        <translation>U、Shift+U</translation>
+    </message>
+    <message>
+        <source>resolution up / down (still frames)</source>
+        <translation>分辨率提高 / 降低（静止画面）</translation>
+    </message>
+    <message>
+        <source>F2</source>
+        <translation>F2</translation>
+    </message>
+    <message>
+        <source>accuracy panel: frame time, rays/s, PSNR against the converged view</source>
+        <translation>精度面板：帧时间、每秒光线数、与收敛画面对比的 PSNR</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>next view: picture, cost heatmap, normals, depth, object id</source>
+        <translation>下一个视图：画面、代价热力图、法线、深度、物体编号</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>split: Phong only left, ray tracing right (drag the divider)</source>
+        <translation>分屏：左侧仅 Phong 模型，右侧光线追踪（可拖动分隔线）</translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation>F5</translation>
+    </message>
+    <message>
+        <source>reflection on / off (all secondary rays)</source>
+        <translation>开 / 关反射（所有次级光线）</translation>
+    </message>
+    <message>
+        <source>reflection</source>
+        <translation>反射</translation>
+    </message>
+    <message>
+        <source>F6</source>
+        <translation>F6</translation>
+    </message>
+    <message>
+        <source>refraction on / off (glass reflects as a mirror)</source>
+        <translation>开 / 关折射（玻璃按镜面反射）</translation>
+    </message>
+    <message>
+        <source>refraction</source>
+        <translation>折射</translation>
+    </message>
+    <message>
+        <source>F7</source>
+        <translation>F7</translation>
+    </message>
+    <message>
+        <source>shadows on / off</source>
+        <translation>开 / 关阴影</translation>
+    </message>
+    <message>
+        <source>shadows</source>
+        <translation>阴影</translation>
+    </message>
+    <message>
+        <source>F8</source>
+        <translation>F8</translation>
+    </message>
+    <message>
+        <source>local term on / off (ambient, diffuse, specular)</source>
+        <translation>开 / 关局部光照项（环境光、漫反射、镜面高光）</translation>
+    </message>
+    <message>
+        <source>local term</source>
+        <translation>局部光照项</translation>
+    </message>
+    <message>
+        <source>C</source>
+        <translation>C</translation>
+    </message>
+    <message>
+        <source>keep this view: camera and settings to a .view.json (--camera)</source>
+        <translation>保存视点：相机与设置写入 .view.json（--camera）</translation>
+    </message>
+    <message>
+        <source>split comparison off</source>
+        <translation>关闭分屏对比</translation>
+    </message>
+    <message>
+        <source>split: Phong only | ray tracing</source>
+        <translation>分屏：仅 Phong 模型 | 光线追踪</translation>
+    </message>
+    <message>
+        <source>split: left Phong only (document 5.6), right ray tracing; drag the divider</source>
+        <translation>分屏：左侧仅 Phong 模型（文档 5.6），右侧光线追踪；可拖动分隔线</translation>
+    </message>
+    <message>
+        <source>Phong only is the local term of the first hit times phong_factor, and no ray leaves it: a mirror or glass ball (phong_factor 0) has no local term there and is black, a partly local one is dimmed</source>
+        <translation>仅 Phong 模型只计算第一个交点的局部光照项乘以 phong_factor，不再发出光线：镜面球或玻璃球（phong_factor 为 0）没有局部光照项，因而是黑色，部分局部光照的物体则变暗</translation>
+    </message>
+    <message>
+        <source>picture</source>
+        <translation>画面</translation>
+    </message>
+    <message>
+        <source>cost heatmap (rays per pixel)</source>
+        <translation>代价热力图（每像素光线数）</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>法线</translation>
+    </message>
+    <message>
+        <source>depth</source>
+        <translation>深度</translation>
+    </message>
+    <message>
+        <source>object id</source>
+        <translation>物体编号</translation>
+    </message>
+    <message>
+        <source>view: %1</source>
+        <translation>视图：%1</translation>
+    </message>
+    <message>
+        <source>%1 on</source>
+        <translation>%1 开</translation>
+    </message>
+    <message>
+        <source>%1 off</source>
+        <translation>%1 关</translation>
+    </message>
+    <message>
+        <source>view: %1 (V: next view)</source>
+        <translation>视图：%1（V：下一个视图）</translation>
+    </message>
+    <message>
+        <source>rays this frame: %1 queue + %2 shadow = %3; costliest pixel %4</source>
+        <translation>本帧光线：队列 %1 + 阴影 %2 = %3；最贵的像素 %4 条</translation>
+    </message>
+    <message>
+        <source>effects off: %1 (F5-F8)</source>
+        <translation>已关闭的效果：%1（F5-F8）</translation>
     </message>
 </context>
 <context>
