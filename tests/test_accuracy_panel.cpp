@@ -107,17 +107,17 @@ private slots:
     void aFrameAtLowerResolutionIsComparedEnlarged()
     {
         // A 2x2 frame against the 4x4 reference of its pixels repeated: identical.
+        // Pixel (x, y) of the frame, channel k, is 0.1 (2y + x + k).
+        const auto value = [](int x, int y, int k) { return 0.1f * static_cast<float>(y * 2 + x + k); };
         Image frame(2, 2), reference(4, 4);
         for (int y = 0; y < 4; ++y)
             for (int x = 0; x < 4; ++x)
                 for (int k = 0; k < 3; ++k)
-                    reference.pixels[reference.index(x, y) + static_cast<std::size_t>(k)]
-                        = 0.1f * static_cast<float>((y / 2) * 2 + x / 2 + k);
+                    reference.pixels[reference.index(x, y) + static_cast<std::size_t>(k)] = value(x / 2, y / 2, k);
         for (int y = 0; y < 2; ++y)
             for (int x = 0; x < 2; ++x)
                 for (int k = 0; k < 3; ++k)
-                    frame.pixels[frame.index(x, y) + static_cast<std::size_t>(k)]
-                        = 0.1f * static_cast<float>(y * 2 + x + k);
+                    frame.pixels[frame.index(x, y) + static_cast<std::size_t>(k)] = value(x, y, k);
         QCOMPARE(enlargeNearest(frame, 4, 4).pixels, reference.pixels);
         AccuracyPanel panel;
         panel.setReference(reference, Camera());

@@ -46,6 +46,9 @@ void RayWindow::setQuality(const QualitySettings &quality)
 void RayWindow::changeQuality(QualitySettings (*step)(QualitySettings, int), int direction)
 {
     setQuality(step(quality(), direction));
+    // The panel, when on, shows the settings already; a message would cover it on a small window.
+    if (m_accuracyVisible)
+        return;
     const QualitySettings q = quality();
     showMessage(tr("max depth %1, queue %2, min power %3, %4 light samples, %5 spp, resolution 1/%6")
                     .arg(q.render.maxDepth)
