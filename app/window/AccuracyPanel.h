@@ -35,10 +35,10 @@ Scene withQuality(Scene scene, const QualitySettings &quality);
 
 // One key press of each setting, up (+1) or down (-1): integers double or halve, within
 // scene/RenderSettingRanges.h (max_depth steps by one); min_power steps by a factor of
-// ten between minPowerSteps' ends; the resolution divisor doubles or halves in 1..8.
+// ten from minPowerLowest to minPowerHighest; the resolution divisor doubles or halves in 1..8.
 namespace qualityStep {
-constexpr double minPowerLowest = 1e-5; // below, no scene's rays are cut any earlier
-constexpr double minPowerHighest = 1.0; // a ray's power never exceeds 1: every secondary ray is cut
+constexpr double minPowerLowest = 1e-5; // the lowest step (0, never cut, is the file's to say)
+constexpr double minPowerHighest = 1.0; // primary rays start at power 1 and none gains any
 constexpr int maxResolutionDivisor = 8;
 QualitySettings maxDepth(QualitySettings q, int direction);
 QualitySettings queueSize(QualitySettings q, int direction);
