@@ -7,8 +7,8 @@
 #include "bench/PovRayRun.h"
 #include "bench/ScalingScene.h"
 #include "bench/ScalingSweep.h"
-#include "scene/BuiltinScene.h"
 #include "image/ImageFile.h"
+#include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 
 #include <QDir>

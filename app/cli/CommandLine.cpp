@@ -228,9 +228,8 @@ CliOptions parseBench(const Parser &p)
     for (const auto *excluded : {&p.render, &p.reference})
         if (p.parser.isSet(*excluded))
             throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench :
-        {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang, &p.view, &p.effectsOff, &p.camera,
-            &p.time, &p.sequence})
+    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang, &p.view,
+             &p.effectsOff, &p.camera, &p.time, &p.sequence})
         if (p.parser.isSet(*notBench))
             throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;

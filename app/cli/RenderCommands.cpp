@@ -186,9 +186,9 @@ int runReference(const CliOptions &options)
         ReferenceStats referenceStats;
         const bool plain = options.view == FrameView::Shaded && options.effects == Effects {};
         const auto trace = [&](const Scene &placed, ReferenceStats *stats) {
-            return plain ? renderReference(placed, options.width, options.height, threads, stats)
-                         : renderReferenceView(
-                             placed, options.view, options.width, options.height, threads, options.effects);
+            return plain
+                ? renderReference(placed, options.width, options.height, threads, stats)
+                : renderReferenceView(placed, options.view, options.width, options.height, threads, options.effects);
         };
         if (options.sequenceFps > 0.0) {
             writeSequence(options,

@@ -86,9 +86,8 @@ QStringList RayWindow::animationSection() const
 // The panels paintOverlay draws, in its order.
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + animationSection() + accuracySection() + viewSection()
-        + splitSection()
-        + QStringList {tr("F1 help")};
+    return gallerySection() + frameSection() + settingsSection() + animationSection() + accuracySection()
+        + viewSection() + splitSection() + QStringList {tr("F1 help")};
 }
 
 void RayWindow::paintOverlay()
