@@ -53,9 +53,11 @@ private slots:
         if (!m_povRay)
             qInfo("povray is not installed (Debian package povray): its column stays empty");
         QDir(sweepDir()).removeRecursively();
-        const int overLimit = limits::maxSpheres + 1;
+        // 4 spheres go through the brute-force loops, 64 through the bounding hierarchy
+        // (past hierarchyCrossoverObjects). No count can pass the loader's limit any more:
+        // --counts stops at 100 000, below the 262 144 spheres a scene may hold.
         const CliOptions options = parseCommandLine({QStringLiteral("raytrace"), QStringLiteral("--bench"),
-            QStringLiteral("--scaling"), QStringLiteral("--counts"), QStringLiteral("4,%1").arg(overLimit),
+            QStringLiteral("--scaling"), QStringLiteral("--counts"), QStringLiteral("4,64"),
             QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--rounds"), QStringLiteral("2"),
             QStringLiteral("--out"), sweepDir()});
         QVERIFY(options.benchScaling);
@@ -88,26 +90,23 @@ private slots:
             QVERIFY(std::abs(row[4].toDouble() - warm / row[3].toDouble()) < 1e-3 * warm / row[3].toDouble() + 1e-3);
     }
 
-    void sceneOverTheLimitIsRefusedWithTheLoadersMessage()
+    void sceneThroughTheHierarchyIsTimedToo()
     {
         const QStringList &row = m_rows.at(1);
-        const QString expected
-            = QStringLiteral("refused: scaling-%1.json: spheres: has %1 spheres, more than the limit of %2")
-                  .arg(limits::maxSpheres + 1)
-                  .arg(limits::maxSpheres);
-        QCOMPARE(row[5], expected);
-        QVERIFY(row[1].isEmpty() && row[2].isEmpty() && row[4].isEmpty());
-        // POV-Ray has no such limit: it still traces the scene.
+        qInfo("N = 64: %s", qPrintable(row.join(QStringLiteral(" | "))));
+        QCOMPARE(row[0], QStringLiteral("64"));
+        QVERIFY(row[2].toDouble() > 0.0);
+        QVERIFY(row[5].isEmpty()); // no refusal note
         QCOMPARE(!row[3].isEmpty(), m_povRay);
         QVERIFY(m_markdown.contains(QStringLiteral("| raytrace | ")));
-        QVERIFY(m_markdown.contains(QStringLiteral(" refused |")));
+        QVERIFY(!m_markdown.contains(QStringLiteral(" refused |")));
     }
 
     void framesOfBothTracersAreKeptForALook()
     {
         const QString images = sweepDir() + QStringLiteral("/images/");
         QVERIFY(QFile::exists(images + QStringLiteral("scaling-4-raytrace.png")));
-        QVERIFY(!QFile::exists(images + QStringLiteral("scaling-%1-raytrace.png").arg(limits::maxSpheres + 1)));
+        QVERIFY(QFile::exists(images + QStringLiteral("scaling-64-raytrace.png")));
         QCOMPARE(QFile::exists(images + QStringLiteral("scaling-4-povray.png")), m_povRay);
     }
 
