@@ -56,10 +56,10 @@ private slots:
         // 4 spheres go through the brute-force loops, 64 through the bounding hierarchy
         // (past hierarchyCrossoverObjects). No count can pass the loader's limit any more:
         // --counts stops at 100 000, below the 262 144 spheres a scene may hold.
-        const CliOptions options = parseCommandLine({QStringLiteral("raytrace"), QStringLiteral("--bench"),
-            QStringLiteral("--scaling"), QStringLiteral("--counts"), QStringLiteral("4,64"),
-            QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--rounds"), QStringLiteral("2"),
-            QStringLiteral("--out"), sweepDir()});
+        const CliOptions options
+            = parseCommandLine({QStringLiteral("raytrace"), QStringLiteral("--bench"), QStringLiteral("--scaling"),
+                QStringLiteral("--counts"), QStringLiteral("4,64"), QStringLiteral("--size"), QStringLiteral("64x48"),
+                QStringLiteral("--rounds"), QStringLiteral("2"), QStringLiteral("--out"), sweepDir()});
         QVERIFY(options.benchScaling);
         QCOMPARE(runBench(options), 0);
 
