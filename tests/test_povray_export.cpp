@@ -5,8 +5,9 @@
 // orientation of OpenGL's table 8.19, the plane's (u, v) mapping). The trace time is read
 // from POV-Ray's statistics.
 //
-// The render checks need the povray program (Debian package povray, found on PATH or
-// as $RAYTRACE_POVRAY); where it is absent they skip and say so. Images stay in
+// The render checks need the povray program (Debian package povray, installed by
+// .ci/install-deps, found on PATH or as $RAYTRACE_POVRAY); without it the test fails
+// rather than skip, so a machine that lost it does not pass unseen. Images stay in
 // build/test-output/test_povray_export/ for a person to look at.
 #include "bench/PovRayExport.h"
 #include "bench/PovRayRun.h"
@@ -114,21 +115,11 @@ class PovRayExportTest : public QObject {
         return readImage(png, width);
     }
 
-    // QSKIP's variadic form trips clang's pedantic check; this is what it expands to.
-    bool skipWithoutPovRay()
-    {
-        if (!m_povRay.empty())
-            return false;
-        QTest::qSkip("povray is not installed (Debian package povray)", __FILE__, __LINE__);
-        return true;
-    }
-
 private slots:
     void initTestCase()
     {
         m_povRay = findPovRay();
-        if (m_povRay.empty())
-            qInfo("povray is not installed (Debian package povray): the render checks skip");
+        QVERIFY2(!m_povRay.empty(), "povray is not installed (Debian package povray; .ci/install-deps installs it)");
     }
 
     void traceTimeIsReadFromPovRaysStatistics()
@@ -159,8 +150,6 @@ private slots:
 
     void ballsSitWhereTheReferencePutsThem()
     {
-        if (skipWithoutPovRay())
-            return;
         const Scene scene = parse(twoBalls, "two_balls.json");
         const Image ours = renderReference(scene, width, height);
         writeImage((test::outputDir() + QStringLiteral("/two_balls-reference.png")).toStdString(), ours);
@@ -178,8 +167,6 @@ private slots:
 
     void skyAndFloorTextureMatchTheReference()
     {
-        if (skipWithoutPovRay())
-            return;
         const Scene scene = parse(skyAndFloor, "sky_and_floor.json");
         const Image ours = renderReference(scene, width, height);
         const Image theirs = renderWithPovRay(scene, QStringLiteral("sky_and_floor"));
