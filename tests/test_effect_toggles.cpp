@@ -45,13 +45,8 @@ class EffectTogglesTest : public QObject {
     void check(const QString &name, const Image &glsl, const Image &reference, double psnrAtLeast, double threshold,
         double fractionAtMost)
     {
-        const ImageDifference d = compareImages(glsl, reference, threshold);
-        qInfo("%s: %s", qPrintable(name), d.summary().c_str());
-        if (d.nonFinite != 0 || d.psnr < psnrAtLeast || d.fractionOver > fractionAtMost) {
-            const QString folder = test::saveFailedComparison(name, glsl, reference);
-            QFAIL(qPrintable(name + QStringLiteral(" differs: ") + QString::fromStdString(d.summary())
-                + QStringLiteral("; images in ") + folder));
-        }
+        const QString why = test::imagesDisagree(name, glsl, reference, threshold, fractionAtMost, psnrAtLeast);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
 private slots:

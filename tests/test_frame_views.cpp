@@ -60,13 +60,8 @@ class FrameViewsTest : public QObject {
     void checkAgainstReference(
         const QString &name, const Image &glsl, const Image &reference, double threshold, double fractionAtMost)
     {
-        const ImageDifference d = compareImages(glsl, reference, threshold);
-        qInfo("%s: %s", qPrintable(name), d.summary().c_str());
-        if (d.nonFinite != 0 || d.fractionOver > fractionAtMost) {
-            const QString folder = test::saveFailedComparison(name, glsl, reference);
-            QFAIL(qPrintable(name + QStringLiteral(" differs: ") + QString::fromStdString(d.summary())
-                + QStringLiteral("; images in ") + folder));
-        }
+        const QString why = test::imagesDisagree(name, glsl, reference, threshold, fractionAtMost);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
 private slots:

@@ -41,6 +41,18 @@ QString saveFailedComparison(const QString &name, const Image &rendered, const I
     return outputDir();
 }
 
+QString imagesDisagree(const QString &name, const Image &rendered, const Image &expected, double threshold,
+    double fractionAtMost, double psnrAtLeast)
+{
+    const ImageDifference d = compareImages(rendered, expected, threshold);
+    qInfo("%s: %s", qPrintable(name), d.summary().c_str());
+    if (d.nonFinite == 0 && d.psnr >= psnrAtLeast && d.fractionOver <= fractionAtMost)
+        return {};
+    const QString folder = saveFailedComparison(name, rendered, expected);
+    return name + QStringLiteral(" differs: ") + QString::fromStdString(d.summary()) + QStringLiteral("; images in ")
+        + folder;
+}
+
 CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)> &color)
 {
     CubeMap cube;

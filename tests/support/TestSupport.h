@@ -10,6 +10,7 @@
 #include <QString>
 
 #include <functional>
+#include <limits>
 
 namespace rt::test {
 
@@ -24,6 +25,13 @@ QString outputDir();
 // Writes <name>-rendered.exr, <name>-expected.exr and <name>-difference.png (x10)
 // into outputDir() and returns the folder, for the failure message.
 QString saveFailedComparison(const QString &name, const Image &rendered, const Image &expected);
+
+// Compares rendered with expected (compareImages at threshold) and prints the summary.
+// Empty when they agree: no non-finite channel, PSNR at least psnrAtLeast, at most
+// fractionAtMost of the pixels over threshold; else the images are saved and the
+// failure message names the difference and the folder.
+QString imagesDisagree(const QString &name, const Image &rendered, const Image &expected, double threshold,
+    double fractionAtMost, double psnrAtLeast = -std::numeric_limits<double>::infinity());
 
 // A cube map painted by a function of the direction of each texel's centre (OpenGL table
 // 8.19 solved for the direction, as the scene format tells a generator to paint one), so
