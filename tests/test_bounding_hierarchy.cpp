@@ -154,6 +154,13 @@ private slots:
         for (int octant = 0; octant < directionOctants; ++octant) {
             const std::vector<HierarchyNode> layout = orderedForOctant(h.nodes, octant);
             QCOMPARE(layout.size(), h.nodes.size());
+            // The layouts the GPU gets are these, made once with the tree.
+            QCOMPARE(h.octantLayouts.size(), directionOctants * h.nodes.size());
+            for (std::size_t i = 0; i < layout.size(); ++i) {
+                const HierarchyNode &kept = h.octantLayouts[static_cast<std::size_t>(octant) * layout.size() + i];
+                QVERIFY(kept.skip == layout[i].skip && kept.first == layout[i].first && kept.count == layout[i].count
+                    && kept.bounds.lo == layout[i].bounds.lo && kept.bounds.hi == layout[i].bounds.hi);
+            }
             const std::vector<int> visited = walkEnteringEverything(layout);
             QCOMPARE(visited.size(), layout.size());
             // The same leaves, each once, with its kind's objects.

@@ -70,13 +70,11 @@ GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
 PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin)
 {
     PackedHierarchy packed;
-    // One layout per ray octant (orderedForOctant), one after the other: a ray walks
-    // the one of its direction's signs.
-    packed.nodes.reserve(directionOctants * hierarchy.nodes.size());
-    for (int octant = 0; octant < directionOctants; ++octant) {
-        for (const HierarchyNode &node : orderedForOctant(hierarchy.nodes, octant))
-            packed.nodes.push_back(packNode(node, origin));
-    }
+    // One layout per ray octant, one after the other: a ray walks the one of its
+    // direction's signs.
+    packed.nodes.reserve(hierarchy.octantLayouts.size());
+    for (const HierarchyNode &node : hierarchy.octantLayouts)
+        packed.nodes.push_back(packNode(node, origin));
     // In leaf order, each with its number in the scene (the object-id view's).
     for (int index : hierarchy.sphereOrder) {
         packed.spheres.push_back(packSphere(scene.spheres[static_cast<std::size_t>(index)], origin));

@@ -55,6 +55,16 @@ std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> 
     return std::move(subtree.order);
 }
 
+void layOutOctants(SceneHierarchy &hierarchy)
+{
+    hierarchy.octantLayouts.clear();
+    hierarchy.octantLayouts.reserve(directionOctants * hierarchy.nodes.size());
+    for (int octant = 0; octant < directionOctants; ++octant) {
+        const std::vector<HierarchyNode> layout = orderedForOctant(hierarchy.nodes, octant);
+        hierarchy.octantLayouts.insert(hierarchy.octantLayouts.end(), layout.begin(), layout.end());
+    }
+}
+
 } // namespace
 
 SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int leafSize)
@@ -66,6 +76,7 @@ SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int le
         hierarchy.planeOrder = appendSubtree(hierarchy, scene.planes, planeBounds, PrimitiveKind::Plane, leafSize);
     if (kinds.boxes)
         hierarchy.boxOrder = appendSubtree(hierarchy, scene.boxes, boxBounds, PrimitiveKind::Box, leafSize);
+    layOutOctants(hierarchy);
     return hierarchy;
 }
 
@@ -109,6 +120,7 @@ void refitSceneHierarchy(SceneHierarchy &hierarchy, const Scene &scene)
         bounds.grow(nodes.at(static_cast<std::size_t>(lower.skip)).bounds);
         node.bounds = bounds;
     }
+    layOutOctants(hierarchy);
 }
 
 } // namespace rt

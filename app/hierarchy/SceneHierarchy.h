@@ -23,6 +23,10 @@ struct SceneHierarchy {
     // Leaf position -> index into scene.spheres / planes / boxes: a leaf's primitives are
     // spheres[sphereOrder[first + k]] for k < count (for a sphere leaf), and so on.
     std::vector<int> sphereOrder, planeOrder, boxOrder;
+    // nodes laid out again for each octant of ray directions (orderedForOctant), one
+    // after the other: what the GPU walks. Made with the tree (build and refit), so
+    // that a camera move only re-packs them relative to the camera.
+    std::vector<HierarchyNode> octantLayouts;
 };
 
 Bounds sphereBounds(const Sphere &sphere);
