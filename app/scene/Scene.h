@@ -11,6 +11,8 @@
 #include "image/Image.h"
 #include "skybox/CubeMap.h"
 
+#include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -27,6 +29,12 @@ namespace limits {
 constexpr int maxSpheres = 262144;
 constexpr int maxPlanes = 65536;
 constexpr int maxBoxes = 262144;
+// Meshes (docs/scene-format.md, "Meshes"): the triangles of all of a scene's meshes
+// together, and the bytes of all its OBJ files (a million triangles with normals and
+// texture coordinates is about 130 MB of OBJ text). A triangle takes 200 bytes in Scene.
+constexpr int maxMeshes = 256;
+constexpr int maxTriangles = 1 << 20; // 1 048 576
+constexpr long long maxSceneMeshFileBytes = 256LL * 1024 * 1024;
 constexpr int maxLights = 16;
 constexpr int maxMaterials = 256;
 constexpr int maxTextures = 16;
@@ -110,15 +118,57 @@ struct Plane {
     int material = 0;
 };
 
-// Axis-aligned box: the six bounded planes of its faces, normals outward.
+// An affine map from an object's own coordinates to the world (scene format,
+// "Transforms"): world = linear * own + translation. The loader refuses a singular one, so
+// it always has an inverse.
+struct Transform {
+    glm::dmat3 linear {1.0};
+    glm::dvec3 translation {0.0};
+};
+glm::dvec3 transformPoint(const Transform &transform, const glm::dvec3 &point);
+glm::dvec3 transformVector(const Transform &transform, const glm::dvec3 &vector);
+// A surface normal carried to the world: the inverse transpose of linear, normalised.
+glm::dvec3 transformNormal(const Transform &transform, const glm::dvec3 &normal);
+// Whether the map mirrors (det linear < 0): it then turns a surface's winding around.
+bool mirrors(const Transform &transform);
+
+// Box: the six bounded planes of its faces, normals outward. min and max are in the
+// box's own coordinates; without a transform those are the world's (axis-aligned).
 struct Box {
     glm::dvec3 min {0.0};
     glm::dvec3 max {1.0};
     int material = 0;
+    std::optional<Transform> transform; // empty: axis-aligned in world coordinates
+};
+
+// One triangle of a mesh, in world coordinates (the loader applies the mesh's transform).
+// Its outward side is the one its vertices turn counter-clockwise around (OBJ's
+// convention): the geometric normal is normalize((v1 - v0) x (v2 - v0)). The loader keeps
+// that true under a mirroring transform (it swaps v1 and v2) and drops triangles of zero
+// area, so every Triangle has a geometric normal.
+struct Triangle {
+    std::array<glm::dvec3, 3> vertices;
+    // Unit vertex normals in world coordinates, for smooth shading: the file's where the
+    // face gives one at each of its corners, else the geometric normal at all three (flat).
+    std::array<glm::dvec3, 3> normals;
+    // Texture coordinates at the vertices: the file's where the face gives them at each of
+    // its corners, else (0, 0), (1, 0), (0, 1) (so u, v are the barycentric coordinates).
+    std::array<glm::dvec2, 3> uvs {glm::dvec2(0.0, 0.0), glm::dvec2(1.0, 0.0), glm::dvec2(0.0, 1.0)};
+    int mesh = 0; // index into Scene::meshes: its material and its object number
+};
+
+// A triangle mesh read from an OBJ file (scene format, "Meshes").
+struct Mesh {
+    std::string file; // as the scene file names it, for messages
+    int material = 0;
+    Transform transform; // own (the OBJ file's) coordinates to the world
+    int firstTriangle = 0; // its triangles are Scene::triangles[first .. first + count)
+    int triangleCount = 0;
 };
 
 // The box's six faces as planes whose width x height points out of the box,
-// in the order -X +X -Y +Y -Z +Z.
+// in the order -X +X -Y +Y -Z +Z; in world coordinates (the box's transform applied, and
+// width and height swapped under a mirroring one, so that they still point out).
 std::array<Plane, 6> boxFaces(const Box &box);
 
 enum class Shading { RayTrace, Phong };
@@ -145,6 +195,8 @@ struct Scene {
     std::vector<Sphere> spheres;
     std::vector<Plane> planes;
     std::vector<Box> boxes;
+    std::vector<Mesh> meshes;
+    std::vector<Triangle> triangles; // all meshes' triangles, mesh after mesh
     // The spheres that move, ascending by sphere index, one entry per moving sphere; the
     // others stand still. Kept apart from Sphere so that still scenes and every
     // renderer's sphere data are untouched by motion.
