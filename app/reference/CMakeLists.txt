@@ -13,5 +13,8 @@ add_library(rt_reference STATIC
   SkyboxLookup.cpp
   SphereIntersection.cpp
   TextureLookup.cpp
+  TriangleHierarchy.cpp
+  TriangleIntersection.cpp
+  TriangleSurface.cpp
 )
-target_link_libraries(rt_reference PUBLIC rt_scene PRIVATE rt_warnings Threads::Threads)
+target_link_libraries(rt_reference PUBLIC rt_scene PUBLIC rt_hierarchy PRIVATE rt_warnings Threads::Threads)

@@ -63,10 +63,14 @@ glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hi
 {
     const Material &material = m_scene.materials[static_cast<std::size_t>(hit.material)];
 
-    // The side the ray arrives from: against the outward normal it enters (contract,
-    // dielectric rule); N turned against the ray is what shading and offsets use.
+    // The side the ray arrives from: against the outward geometric normal N_g it enters
+    // (contract, dielectric rule). N_g and the shading normal N_s, which lies on N_g's side,
+    // are turned against the ray together (conventions, "Triangles"): offsets follow N_g,
+    // shading, reflection and refraction N_s. For every surface but a smooth triangle they
+    // are one.
     const bool entering = glm::dot(arriving.ray.direction, hit.normal) < 0.0;
-    const glm::dvec3 facingNormal = entering ? hit.normal : -hit.normal;
+    const double side = entering ? 1.0 : -1.0;
+    const Facing facing {side * hit.normal, side * hit.shadingNormal};
 
     // Local term, where phong_factor > 0 (and the local term is on); "phong" shading and
     // shadows switched off have no shadow test (V = 1).
@@ -74,26 +78,26 @@ glm::dvec3 PixelTracer::shadeHit(const QueuedRay &arriving, const SurfaceHit &hi
     if (material.phongFactor > 0.0 && m_effects.local) {
         ShadingPoint point;
         point.position = hit.point;
-        point.normal = facingNormal;
+        point.normal = facing.shading;
         point.rayDirection = arriving.ray.direction;
         point.diffuse = material.texture >= 0
             ? textureLookup(m_scene.textures[static_cast<std::size_t>(material.texture)], hit.textureUv)
             : material.diffuse;
         const bool shadowTest = m_scene.render.shading == Shading::RayTrace && m_effects.shadows;
         const LightVisibility visibility
-            = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit, facingNormal) : 1.0; };
+            = [&](const Light &light) { return shadowTest ? lightVisibility(light, hit, facing.geometric) : 1.0; };
         color = arriving.power * material.phongFactor * localTerm(material, point, m_scene, visibility);
     }
 
     // Transport, where phong_factor < 1; "phong" shading draws the first hit only, and
     // reflection switched off spawns nothing (as max_depth 0 would).
     if (material.phongFactor < 1.0 && m_scene.render.shading == Shading::RayTrace && m_effects.reflection)
-        spawnRays(arriving, hit, material, entering, facingNormal);
+        spawnRays(arriving, hit, material, entering, facing);
     return color;
 }
 
-void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
-    const glm::dvec3 &facingNormal)
+void PixelTracer::spawnRays(
+    const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering, const Facing &facing)
 {
     const glm::dvec3 &direction = arriving.ray.direction;
     const glm::dvec3 &camera = m_scene.camera.position;
@@ -102,14 +106,17 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
 
     // Reflected ray: all of q for a mirror (eta 0), the Fresnel share kr for a dielectric,
     // whose relative index is eta entering and 1 / eta leaving (conventions, "Light transport").
-    const glm::dvec3 reflected = reflect(direction, facingNormal);
+    // Both about N_s; a ray that meets N_s from behind (a bent normal seen nearly edge-on)
+    // has cos(theta_i) clamped to 0 by refraction(): kr = 1, all of it reflected.
+    const glm::dvec3 reflected = reflect(direction, facing.shading);
     // Refraction switched off: a dielectric hands everything on as a mirror does.
     const bool mirror = material.eta == 0.0 || !m_effects.refraction;
     const Refraction fresnel = mirror
         ? Refraction {1.0, std::nullopt}
-        : refraction(direction, facingNormal, entering ? material.eta : 1.0 / material.eta);
+        : refraction(direction, facing.shading, entering ? material.eta : 1.0 / material.eta);
     const QueuedRay reflectedRay {
-        {offsetRayOrigin(hit.point, facingNormal, reflected, camera, hit.minOffset), reflected}, q * fresnel.kr, depth};
+        {offsetRayOrigin(hit.point, facing.geometric, reflected, camera, hit.minOffset), reflected}, q * fresnel.kr,
+        depth};
 
     // Energy: the spawned powers must add up to q before any is dropped. They are added by
     // magnitude so that a share below 0 (a kr outside [0, 1]) shows as an error too. q = 0
@@ -129,7 +136,8 @@ void PixelTracer::spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, co
     // Strongest first, the reflected ray first on a tie (contract, queue rules).
     const glm::dvec3 &refracted = *fresnel.transmitted;
     const QueuedRay refractedRay {
-        {offsetRayOrigin(hit.point, facingNormal, refracted, camera, hit.minOffset), refracted}, refractedPower, depth};
+        {offsetRayOrigin(hit.point, facing.geometric, refracted, camera, hit.minOffset), refracted}, refractedPower,
+        depth};
     if (refractedRay.power > reflectedRay.power) {
         enqueue(refractedRay);
         enqueue(reflectedRay);
@@ -151,7 +159,7 @@ void PixelTracer::enqueue(const QueuedRay &ray)
     m_queue.push(ray);
 }
 
-double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingNormal)
+double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingGeometric)
 {
     const glm::dvec3 &point = hit.point;
     // V: the share of the light's shadow rays that reach their target unblocked.
@@ -161,7 +169,7 @@ double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, c
     for (int k = 0; k < count; ++k) {
         const glm::dvec3 target = lightSamplePoint(light, point, k);
         const glm::dvec3 origin
-            = offsetRayOrigin(point, facingNormal, target - point, m_scene.camera.position, hit.minOffset);
+            = offsetRayOrigin(point, facingGeometric, target - point, m_scene.camera.position, hit.minOffset);
         const glm::dvec3 toTarget = target - origin;
         const double distance = glm::length(toTarget);
         if (!m_intersector.blocked({origin, toTarget / distance}, distance))

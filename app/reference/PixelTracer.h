@@ -45,12 +45,18 @@ public:
     const ReferenceStats &stats() const { return m_stats; }
 
 private:
+    // A hit's two normals turned against the arriving ray (SurfaceHit: normal, shadingNormal).
+    struct Facing {
+        glm::dvec3 geometric; // what spawned rays are offset along
+        glm::dvec3 shading; // what the local term, reflection and refraction use
+    };
+
     glm::dvec3 traceSample(const Ray &primary);
     glm::dvec3 shadeHit(const QueuedRay &arriving, const SurfaceHit &hit);
     void spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
-        const glm::dvec3 &facingNormal);
+        const Facing &facing);
     void enqueue(const QueuedRay &ray);
-    double lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingNormal);
+    double lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingGeometric);
 
     const Scene &m_scene;
     const SceneIntersector &m_intersector;

@@ -3,6 +3,7 @@
 #include "reference/PlaneIntersection.h"
 #include "reference/RayOffset.h"
 #include "reference/SphereIntersection.h"
+#include "reference/TriangleSurface.h"
 
 #include <glm/geometric.hpp>
 
@@ -12,6 +13,10 @@ namespace rt::reference {
 
 SceneIntersector::SceneIntersector(const Scene &scene)
     : m_spheres(scene.spheres)
+    , m_triangles(scene.triangles)
+    , m_meshes(scene.meshes)
+    , m_triangleHierarchy(scene.triangles)
+    , m_firstMeshObject(static_cast<int>(scene.spheres.size() + scene.planes.size() + scene.boxes.size()))
 {
     // Boxes are their faces: one list of planes serves both.
     int object = static_cast<int>(scene.spheres.size());
@@ -29,7 +34,7 @@ SceneIntersector::SceneIntersector(const Scene &scene)
 
 std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
 {
-    // Nearest surface over all spheres and planes; on a tie the one found first stays.
+    // Nearest surface over all spheres, planes and triangles; on a tie the one found first stays.
     double nearest = std::numeric_limits<double>::infinity();
     const Sphere *nearestSphere = nullptr;
     const PlaneSurface *nearestPlane = nullptr;
@@ -51,20 +56,34 @@ std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
             planeHit = *hit;
         }
     }
-    if (!nearestSphere && !nearestPlane)
+    const std::optional<IndexedTriangleHit> triangleHit = m_triangleHierarchy.closestHit(ray, nearest);
+    if (triangleHit)
+        nearest = triangleHit->hit.t;
+    else if (!nearestSphere && !nearestPlane)
         return std::nullopt;
 
     // Surface attributes of the nearest surface.
     SurfaceHit hit;
     hit.t = nearest;
     hit.point = ray.at(nearest);
-    if (nearestPlane) {
+    if (triangleHit) {
+        // Two normals and interpolated uvs (conventions, "Triangles"); eps_S = 0 as for planes.
+        const Triangle &triangle = m_triangles[static_cast<std::size_t>(triangleHit->triangle)];
+        const glm::dvec3 &barycentric = triangleHit->hit.barycentric;
+        hit.normal = triangleGeometricNormal(triangle);
+        hit.shadingNormal = triangleShadingNormal(triangle, barycentric, hit.normal);
+        hit.material = m_meshes[static_cast<std::size_t>(triangle.mesh)].material;
+        hit.object = m_firstMeshObject + triangle.mesh;
+        hit.textureUv = triangleTextureCoords(triangle, barycentric);
+    } else if (nearestPlane) {
         hit.normal = nearestPlane->normal;
+        hit.shadingNormal = hit.normal;
         hit.material = nearestPlane->plane.material;
         hit.object = nearestPlane->object;
         hit.textureUv = {planeHit.u, planeHit.v};
     } else {
         hit.normal = (hit.point - nearestSphere->center) / nearestSphere->radius;
+        hit.shadingNormal = hit.normal;
         hit.material = nearestSphere->material;
         hit.object = static_cast<int>(nearestSphere - m_spheres.data());
         hit.textureUv = sphereTextureCoords(hit.normal);
@@ -86,7 +105,7 @@ bool SceneIntersector::blocked(const Ray &ray, double maxDistance) const
         if (hit && hit->t < maxDistance)
             return true;
     }
-    return false;
+    return m_triangleHierarchy.anyHit(ray, maxDistance);
 }
 
 } // namespace rt::reference

@@ -1,5 +1,7 @@
 #include "reference/SphereIntersection.h"
 
+#include "reference/ErrorFreeTransforms.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -8,27 +10,6 @@
 namespace rt::reference {
 
 namespace {
-
-// A rounded result and its rounding error: value + error is exact.
-struct Split {
-    double value;
-    double error;
-};
-
-// Dekker's TwoProduct, exact with a fused multiply-add.
-Split twoProduct(double a, double b)
-{
-    const double product = a * b;
-    return {product, std::fma(a, b, -product)};
-}
-
-// Knuth's TwoSum, exact for any two doubles.
-Split twoSum(double a, double b)
-{
-    const double sum = a + b;
-    const double bPart = sum - a;
-    return {sum, (a - (sum - bPart)) + (b - bPart)};
-}
 
 // c = |f|^2 - R^2 as if computed in twice the precision (Ogita, Rump and Oishi 2005, "Dot2";
 // pbrt-v4's InnerProduct). For an origin near a large sphere, |f|^2 ~ R^2 and the plain
