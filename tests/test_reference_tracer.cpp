@@ -5,6 +5,7 @@
 #include "reference/ReferenceTracer.h"
 #include "reference/SkyboxLookup.h"
 #include "reference/TextureLookup.h"
+#include "support/PolyhedronMeshes.h"
 #include "support/TestSupport.h"
 
 #include <QtTest>
@@ -163,6 +164,78 @@ bool near(const glm::dvec3 &a, const glm::dvec3 &b, double tolerance = pixelTole
 QString describe(const glm::dvec3 &v)
 {
     return QStringLiteral("(%1, %2, %3)").arg(v.x, 0, 'g', 9).arg(v.y, 0, 'g', 9).arg(v.z, 0, 'g', 9);
+}
+
+// ---- meshes and transforms ------------------------------------------------------------
+
+// Appends a mesh of the given triangles (their mesh index set to it) in one material.
+void addMesh(Scene &scene, std::vector<Triangle> triangles, int material)
+{
+    Mesh mesh;
+    mesh.file = "test.obj";
+    mesh.material = material;
+    mesh.firstTriangle = static_cast<int>(scene.triangles.size());
+    mesh.triangleCount = static_cast<int>(triangles.size());
+    for (Triangle &triangle : triangles) {
+        triangle.mesh = static_cast<int>(scene.meshes.size());
+        scene.triangles.push_back(triangle);
+    }
+    scene.meshes.push_back(mesh);
+}
+
+Triangle triangleOf(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c)
+{
+    Triangle triangle;
+    triangle.vertices = {a, b, c};
+    const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+    triangle.normals = {n, n, n};
+    return triangle;
+}
+
+// Rotations counter-clockwise looking down the axis toward the origin (glm is column-major).
+glm::dmat3 rotationX(double degrees)
+{
+    const double c = std::cos(glm::radians(degrees)), s = std::sin(glm::radians(degrees));
+    return glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, c, s), glm::dvec3(0, -s, c));
+}
+
+glm::dmat3 rotationY(double degrees)
+{
+    const double c = std::cos(glm::radians(degrees)), s = std::sin(glm::radians(degrees));
+    return glm::dmat3(glm::dvec3(c, 0, -s), glm::dvec3(0, 1, 0), glm::dvec3(s, 0, c));
+}
+
+// The pixel whose centre's ray passes nearest the world point p (the camera formula inverted).
+glm::ivec2 pixelOf(const Camera &camera, int width, int height, const glm::dvec3 &p)
+{
+    const glm::dvec3 f = glm::normalize(camera.target - camera.position);
+    const glm::dvec3 r = glm::normalize(glm::cross(f, camera.up));
+    const glm::dvec3 u = glm::cross(r, f);
+    const glm::dvec3 q = p - camera.position;
+    const double tanHalf = std::tan(glm::radians(camera.fovYDegrees) / 2.0);
+    const double x = glm::dot(q, r) / glm::dot(q, f) / (tanHalf * width / height);
+    const double y = glm::dot(q, u) / glm::dot(q, f) / tanHalf;
+    return {
+        static_cast<int>(std::floor((x + 1.0) * width / 2.0)), static_cast<int>(std::floor((1.0 - y) * height / 2.0))};
+}
+
+// Fresnel and Snell for unit d meeting unit n turned against it, relative index eta (§5.5):
+// kr, and the refracted direction unless totally reflected.
+struct Interface {
+    double kr;
+    std::optional<glm::dvec3> refracted;
+};
+
+Interface dielectric(const glm::dvec3 &d, const glm::dvec3 &n, double eta)
+{
+    const double cosI = -glm::dot(n, d);
+    const double sin2T = (1.0 - cosI * cosI) / (eta * eta);
+    if (sin2T >= 1.0)
+        return {1.0, std::nullopt};
+    const double cosT = std::sqrt(1.0 - sin2T);
+    const double rs = (cosI - eta * cosT) / (cosI + eta * cosT);
+    const double rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+    return {(rs * rs + rp * rp) / 2.0, glm::normalize(d / eta + (cosI / eta - cosT) * n)};
 }
 
 } // namespace
@@ -613,6 +686,259 @@ private slots:
         qInfo("%lld rays traced, %lld dropped", stats.raysTraced, stats.raysDropped);
         QCOMPARE(countNonFinite(rendered), 0LL);
         QVERIFY(stats.maxEnergyError < 1e-12);
+    }
+    void smoothTriangleShadesWithItsInterpolatedNormal()
+    {
+        // One triangle in z = 0 facing the camera, a light at the camera. Flat, N_s = N_g = +Z
+        // and the centre pixel (looking at the origin) is diffuse + specular in full. Smooth,
+        // with vertex normals (-0.6, 0, 0.8), (0.6, 0, 0.8), (0, 0.6, 0.8): the origin is at
+        // barycentric (1/4, 1/4, 1/2), N_s = normalize(0, 0.3, 0.8), N_s.L = 0.8 / sqrt(0.73).
+        // Every pixel is the local term with that pixel's N_s; the geometric views do not change.
+        Scene scene = skyScene();
+        scene.skybox.reset();
+        Material m = chalk(1.0);
+        m.ambient = glm::dvec3(0.0);
+        const int material = addMaterial(scene, m);
+        const glm::dvec3 v0(-3, -3, 0), v1(3, -3, 0), v2(0, 3, 0);
+        addMesh(scene, {triangleOf(v0, v1, v2)}, material);
+        scene.lights = {pointLight(scene.camera.position, {1, 1, 1})};
+        const int w = 33, h = 33;
+        const Image flat = renderReference(scene, w, h);
+        QVERIFY2(near(pixel(flat, 16, 16), m.diffuse + m.specular), qPrintable(describe(pixel(flat, 16, 16))));
+
+        Scene smooth = scene;
+        const std::array<glm::dvec3, 3> normals {
+            glm::dvec3(-0.6, 0, 0.8), glm::dvec3(0.6, 0, 0.8), glm::dvec3(0, 0.6, 0.8)};
+        smooth.triangles[0].normals = normals;
+        const Image rendered = renderReference(smooth, w, h);
+        const double nDotL = 0.8 / std::sqrt(0.73);
+        const glm::dvec3 centre = m.diffuse * nDotL + m.specular * std::pow(nDotL, m.shininess);
+        QVERIFY2(near(pixel(rendered, 16, 16), centre), qPrintable(describe(pixel(rendered, 16, 16))));
+
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j);
+            const glm::dvec3 p = scene.camera.position + (-scene.camera.position.z / d.z) * d;
+            // Barycentrics of p: y = 6 b2 - 3, x = 3 (b1 - b0).
+            const double b2 = (p.y + 3.0) / 6.0, b1 = ((1.0 - b2) + p.x / 3.0) / 2.0, b0 = 1.0 - b1 - b2;
+            if (b0 < 0.0 || b1 < 0.0 || b2 < 0.0)
+                return glm::dvec3(0.0);
+            const glm::dvec3 n = glm::normalize(b0 * normals[0] + b1 * normals[1] + b2 * normals[2]);
+            return phongTerm(scene, m, m.diffuse, p, n, d, fullyVisible);
+        });
+        QVERIFY(matches("smooth-triangle", rendered, expected, pixelTolerance));
+        for (const FrameView view : {FrameView::Normals, FrameView::Depth, FrameView::ObjectId})
+            QVERIFY(
+                renderReferenceView(smooth, view, w, h, 1).pixels == renderReferenceView(scene, view, w, h, 1).pixels);
+    }
+
+    void smoothMirrorTriangleReflectsAboutItsShadingNormal()
+    {
+        // The smooth triangle of the test above as a mirror under the direction-coloured sky:
+        // each pixel on it shows the sky along D reflected about that pixel's N_s (the offset,
+        // along N_g, only moves the start of a ray that meets nothing else).
+        Scene scene = skyScene();
+        const glm::dvec3 v0(-3, -3, 0), v1(3, -3, 0), v2(0, 3, 0);
+        Triangle triangle = triangleOf(v0, v1, v2);
+        const std::array<glm::dvec3, 3> normals {
+            glm::dvec3(-0.6, 0, 0.8), glm::dvec3(0.6, 0, 0.8), glm::dvec3(0, 0.6, 0.8)};
+        triangle.normals = normals;
+        addMesh(scene, {triangle}, addMaterial(scene, transport(0.0)));
+        const int w = 40, h = 30;
+        const Image rendered = renderReference(scene, w, h);
+        const Image expected = expectedImage(w, h, [&](int i, int j) {
+            const glm::dvec3 d = cameraDirection(scene.camera, w, h, i, j);
+            const glm::dvec3 p = scene.camera.position + (-scene.camera.position.z / d.z) * d;
+            const double b2 = (p.y + 3.0) / 6.0, b1 = ((1.0 - b2) + p.x / 3.0) / 2.0, b0 = 1.0 - b1 - b2;
+            if (b0 < 0.0 || b1 < 0.0 || b2 < 0.0)
+                return reference::skyboxLookup(*scene.skybox, d);
+            const glm::dvec3 n = glm::normalize(b0 * normals[0] + b1 * normals[1] + b2 * normals[2]);
+            return reference::skyboxLookup(*scene.skybox, d - 2.0 * glm::dot(d, n) * n);
+        });
+        QVERIFY(matches("smooth-mirror-triangle", rendered, expected, 1e-5));
+    }
+
+    void rotatedBoxMatchesItsSlabsInItsOwnFrame()
+    {
+        // A cube [-1, 1]^3 turned 35 degrees about Y, then 20 about X, and moved. Each pixel's
+        // ray, taken into the cube's own frame (R^T (o - T), R^T d), meets the slabs
+        // |x|, |y|, |z| <= 1 at the depth the depth view shows, on the face whose normal the
+        // normals view shows, or misses (object id 0). Pixels whose ray passes within 1e-7 of
+        // an edge of the silhouette (entry and exit nearly equal) are left out.
+        Scene scene = skyScene();
+        Transform transform;
+        transform.linear = rotationX(20) * rotationY(35);
+        transform.translation = {0.2, -0.1, -0.5};
+        scene.boxes.push_back({{-1, -1, -1}, {1, 1, 1}, addMaterial(scene, chalk(1.0)), transform});
+        const int w = 64, h = 48;
+        const Image depth = renderReferenceView(scene, FrameView::Depth, w, h, 1);
+        const Image normals = renderReferenceView(scene, FrameView::Normals, w, h, 1);
+        const Image ids = renderReferenceView(scene, FrameView::ObjectId, w, h, 1);
+        const glm::dmat3 toOwn = glm::transpose(transform.linear);
+        int hits = 0, misses = 0, skipped = 0, wrong = 0;
+        for (int j = 0; j < h; ++j) {
+            for (int i = 0; i < w; ++i) {
+                const glm::dvec3 o = toOwn * (scene.camera.position - transform.translation);
+                const glm::dvec3 d = toOwn * cameraDirection(scene.camera, w, h, i, j);
+                double entry = -1e300, exit = 1e300;
+                int entryAxis = 0;
+                for (int axis = 0; axis < 3; ++axis) {
+                    const double t0 = (-1.0 - o[axis]) / d[axis], t1 = (1.0 - o[axis]) / d[axis];
+                    if (std::min(t0, t1) > entry) {
+                        entry = std::min(t0, t1);
+                        entryAxis = axis;
+                    }
+                    exit = std::min(exit, std::max(t0, t1));
+                }
+                if (std::abs(exit - entry) < 1e-7) {
+                    ++skipped;
+                    continue;
+                }
+                if (entry > exit) {
+                    ++misses;
+                    wrong += ids.at(i, j) == glm::vec3(0.0f) && depth.at(i, j) == glm::vec3(0.0f) ? 0 : 1;
+                    continue;
+                }
+                ++hits;
+                glm::dvec3 ownNormal(0.0);
+                ownNormal[entryAxis] = d[entryAxis] < 0.0 ? 1.0 : -1.0;
+                const glm::dvec3 normal = transform.linear * ownNormal;
+                const bool right = ids.at(i, j) == glm::vec3(1, 0, 0)
+                    && std::abs(pixel(depth, i, j).x - entry) < 1e-6 * entry
+                    && near(pixel(normals, i, j), normal, 1e-6);
+                wrong += right ? 0 : 1;
+            }
+        }
+        qInfo("rotated box: %d pixels on it, %d off it, %d at the silhouette left out, %d wrong", hits, misses, skipped,
+            wrong);
+        QVERIFY(hits > 200 && misses > 200);
+        QCOMPARE(wrong, 0);
+    }
+
+    void mirroringTransformKeepsTheBoxFacesOutward()
+    {
+        // [0, 1]^3 scaled by (-2, 1, 1) and moved is the box [-1.5, 0.5] x [-0.5, 0.5]^2. Its
+        // faces still point out: the normals view is the axis-aligned box's, and so is the
+        // glass picture (which turns on the side each ray enters from).
+        Scene mirrored = skyScene();
+        Transform transform;
+        transform.linear = glm::dmat3(glm::dvec3(-2, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+        transform.translation = {0.5, -0.5, -0.5};
+        const int glass = addMaterial(mirrored, transport(1.5));
+        Scene plain = mirrored;
+        mirrored.boxes.push_back({{0, 0, 0}, {1, 1, 1}, glass, transform});
+        plain.boxes.push_back({{-1.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, glass, std::nullopt});
+        const int w = 48, h = 36;
+        QVERIFY(matches("mirrored-box-normals", renderReferenceView(mirrored, FrameView::Normals, w, h, 1),
+            renderReferenceView(plain, FrameView::Normals, w, h, 1), 1e-12));
+        QVERIFY(matches("mirrored-glass-box", renderReference(mirrored, w, h), renderReference(plain, w, h), 1e-6));
+        QCOMPARE(renderReferenceView(mirrored, FrameView::Normals, w, h, 1).at(w / 3, h / 2), glm::vec3(0, 0, 1));
+    }
+
+    void glassOctahedronRefractsAlongTheHandTracedPaths()
+    {
+        // A closed glass octahedron (eta 1.5), the ball |x - c|_1 <= 1 with c = (0.3, 0.2, 0), as
+        // 8 flat triangles; queue_size 1, so each hit keeps only its stronger ray. Each pixel's
+        // path is traced here on the ball's face planes s.(x - c) = 1, s in {-1, 1}^3, with
+        // Snell and Fresnel: the pixel is the product of the kept shares times the sky along
+        // the direction the path leaves in. Paths that meet the surface within 1e-3 of an edge
+        // (where the tracer's offset origins may pick the neighbouring face) are left out.
+        Scene scene = skyScene();
+        const glm::dvec3 c(0.3, 0.2, 0.0);
+        addMesh(scene, test::octahedron(c, 1.0, test::MeshNormals::Flat), addMaterial(scene, transport(1.5)));
+        scene.render.queueSize = 1;
+        const int w = 33, h = 33;
+        const Image rendered = renderReference(scene, w, h);
+
+        int compared = 0, skipped = 0, wrong = 0, bent = 0;
+        for (int j = 0; j < h; ++j) {
+            for (int i = 0; i < w; ++i) {
+                const glm::dvec3 d0 = cameraDirection(scene.camera, w, h, i, j);
+                glm::dvec3 p = scene.camera.position, d = d0;
+                double power = 1.0;
+                int refractions = 0;
+                bool nearEdge = false, left = false;
+                for (int depth = 0; depth <= scene.render.maxDepth && power >= scene.render.minPower; ++depth) {
+                    // The nearest face plane ahead whose hit lies on that face (signs of x - c match s).
+                    double nearest = 1e300, margin = 0.0;
+                    glm::dvec3 faceNormal(0.0);
+                    for (int k = 0; k < 8; ++k) {
+                        const glm::dvec3 sv((k & 1) ? -1 : 1, (k & 2) ? -1 : 1, (k & 4) ? -1 : 1);
+                        const double t = (1.0 - glm::dot(sv, p - c)) / glm::dot(sv, d);
+                        const glm::dvec3 q = sv * (p + t * d - c);
+                        const double inside = std::min({q.x, q.y, q.z});
+                        if (t > 1e-9 && inside >= -1e-12 && t < nearest) {
+                            nearest = t;
+                            margin = inside;
+                            faceNormal = sv / std::sqrt(3.0);
+                        }
+                    }
+                    if (nearest == 1e300) {
+                        left = true;
+                        break;
+                    }
+                    nearEdge = nearEdge || margin < 1e-3;
+                    p += nearest * d;
+                    const bool entering = glm::dot(d, faceNormal) < 0.0;
+                    const glm::dvec3 n = entering ? faceNormal : -faceNormal;
+                    const Interface interface = dielectric(d, n, entering ? 1.5 : 1.0 / 1.5);
+                    if (interface.refracted && 1.0 - interface.kr > interface.kr) {
+                        power *= 1.0 - interface.kr;
+                        d = *interface.refracted;
+                        ++refractions;
+                    } else {
+                        power *= interface.kr;
+                        d = d - 2.0 * glm::dot(d, n) * n;
+                    }
+                }
+                if (nearEdge) {
+                    ++skipped;
+                    continue;
+                }
+                const glm::dvec3 expected = left ? power * reference::skyboxLookup(*scene.skybox, d) : glm::dvec3(0.0);
+                ++compared;
+                // Through two faces that are not parallel: the path leaves bent.
+                bent += refractions >= 2 && glm::dot(d, d0) < std::cos(0.1) ? 1 : 0;
+                if (!near(pixel(rendered, i, j), expected)) {
+                    ++wrong;
+                    qWarning("pixel (%d, %d): %s, hand-traced %s", i, j, qPrintable(describe(pixel(rendered, i, j))),
+                        qPrintable(describe(expected)));
+                }
+            }
+        }
+        qInfo("glass octahedron: %d pixels compared (%d through two faces and bent by over 0.1 rad), %d near an edge "
+              "left out, %d wrong",
+            compared, bent, skipped, wrong);
+        QVERIFY(bent > 50);
+        QCOMPARE(wrong, 0);
+    }
+
+    void meshesAreNumberedAfterSpheresPlanesAndBoxes()
+    {
+        // Object ids: the sphere 0, the plane 1, the box 2, then one per mesh, 3 and 4, the
+        // same over each of a mesh's triangles (the id view shows 1 + the number).
+        Scene scene = skyScene();
+        const int material = addMaterial(scene, chalk(1.0));
+        scene.spheres.push_back({{-1.5, 0, 0}, 0.4, material});
+        scene.planes.push_back({{1.1, -0.4, 0}, {0.8, 0, 0}, {0, 0.8, 0}, material});
+        scene.boxes.push_back({{-0.4, 1.0, -0.4}, {0.4, 1.6, 0.4}, material, std::nullopt});
+        addMesh(scene, {triangleOf({-0.5, -1.7, 0}, {0.5, -1.7, 0}, {0, -1.0, 0})}, material);
+        addMesh(scene,
+            {triangleOf({-0.4, -0.4, 0}, {0.4, -0.4, 0}, {0.4, 0.4, 0}),
+                triangleOf({-0.4, -0.4, 0}, {0.4, 0.4, 0}, {-0.4, 0.4, 0})},
+            material);
+        const int w = 64, h = 64;
+        const Image ids = renderReferenceView(scene, FrameView::ObjectId, w, h, 1);
+        const auto idAt = [&](const glm::dvec3 &p) {
+            const glm::ivec2 ij = pixelOf(scene.camera, w, h, p);
+            return static_cast<int>(ids.at(ij.x, ij.y).r) - 1;
+        };
+        QCOMPARE(idAt({-1.5, 0, 0.4}), 0);
+        QCOMPARE(idAt({1.5, 0, 0}), 1);
+        QCOMPARE(idAt({0, 1.3, 0.4}), 2);
+        QCOMPARE(idAt({0, -1.4, 0}), 3);
+        QCOMPARE(idAt({0.2, -0.2, 0}), 4);
+        QCOMPARE(idAt({-0.2, 0.2, 0}), 4);
+        QCOMPARE(idAt({0, 1.9, 0}), -1);
     }
 };
 
