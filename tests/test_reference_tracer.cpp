@@ -757,6 +757,28 @@ private slots:
         QVERIFY(matches("smooth-mirror-triangle", rendered, expected, 1e-5));
     }
 
+    void glassSeenBehindItsShadingNormalReflectsEverything()
+    {
+        // A glass triangle in z = 0 (N_g = +Z) whose vertex normals all lean over to
+        // n = normalize(1, 0, 0.1), seen from (-5, 0, 1): the centre pixel's D = normalize(5, 0, -1)
+        // arrives on N_g's front but behind n (D.n > 0). Fresnel's cos(theta_i) clamps to 0,
+        // kr = 1: the pixel is the sky along D reflected about n, which points below the
+        // surface and starts on its far side, with nothing there to meet.
+        Scene scene = skyScene();
+        scene.camera.position = {-5, 0, 1};
+        Triangle triangle = triangleOf({-10, -10, 0}, {10, -10, 0}, {0, 10, 0});
+        const glm::dvec3 n = glm::normalize(glm::dvec3(1, 0, 0.1));
+        triangle.normals = {n, n, n};
+        addMesh(scene, {triangle}, addMaterial(scene, transport(1.5)));
+        const Image rendered = renderReference(scene, 33, 33);
+        const glm::dvec3 d = glm::normalize(glm::dvec3(5, 0, -1));
+        const glm::dvec3 reflected = d - 2.0 * glm::dot(d, n) * n;
+        QVERIFY(glm::dot(d, n) > 0.0 && reflected.z < 0.0);
+        const glm::dvec3 expected = reference::skyboxLookup(*scene.skybox, reflected);
+        QVERIFY2(near(pixel(rendered, 16, 16), expected),
+            qPrintable(describe(pixel(rendered, 16, 16)) + " against " + describe(expected)));
+    }
+
     void rotatedBoxMatchesItsSlabsInItsOwnFrame()
     {
         // A cube [-1, 1]^3 turned 35 degrees about Y, then 20 about X, and moved. Each pixel's

@@ -20,7 +20,9 @@ struct Refraction {
 };
 
 // Fresnel reflectance and refracted direction for unit `incident` meeting a surface whose
-// unit `normal` is turned against it (normal . incident <= 0), relative index eta > 0.
+// unit `normal` is turned against it (normal . incident <= 0), relative index eta > 0. A
+// normal that faces away (a triangle's bent shading normal can) counts as grazing:
+// cos(theta_i) is clamped to 0, and kr = 1.
 Refraction refraction(const glm::dvec3 &incident, const glm::dvec3 &normal, double eta);
 
 } // namespace rt::reference
