@@ -10,14 +10,18 @@
 // The host (app/shader/ShaderSource) puts `#version`, then one #define per effect the
 // scene calls for (app/shader/ShaderFeatures), then QMAX, before this text, and expands
 // the #include lines. An effect not defined is compiled out.
-//   FEATURE_SPHERES FEATURE_PLANES FEATURE_BOXES   geometry present
+//   FEATURE_SPHERES FEATURE_PLANES FEATURE_BOXES   geometry present (boxes: axis-aligned)
+//   FEATURE_TRIANGLES      meshes' triangles or boxes with a transform, always found through
+//                          the hierarchy (HIERARCHY_TRIANGLES); shading uses N_s
+//                          (docs/tracing-conventions.md, "Triangles")
 //   FEATURE_LOCAL          some material has phong_factor > 0
 //   FEATURE_SHADOWS        ... and there are lights: shadow rays
 //   FEATURE_SOFT_SHADOWS   some light has a radius > 0
 //   FEATURE_TRANSPORT      some material has phong_factor < 1: the ray queue
 //   FEATURE_REFRACTION     some such material has eta > 0
 //   FEATURE_TEXTURES       some object's material has a texture; FEATURE_SPHERE_TEXTURES,
-//                          FEATURE_PLANE_TEXTURES, FEATURE_BOX_TEXTURES: on which kind
+//                          FEATURE_PLANE_TEXTURES, FEATURE_BOX_TEXTURES,
+//                          FEATURE_TRIANGLE_TEXTURES: on which kind
 //   FEATURE_SKYBOX         a skybox, else black
 //   FEATURE_SUPERSAMPLING  samples_per_pixel > 1
 //   SHADING_PHONG          render.shading "phong": local term of the first hit only
@@ -31,6 +35,7 @@
 #include "optics.glsl"
 #include "texels.glsl"
 #include "boxes.glsl"
+#include "triangles.glsl"
 #include "scene_buffers.glsl"
 #include "views.glsl"
 #include "surface_texels.glsl"
@@ -54,6 +59,20 @@ vec3 primary_direction(vec2 pixel, vec2 o)
     return normalize(ndc.x * camera_right + ndc.y * camera_up + camera_forward);
 }
 
+// The side of the surface (the normal n_g, N_g turned against the arriving ray, or its
+// opposite) that a ray leaving the surface along d travels into, for its offset: the
+// conventions doc's sign(d . N_g). Without triangles every surface shades with N_g, so a
+// reflected ray always leaves on n_g's side and a refracted one on the other (`expected`),
+// and that is what the shader says without computing it.
+vec3 leaving_side(in vec3 n_g, in vec3 d, in vec3 expected)
+{
+#ifdef FEATURE_TRIANGLES
+    return dot(d, n_g) >= 0.0 ? n_g : -n_g;
+#else
+    return expected;
+#endif
+}
+
 #ifndef SHADING_PHONG
 // One ray taken from the queue (section 5.7): the sky on a miss; at a hit the local
 // term and, for a mirror or dielectric, the reflected and refracted rays it spawns.
@@ -62,38 +81,44 @@ vec3 shade_ray(in ray r)
     VIEW_COUNT_QUEUE_RAY();
     vec3 hit = r.origin;
     vec3 normal;
+    vec3 shading_normal;
     material mat;
     vec3 sky;
     float min_offset;
-    bool hit_surface = next_surface(hit, r.direction, normal, mat, sky, min_offset);
+    bool hit_surface = next_surface(hit, r.direction, normal, shading_normal, mat, sky, min_offset);
     vec3 color = vec3(0.0);
     if (!hit_surface) {
         color = r.power * sky;
     }
     if (hit_surface) {
-        // The outward normal says whether the ray enters or leaves; shading uses n,
-        // turned against the ray, for both sides of a surface.
+        // The outward geometric normal says whether the ray enters or leaves and which side
+        // a new ray starts on (n_g); the local term, reflection, refraction and Fresnel use
+        // the shading normal n_s. Both are turned against the ray together.
         bool arrives_from_outside = dot(r.direction, normal) < 0.0;
-        vec3 n = arrives_from_outside ? normal : -normal;
+        vec3 n_g = arrives_from_outside ? normal : -normal;
+        vec3 n_s = arrives_from_outside ? shading_normal : -shading_normal;
 #ifdef FEATURE_LOCAL
         if (mat.phong_factor > 0.0) {
-            color = r.power * mat.phong_factor * local_shading(hit, n, min_offset, r.direction, mat, true);
+            color = r.power * mat.phong_factor * local_shading(hit, n_g, n_s, min_offset, r.direction, mat, true);
         }
 #endif
 #ifdef FEATURE_TRANSPORT
         if (mat.phong_factor < 1.0) {
             float q = r.power * (1.0 - mat.phong_factor);
-            ray reflected = ray(q, offset_from_surface(hit, n, min_offset), reflection(r.direction, n), r.depth + 1);
+            vec3 mirrored = reflection(r.direction, n_s);
+            ray reflected
+                = ray(q, offset_from_surface(hit, leaving_side(n_g, mirrored, n_g), min_offset), mirrored, r.depth + 1);
             ray refracted = ray(0.0, hit, r.direction, r.depth + 1);
             bool has_refracted = false;
 #ifdef FEATURE_REFRACTION
             if (mat.eta > 0.0) {
                 float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
                 vec3 t;
-                float kr = refraction(r.direction, n, -dot(n, r.direction), t, eta);
+                float kr = refraction(r.direction, n_s, -dot(n_s, r.direction), t, eta);
                 reflected.power = q * kr;
                 has_refracted = kr < 1.0; // no refracted ray under total internal reflection
-                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, -n, min_offset), t, r.depth + 1);
+                refracted = ray(q * (1.0 - kr), offset_from_surface(hit, leaving_side(n_g, t, -n_g), min_offset), t,
+                                r.depth + 1);
             }
 #endif
             // Strongest first, the reflected ray first on a tie.
@@ -115,16 +140,19 @@ vec3 trace(in vec3 primary)
     VIEW_COUNT_QUEUE_RAY();
     vec3 origin = vec3(0.0);
     vec3 normal;
+    vec3 shading_normal;
     material mat;
     vec3 sky;
     float min_offset;
-    if (!next_surface(origin, primary, normal, mat, sky, min_offset))
+    if (!next_surface(origin, primary, normal, shading_normal, mat, sky, min_offset))
         return sky;
     vec3 color = vec3(0.0);
 #ifdef FEATURE_LOCAL
-    vec3 n = dot(primary, normal) < 0.0 ? normal : -normal;
+    bool arrives_from_outside = dot(primary, normal) < 0.0;
+    vec3 n_g = arrives_from_outside ? normal : -normal;
+    vec3 n_s = arrives_from_outside ? shading_normal : -shading_normal;
     if (mat.phong_factor > 0.0)
-        color = mat.phong_factor * local_shading(origin, n, min_offset, primary, mat, false);
+        color = mat.phong_factor * local_shading(origin, n_g, n_s, min_offset, primary, mat, false);
 #endif
     return color;
 #elif defined(FEATURE_TRANSPORT)
@@ -151,13 +179,14 @@ vec3 primary_hit_view(in vec2 pixel)
 {
     vec3 origin = vec3(0.0);
     vec3 normal;
+    vec3 shading_normal;
     material mat;
     vec2 uv;
     float min_offset; // no ray leaves this hit
-    if (!next_intersection(origin, primary_direction(pixel, vec2(0.5)), normal, mat, uv, min_offset))
+    if (!next_intersection(origin, primary_direction(pixel, vec2(0.5)), normal, shading_normal, mat, uv, min_offset))
         return vec3(0.0);
 #if defined(VIEW_NORMALS)
-    return normal;
+    return shading_normal; // N_g but for a smooth triangle's (docs/views.md)
 #elif defined(VIEW_DEPTH)
     return vec3(length(origin));
 #else

@@ -11,14 +11,18 @@
 // (docs/performance.md, "The bounding hierarchy").
 //
 // The objects are in leaf order; each carries its number in the scene for the object-id
-// view (views.glsl): a sphere's material_index.y, a plane's width.w, a box's max.w.
+// view (views.glsl): a sphere's material_index.y, a plane's width.w, a box's max.w, a
+// triangle's object.
 //
 // Leaves hold objects of one kind (the kinds' subtrees are chained), each tested by that
 // kind's routine from geometry.glsl / boxes.glsl, so the image is that of the brute-force
 // loops of nearest_surface.glsl (tested: tests/test_ray_renderer.cpp). Only the kinds
 // with many objects are in it (HIERARCHY_SPHERES, _PLANES, _BOXES): a kind's test runs
 // for every leaf slot whatever the leaf's kind (llvmpipe's rules), so a scene's few
-// walls and floors stay in the loops.
+// walls and floors stay in the loops. Triangles (HIERARCHY_TRIANGLES: meshes, boxes with
+// a transform) have no loop: they are always here, tested by triangles.glsl's watertight
+// test with the ray's shear made once per walk; the walk keeps the nearest triangle's
+// barycentric weights, and next_intersection reads its shading record once, after it.
 
 #ifdef FEATURE_HIERARCHY
 // std430 packs each int into its vec3's fourth word: 32 bytes a node.
@@ -32,6 +36,21 @@ layout(std430, binding = 0) readonly restrict buffer HierarchyNodes { GpuNode no
 layout(std430, binding = 1) readonly restrict buffer HierarchySpheres { GpuSphere leaf_spheres[]; };
 layout(std430, binding = 2) readonly restrict buffer HierarchyPlanes { GpuPlane leaf_planes[]; };
 layout(std430, binding = 3) readonly restrict buffer HierarchyBoxes { GpuBox leaf_boxes[]; };
+// std430 as app/gl/SceneBuffers.h pins it: 48 bytes a triangle, 64 a shading record.
+struct GpuTriangle {
+    vec3 a;         // vertices relative to the camera, counter-clockwise around the outside
+    int object;     // its number in the scene (docs/views.md)
+    vec3 b;
+    int material;
+    vec3 c;
+    int shading;    // its record in triangle_shading
+};
+struct GpuTriangleShading {
+    vec4 normal_u[3]; // xyz the unit vertex normal, w the vertex's u
+    vec4 v;           // the three vertices' v
+};
+layout(std430, binding = 4) readonly restrict buffer HierarchyTriangles { GpuTriangle leaf_triangles[]; };
+layout(std430, binding = 5) readonly restrict buffer TriangleShading { GpuTriangleShading triangle_shading[]; };
 // The nodes come in 8 layouts, one per octant of ray directions (bit k: component k < 0),
 // each with the nearer child first at every node (app/hierarchy: orderedForOctant), so
 // the walk meets near objects first and the nearest hit so far prunes what lies behind.
@@ -46,13 +65,19 @@ int octant_base(in vec3 direction)
 const int LEAF_SPHERES = 0;
 const int LEAF_PLANES = 1;
 const int LEAF_BOXES = 2;
+const int LEAF_TRIANGLES = 3;
 
 // The nearest object along the ray, closer than `nearest`: as next_intersection's
-// loops find it (hit_kind 1 sphere, 2 plane, 3 box), with the hit object's data.
+// loops find it (hit_kind 1 sphere, 2 plane, 3 box, 4 triangle), with the hit object's
+// data (a triangle's with the barycentric weights of its vertices at the hit).
 void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, inout int hit_kind,
-                       inout sphere hit_sphere, inout plane hit_plane, inout GpuBox hit_box, inout int hit_face)
+                       inout sphere hit_sphere, inout plane hit_plane, inout GpuBox hit_box, inout int hit_face,
+                       inout GpuTriangle hit_triangle, inout vec3 hit_barycentric)
 {
     vec3 inv_direction = slab_inverse(direction);
+#ifdef HIERARCHY_TRIANGLES
+    triangle_ray tr = triangle_ray_setup(direction);
+#endif
     int base = octant_base(direction);
     int node = hierarchy_node_count > 0 ? 0 : -1;
     for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
@@ -103,6 +128,19 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
                 }
             }
 #endif
+#ifdef HIERARCHY_TRIANGLES
+            if (kind == LEAF_TRIANGLES) {
+                GpuTriangle g = leaf_triangles[first + k];
+                vec3 barycentric;
+                if (line_triangle_intersection(origin, tr, g.a, g.b, g.c, dist, barycentric) && dist < nearest) {
+                    nearest = dist;
+                    hit_kind = 4;
+                    hit_triangle = g;
+                    hit_barycentric = barycentric;
+                    VIEW_RECORD_OBJECT(g.object);
+                }
+            }
+#endif
         }
         node = entered && count == 0 ? node + 1 : n.skip;
     }
@@ -113,6 +151,9 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
 bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distance)
 {
     vec3 inv_direction = slab_inverse(direction);
+#ifdef HIERARCHY_TRIANGLES
+    triangle_ray tr = triangle_ray_setup(direction);
+#endif
     int base = octant_base(direction);
     bool blocked = false;
     int node = hierarchy_node_count > 0 ? 0 : -1;
@@ -145,6 +186,13 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
                 GpuBox b = leaf_boxes[first + k];
                 int face;
                 hit = line_box_intersection(origin, inv_direction, b.min_material.xyz, b.max.xyz, dist, face);
+            }
+#endif
+#ifdef HIERARCHY_TRIANGLES
+            if (kind == LEAF_TRIANGLES) {
+                GpuTriangle g = leaf_triangles[first + k];
+                vec3 barycentric;
+                hit = line_triangle_intersection(origin, tr, g.a, g.b, g.c, dist, barycentric);
             }
 #endif
             blocked = blocked || (hit && dist < light_distance);

@@ -37,9 +37,11 @@ bool light_intersection(in vec3 origin, in vec3 direction, in float light_distan
 
 // V: the fraction of the light that the point sees (conventions doc: Vogel disc of
 // `samples` points facing the shading point hit, Duff et al.'s orthonormal basis). Each
-// shadow ray starts on the side of the surface (n facing the arriving ray) it travels
-// into: for a sample behind the surface's plane (a light sphere that pierces it) that is
-// the back side; shadow_origin is the front side's start, all a point light ever needs.
+// shadow ray starts on the side of the surface (n, the geometric normal facing the
+// arriving ray) it travels into: for a sample behind the surface's plane (a light sphere
+// that pierces it) that is the back side; shadow_origin is the front side's start, all a
+// point light ever needs where shading uses N_g (N.L > 0). With triangles a point light
+// may be lit through a bent shading normal from behind N_g: its ray starts at the back.
 float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shadow_origin, in GpuLight light)
 {
     vec3 center = light.position_radius.xyz;
@@ -73,38 +75,44 @@ float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shad
         return float(unblocked) / float(samples);
     }
 #endif
-    vec3 to_light = center - shadow_origin;
+#ifdef FEATURE_TRIANGLES
+    vec3 point_origin = dot(center - hit, n) >= 0.0 ? shadow_origin : offset_from_surface(hit, -n, min_offset);
+#else
+    vec3 point_origin = shadow_origin;
+#endif
+    vec3 to_light = center - point_origin;
     float distance = length(to_light);
-    return light_intersection(shadow_origin, to_light / distance, distance) ? 0.0 : 1.0;
+    return light_intersection(point_origin, to_light / distance, distance) ? 0.0 : 1.0;
 }
 #endif
 
 #ifdef FEATURE_LOCAL
 // The local term (section 5.6 and the scene format), without the p * phong_factor
 // factor: ambient * scene ambient + sum over lights of V * color * (kd N.L + ks (N.H)^n).
-// n faces the arriving ray; min_offset is the surface's (next_intersection).
-vec3 local_shading(
-    in vec3 hit, in vec3 n, in float min_offset, in vec3 direction, in material mat, in bool test_shadows)
+// n_g (the geometric normal) and n_s (the shading normal: N.L, N.H) face the arriving ray;
+// shadow rays start on n_g's sides; min_offset is the surface's (next_intersection).
+vec3 local_shading(in vec3 hit, in vec3 n_g, in vec3 n_s, in float min_offset, in vec3 direction, in material mat,
+                   in bool test_shadows)
 {
     vec3 color = mat.ambiant * scene_ambient;
-    vec3 shadow_origin = offset_from_surface(hit, n, min_offset);
+    vec3 shadow_origin = offset_from_surface(hit, n_g, min_offset);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         GpuLight light = lights[i];
         vec3 l = normalize(light.position_radius.xyz - hit);
-        float n_dot_l = dot(n, l);
+        float n_dot_l = dot(n_s, l);
         if (n_dot_l <= 0.0)
             continue; // the light is behind the surface: neither term
         float visibility = 1.0;
 #ifdef FEATURE_SHADOWS
         if (test_shadows) {
-            visibility = light_visibility(hit, n, min_offset, shadow_origin, light);
+            visibility = light_visibility(hit, n_g, min_offset, shadow_origin, light);
             VIEW_COUNT_SHADOW_RAYS(light);
         }
 #endif
         if (visibility == 0.0)
             continue;
         vec3 h = normalize(l - direction);
-        float n_dot_h = max(dot(n, h), 0.0);
+        float n_dot_h = max(dot(n_s, h), 0.0);
         // pow(0, 0) is undefined in GLSL; the contract's x^0 is 1.
         float highlight = mat.shininess == 0.0 ? 1.0 : (n_dot_h > 0.0 ? pow(n_dot_h, mat.shininess) : 0.0);
         color += visibility * light.color_samples.rgb * (mat.diffuse * n_dot_l + mat.specular * highlight);

@@ -2,9 +2,10 @@
 // the picture, each compiled in only when asked (app/shader/ViewDefines):
 //   VIEW_HEATMAP    the rays the pixel cost: R queue rays traced (primary, reflected,
 //                   refracted), G shadow rays, B their sum, over all its samples
-//   VIEW_NORMALS    the outward geometric normal at the pixel centre's first hit
+//   VIEW_NORMALS    the outward normal at the pixel centre's first hit (N_s: N_g but on
+//                   a smooth triangle)
 //   VIEW_DEPTH      the distance from the camera to that hit
-//   VIEW_OBJECT_ID  1 + the hit object's number: spheres, then planes, then boxes
+//   VIEW_OBJECT_ID  1 + the hit object's number: spheres, planes, boxes, then meshes
 // Each writes 0 where the ray meets nothing. The CPU reference writes the same data
 // (app/reference, renderReferenceView), and app/views makes pictures of them.
 //

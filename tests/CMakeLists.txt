@@ -1,9 +1,9 @@
 # One Qt Test executable per module, named test_<module>, run by ctest.
 # Each test gets a scratch folder for images of failed comparisons:
 #   build/test-output/<test>/  (rendered, expected and difference images)
-add_library(rt_test_support STATIC support/TestSupport.cpp)
+add_library(rt_test_support STATIC support/TestSupport.cpp support/TestMeshes.cpp)
 target_include_directories(rt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rt_test_support PUBLIC rt_image Qt5::Core Qt5::Test PRIVATE rt_warnings)
+target_link_libraries(rt_test_support PUBLIC rt_image rt_scene Qt5::Core Qt5::Test PRIVATE rt_warnings)
 target_compile_definitions(rt_test_support PRIVATE
   RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 
@@ -68,6 +68,7 @@ rt_add_test(test_skybox_generator SOURCES test_skybox_generator.cpp LIBS rt_skyg
 
 # --- the bounding hierarchy (app/hierarchy)
 rt_add_test(test_bounding_hierarchy SOURCES test_bounding_hierarchy.cpp LIBS rt_hierarchy)
+rt_add_test(test_traced_triangles SOURCES test_traced_triangles.cpp LIBS rt_scene)
 
 # --- the RayWindow's pure parts (app/window): orbit camera, frame-time governor, watcher,
 # scene browser

@@ -79,6 +79,60 @@ std::vector<int> walkEnteringEverything(const std::vector<HierarchyNode> &nodes)
     return visited;
 }
 
+// A scene of spheres, axis-aligned boxes, boxes with a transform and two meshes of random
+// triangles (fixed seed): the triangle subtree's cases.
+Scene sceneWithTriangles(unsigned seed)
+{
+    Scene scene;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> position(-20.0, 20.0), size(0.05, 1.5);
+    scene.materials.resize(3);
+    for (int i = 0; i < 120; ++i)
+        scene.spheres.push_back({{position(random), position(random), position(random)}, 0.4, 0});
+    for (int i = 0; i < 9; ++i) {
+        const glm::dvec3 p(position(random), position(random), position(random));
+        Box box {p, p + glm::dvec3(0.7), 1, {}};
+        if (i % 3 == 0)
+            box.transform = Transform {glm::dmat3(1.0, 0.4, 0.0, -0.4, 1.0, 0.2, 0.0, 0.1, 1.5), {1.0, -2.0, 0.5}};
+        scene.boxes.push_back(box);
+    }
+    for (int mesh = 0; mesh < 2; ++mesh) {
+        const int first = static_cast<int>(scene.triangles.size());
+        for (int i = 0; i < 400; ++i) {
+            Triangle t;
+            const glm::dvec3 p(position(random), position(random), position(random));
+            t.vertices = {p, p + glm::dvec3(size(random), 0.0, size(random)), p + glm::dvec3(0.0, size(random), 0.1)};
+            t.mesh = mesh;
+            scene.triangles.push_back(t);
+        }
+        scene.meshes.push_back({"mesh.obj", 2, {}, first, 400});
+    }
+    return scene;
+}
+
+// Every triangle of h.triangles in exactly one triangle leaf, whose bounds contain it;
+// triangle leaves hold nothing else. Empty when all is well, else what is broken.
+QString brokenTriangleLeaves(const SceneHierarchy &h)
+{
+    std::vector<int> leafOf(h.triangles.size(), 0);
+    for (std::size_t i = 0; i < h.nodes.size(); ++i) {
+        const HierarchyNode &node = h.nodes[i];
+        if (node.count == 0 || node.kind != static_cast<int>(PrimitiveKind::Triangle))
+            continue;
+        for (int k = node.first; k < node.first + node.count; ++k) {
+            const int triangle = h.triangleOrder.at(static_cast<std::size_t>(k));
+            ++leafOf.at(static_cast<std::size_t>(triangle));
+            if (!node.bounds.contains(triangleBounds(h.triangles[static_cast<std::size_t>(triangle)])))
+                return QStringLiteral("leaf %1 does not contain triangle %2").arg(i).arg(triangle);
+        }
+    }
+    for (std::size_t t = 0; t < leafOf.size(); ++t) {
+        if (leafOf[t] != 1)
+            return QStringLiteral("triangle %1 is in %2 leaves").arg(t).arg(leafOf[t]);
+    }
+    return {};
+}
+
 } // namespace
 
 class BoundingHierarchyTest : public QObject {
@@ -207,6 +261,67 @@ private slots:
         QVERIFY2(broken.isEmpty(), qPrintable(broken));
         // The build's tree no longer bounds them: the refit was needed.
         QVERIFY(!brokenInvariant({built.nodes, built.sphereOrder}, moved, sceneLeafSize).isEmpty());
+    }
+
+    void trianglesAreLeavesOfTheirOwnSubtree()
+    {
+        // Triangles (the meshes', then twelve for each box with a transform) are a fourth
+        // kind, chained after the others: each in exactly one leaf of kind Triangle that
+        // contains it; the axis-aligned boxes alone are box leaves.
+        const Scene scene = sceneWithTriangles(5);
+        const SceneHierarchy h = buildSceneHierarchy(scene);
+        QCOMPARE(h.triangles.size(), scene.triangles.size() + 12 * 3);
+        QCOMPARE(h.triangleOrder.size(), h.triangles.size());
+        QCOMPARE(h.boxOrder.size(), std::size_t(6));
+        for (int box : h.boxOrder)
+            QVERIFY(!scene.boxes[static_cast<std::size_t>(box)].transform);
+        const QString broken = brokenTriangleLeaves(h);
+        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+        // The walk that enters everything still visits each node once (the chain holds).
+        for (int octant = 0; octant < directionOctants; ++octant) {
+            const std::vector<HierarchyNode> layout(h.octantLayouts.begin() + octant * std::ptrdiff_t(h.nodes.size()),
+                h.octantLayouts.begin() + (octant + 1) * std::ptrdiff_t(h.nodes.size()));
+            QCOMPARE(walkEnteringEverything(layout).size(), layout.size());
+        }
+        // A scene of triangles alone (one transformed box) is a valid tree of them.
+        Scene box;
+        box.materials.resize(1);
+        box.boxes.push_back(
+            {{0, 0, 0}, {1, 2, 3}, 0, Transform {glm::dmat3(0.0, 1.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0), {}}});
+        const SceneHierarchy boxTree = buildSceneHierarchy(box);
+        std::vector<Bounds> bounds;
+        for (const TracedTriangle &t : boxTree.triangles)
+            bounds.push_back(triangleBounds(t));
+        const QString brokenBox = brokenInvariant({boxTree.nodes, boxTree.triangleOrder}, bounds, sceneLeafSize);
+        QVERIFY2(brokenBox.isEmpty(), qPrintable(brokenBox));
+        QCOMPARE(bounds.size(), std::size_t(12));
+    }
+
+    void refitWithTrianglesKeepsEveryInvariant()
+    {
+        // Spheres move, triangles stay: the refit recomputes the triangle leaves from the
+        // tree's triangles (the same bounds as built) and the sphere leaves from the moved
+        // spheres, and the chain of subtrees holds.
+        Scene scene = sceneWithTriangles(6);
+        SceneHierarchy h = buildSceneHierarchy(scene);
+        const SceneHierarchy built = h;
+        std::mt19937 random(3);
+        std::uniform_real_distribution<double> step(-8.0, 8.0);
+        for (Sphere &sphere : scene.spheres)
+            sphere.center += glm::dvec3(step(random), step(random), step(random));
+        refitSceneHierarchy(h, scene);
+        QVERIFY2(brokenTriangleLeaves(h).isEmpty(), qPrintable(brokenTriangleLeaves(h)));
+        for (std::size_t i = 0; i < h.nodes.size(); ++i) {
+            if (h.nodes[i].kind == static_cast<int>(PrimitiveKind::Triangle)) {
+                QCOMPARE(h.nodes[i].bounds.lo, built.nodes[i].bounds.lo);
+                QCOMPARE(h.nodes[i].bounds.hi, built.nodes[i].bounds.hi);
+            }
+            if (h.nodes[i].count > 0 && h.nodes[i].kind == static_cast<int>(PrimitiveKind::Sphere)) {
+                for (int k = h.nodes[i].first; k < h.nodes[i].first + h.nodes[i].count; ++k)
+                    QVERIFY(h.nodes[i].bounds.contains(sphereBounds(
+                        scene.spheres[static_cast<std::size_t>(h.sphereOrder[static_cast<std::size_t>(k)])])));
+            }
+        }
     }
 
     void buildOfAHundredThousandSpheresIsQuick()

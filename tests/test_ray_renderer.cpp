@@ -4,15 +4,20 @@
 #include "gl/RayRenderer.h"
 #include "gl/SceneBuffers.h"
 #include "image/ImageCompare.h"
+#include "reference/CameraRays.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/SceneLoader.h"
+#include "support/TestMeshes.h"
 #include "support/TestSupport.h"
 
 #include <QtTest>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <random>
 
 using namespace rt;
@@ -109,6 +114,141 @@ ShaderFeatures withHierarchy(const Scene &scene, bool spheres, bool planes, bool
     f.planeCount = planes ? -1 : static_cast<int>(scene.planes.size());
     f.boxCount = boxes ? -1 : static_cast<int>(scene.boxes.size());
     return f;
+}
+
+// test_sample_scenes' tolerances against the CPU reference: PSNR >= 38 dB and at most
+// 0.3% of pixels with a channel off by more than 0.1 (edges where float and double
+// disagree on a hit).
+constexpr double referencePsnr = 38.0, edgeThreshold = 0.1, maxEdgeFraction = 0.003;
+// docs/views.md's for the views: normals and depth within 1e-3, object numbers exactly,
+// 1% of pixels allowed at silhouettes.
+constexpr double viewThreshold = 1e-3, viewFraction = 0.01;
+
+Material phongMaterial(const glm::dvec3 &diffuse)
+{
+    Material m;
+    m.phongFactor = 1.0;
+    m.ambient = 0.2 * diffuse;
+    m.diffuse = diffuse;
+    m.specular = {0.4, 0.4, 0.4};
+    m.shininess = 24;
+    return m;
+}
+
+// A checker texture of n x n squares, 8 texels each, two colours.
+Image checkerTexture(int n)
+{
+    Image image(8 * n, 8 * n);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            image.set(x, y, (x / 8 + y / 8) % 2 ? glm::vec3(0.9f, 0.85f, 0.2f) : glm::vec3(0.1f, 0.3f, 0.8f));
+    return image;
+}
+
+// A lit stage for the triangle scenes: a textured floor, a point light, ambient light,
+// a sky of six flat colours, the camera looking down at the origin. Materials: 0 the
+// floor, 1 red Phong, 2 mirror, 3 glass (eta 1.5), 4 textured Phong.
+Scene triangleStage()
+{
+    Scene scene;
+    scene.camera.position = {0.5, 2.2, 5.5};
+    scene.camera.target = {0, 0.6, 0};
+    scene.camera.fovYDegrees = 45;
+    scene.ambient = {0.3, 0.3, 0.3};
+    Material floor = phongMaterial({0.8, 0.8, 0.8});
+    floor.texture = 0;
+    Material mirror;
+    mirror.phongFactor = 0.0;
+    Material glass;
+    glass.phongFactor = 0.0;
+    glass.eta = 1.5;
+    Material textured = phongMaterial({1, 1, 1});
+    textured.texture = 0;
+    scene.materials = {floor, phongMaterial({0.8, 0.15, 0.1}), mirror, glass, textured};
+    scene.textures = {checkerTexture(4)};
+    scene.planes = {{{-4, 0, 3}, {8, 0, 0}, {0, 0, -8}, 0}};
+    scene.lights = {{{2, 5, 4}, {1, 1, 1}, 0.0, 1}};
+    scene.skybox = flatCubeMap(4);
+    scene.render.maxDepth = 6;
+    return scene;
+}
+
+// The nearest hit of a ray with a triangle in double precision (Moller and Trumbore
+// 1997, an algorithm other than the shader's): t and the barycentric weights of a, b, c.
+struct DoubleTriangleHit {
+    double t = 0;
+    glm::dvec3 barycentric {0.0};
+};
+std::optional<DoubleTriangleHit> doubleTriangleHit(
+    const reference::Ray &ray, const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c)
+{
+    const glm::dvec3 e1 = b - a, e2 = c - a;
+    const glm::dvec3 p = glm::cross(ray.direction, e2);
+    const double det = glm::dot(e1, p);
+    if (det == 0.0)
+        return std::nullopt;
+    const glm::dvec3 s = ray.origin - a;
+    const double u = glm::dot(s, p) / det;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(ray.direction, q) / det;
+    const double t = glm::dot(e2, q) / det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0)
+        return std::nullopt;
+    return DoubleTriangleHit {t, {1.0 - u - v, u, v}};
+}
+
+// The normals, depth and object-id views of a scene with meshes, in double precision:
+// the CPU reference's view of the scene without its meshes, with the meshes' nearest
+// triangle (doubleTriangleHit, every triangle tested) put in front where it is nearer.
+// The mesh's normal is N_s (its vertex normals interpolated, on N_g's side), its object
+// number the scene's spheres + planes + boxes + its mesh index (docs/views.md).
+Image expectedMeshView(const Scene &scene, FrameView view, int width, int height)
+{
+    Scene withoutMeshes = scene;
+    withoutMeshes.meshes.clear();
+    withoutMeshes.triangles.clear();
+    const Image depth = renderReferenceView(withoutMeshes, FrameView::Depth, width, height);
+    Image result = renderReferenceView(withoutMeshes, view, width, height);
+    const reference::CameraRays rays(scene.camera, width, height);
+    const int firstMesh = static_cast<int>(scene.spheres.size() + scene.planes.size() + scene.boxes.size());
+    for (int j = 0; j < height; ++j) {
+        for (int i = 0; i < width; ++i) {
+            const reference::Ray ray = rays.ray(i, j, {});
+            double nearest = depth.at(i, j).x > 0.0f ? double(depth.at(i, j).x) : INFINITY;
+            std::optional<glm::vec3> value;
+            for (const Triangle &t : scene.triangles) {
+                const std::optional<DoubleTriangleHit> hit
+                    = doubleTriangleHit(ray, t.vertices[0], t.vertices[1], t.vertices[2]);
+                if (!hit || hit->t >= nearest)
+                    continue;
+                nearest = hit->t;
+                const glm::dvec3 geometric
+                    = glm::normalize(glm::cross(t.vertices[1] - t.vertices[0], t.vertices[2] - t.vertices[0]));
+                glm::dvec3 shading = glm::normalize(hit->barycentric.x * t.normals[0]
+                    + hit->barycentric.y * t.normals[1] + hit->barycentric.z * t.normals[2]);
+                if (glm::dot(shading, geometric) < 0.0)
+                    shading = -shading;
+                value = view == FrameView::Normals ? glm::vec3(shading)
+                    : view == FrameView::Depth     ? glm::vec3(float(hit->t))
+                                                   : glm::vec3(float(firstMesh + t.mesh + 1), 0.0f, 0.0f);
+            }
+            if (value)
+                result.set(i, j, *value);
+        }
+    }
+    return result;
+}
+
+// A box turned about a slanted axis and stretched (or, mirrored, also reflected in x).
+Transform turnedBoxTransform(bool mirrored, const glm::dvec3 &translation)
+{
+    Transform t;
+    t.linear = glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.6, glm::normalize(glm::dvec3(0.3, 1, 0.2))))
+        * glm::dmat3(glm::dvec3(1.2, 0, 0), glm::dvec3(0, 0.8, 0), glm::dvec3(0, 0.2, 1));
+    if (mirrored)
+        t.linear = t.linear * glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+    t.translation = translation;
+    return t;
 }
 
 } // namespace
@@ -351,6 +491,149 @@ private slots:
         if (agree.fractionOver > 0.002)
             test::saveFailedComparison(QStringLiteral("hierarchy_3000_spheres"), image, reference);
         QVERIFY(agree.fractionOver <= 0.002);
+    }
+
+    // Boxes with a transform are twelve triangles on the GPU and six faces in the CPU
+    // reference (docs/tracing-conventions.md): turned, stretched and mirrored ones, of a
+    // textured, a mirror and a glass material, over a textured floor.
+    void transformedBoxesMatchTheReference()
+    {
+        constexpr int w = 128, h = 96;
+        Scene scene = triangleStage();
+        scene.boxes.push_back({{-0.5, 0, -0.5}, {0.5, 1, 0.5}, 4, turnedBoxTransform(false, {-1.4, 0.3, -0.5})});
+        scene.boxes.push_back({{-0.4, 0, -0.4}, {0.4, 0.9, 0.4}, 2, turnedBoxTransform(true, {1.3, 0.05, -0.8})});
+        scene.boxes.push_back({{-0.3, 0, -0.3}, {0.3, 0.6, 0.3}, 3, turnedBoxTransform(false, {0.1, 0.1, 0.8})});
+        scene.boxes.push_back({{-2.5, 0, -2.5}, {-2.0, 0.5, -2.0}, 1}); // axis-aligned: the slab test
+        m_renderer->setScene(scene);
+        const ShaderFeatures &f = m_renderer->features();
+        QVERIFY(f.triangles && f.triangleHierarchy && f.triangleTextures && f.boxes && !f.boxTextures);
+        const Image image = m_renderer->renderImage(w, h);
+        const Image reference = renderReference(scene, w, h);
+        const QString why = test::imagesDisagree(
+            QStringLiteral("transformed_boxes"), image, reference, edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        // The object-id view numbers them as boxes (spheres, planes, then boxes).
+        m_renderer->setView(FrameView::ObjectId);
+        const Image ids = m_renderer->renderImage(w, h);
+        m_renderer->setView(FrameView::Shaded);
+        const Image expectedIds = renderReferenceView(scene, FrameView::ObjectId, w, h);
+        const QString whyIds
+            = test::imagesDisagree(QStringLiteral("transformed_boxes_id"), ids, expectedIds, 0.5, viewFraction);
+        QVERIFY2(whyIds.isEmpty(), qPrintable(whyIds));
+    }
+
+    // The normals (N_s), depth and object-id views of flat and smooth meshes among the
+    // other kinds, against a double-precision trace (expectedMeshView).
+    void meshViewsMatchADoublePrecisionTrace()
+    {
+        constexpr int w = 96, h = 72;
+        Scene scene = triangleStage();
+        scene.spheres.push_back({{-1.6, 0.5, -1.0}, 0.5, 1});
+        scene.boxes.push_back({{1.2, 0, -1.5}, {1.8, 0.6, -0.9}, 1});
+        scene.boxes.push_back({{-0.3, 0, -0.3}, {0.3, 0.6, 0.3}, 1, turnedBoxTransform(false, {1.6, 0.1, 0.9})});
+        test::addMesh(scene, test::icosphere(2), {-0.4, 0.7, -0.2}, 0.7, 1, test::Normals::Flat);
+        test::addMesh(scene, test::icosphere(2), {0.6, 0.5, 1.0}, 0.5, 1, test::Normals::Smooth);
+        test::addMesh(scene, test::torus(0.5, 0.15, 24, 12), {-1.3, 0.15, 1.2}, 1.0, 1, test::torusNormals(24, 12));
+        m_renderer->setScene(scene);
+        for (const FrameView view : {FrameView::Normals, FrameView::Depth, FrameView::ObjectId}) {
+            m_renderer->setView(view);
+            const Image image = m_renderer->renderImage(w, h);
+            const Image expected = expectedMeshView(scene, view, w, h);
+            const QString why = test::imagesDisagree(QStringLiteral("mesh_view_%1").arg(int(view)), image, expected,
+                view == FrameView::ObjectId ? 0.5 : viewThreshold, viewFraction);
+            QVERIFY2(why.isEmpty(), qPrintable(why));
+        }
+        m_renderer->setView(FrameView::Shaded);
+    }
+
+    // A flat mesh of two triangles spanning a plane's parallelogram, with the plane's (u, v)
+    // at its corners, is that plane: textured, lit and mirrored in, against the reference's
+    // plane (the mesh's texture coordinates, flat normals and offsets).
+    void flatTexturedMeshIsThePlaneItSpans()
+    {
+        constexpr int w = 128, h = 96;
+        Scene planeScene = triangleStage();
+        const Plane wall {{-1.5, 0.0, -1.5}, {3.0, 0.0, 0.0}, {0.0, 2.0, 0.0}, 4};
+        planeScene.planes.push_back(wall);
+        planeScene.spheres.push_back({{0.4, 0.5, 0.3}, 0.5, 2}); // a mirror that sees it
+        Scene meshScene = planeScene;
+        meshScene.planes.pop_back();
+        Triangle lower, upper;
+        const glm::dvec3 p00 = wall.point, p10 = wall.point + wall.width, p01 = wall.point + wall.height;
+        const glm::dvec3 p11 = p10 + wall.height, n = glm::normalize(glm::cross(wall.width, wall.height));
+        lower.vertices = {p00, p10, p11};
+        lower.uvs = {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1)};
+        upper.vertices = {p00, p11, p01};
+        upper.uvs = {glm::dvec2(0, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)};
+        lower.normals = upper.normals = {n, n, n};
+        meshScene.triangles = {lower, upper};
+        meshScene.meshes = {{"wall", 4, {}, 0, 2}};
+        m_renderer->setScene(meshScene);
+        QVERIFY(m_renderer->features().triangleTextures);
+        const Image image = m_renderer->renderImage(w, h);
+        const Image reference = renderReference(planeScene, w, h);
+        const QString why = test::imagesDisagree(
+            QStringLiteral("textured_mesh_wall"), image, reference, edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    // A smooth-shaded icosphere of 5 120 triangles shades as the sphere whose surface its
+    // vertices sample (N_s: the local term, mirror and glass), and closer to it than the
+    // same mesh flat-shaded: against the reference's sphere, the mirror and glass ones over
+    // the textured floor.
+    void smoothMeshShadesAsTheSphereItApproximates_data()
+    {
+        QTest::addColumn<int>("material");
+        QTest::newRow("phong") << 1;
+        QTest::newRow("mirror") << 2;
+        QTest::newRow("glass") << 3;
+    }
+    void smoothMeshShadesAsTheSphereItApproximates()
+    {
+        QFETCH(int, material);
+        constexpr int w = 128, h = 96;
+        const glm::dvec3 center(0.0, 0.8, 0.0);
+        Scene sphereScene = triangleStage();
+        sphereScene.spheres.push_back({center, 0.8, material});
+        const Image reference = renderReference(sphereScene, w, h);
+        Scene smooth = triangleStage(), flat = triangleStage();
+        test::addMesh(smooth, test::icosphere(4), center, 0.8, material, test::Normals::Smooth);
+        test::addMesh(flat, test::icosphere(4), center, 0.8, material, test::Normals::Flat);
+        m_renderer->setScene(smooth);
+        const Image smoothImage = m_renderer->renderImage(w, h);
+        m_renderer->setScene(flat);
+        const Image flatImage = m_renderer->renderImage(w, h);
+        const ImageDifference smoothDifference = compareImages(smoothImage, reference, edgeThreshold);
+        const ImageDifference flatDifference = compareImages(flatImage, reference, edgeThreshold);
+        qInfo("icosphere of 5120 against the sphere: smooth %.3f%% of pixels over %.2f (PSNR %.1f dB), flat %.3f%% "
+              "(PSNR %.1f dB)",
+            100 * smoothDifference.fractionOver, edgeThreshold, smoothDifference.psnr,
+            100 * flatDifference.fractionOver, flatDifference.psnr);
+        // The sample scenes' tolerances hold (measured: 0.008% of pixels over 0.1, 42.6 to
+        // 51.1 dB); flat, the facets show in the mirror and through the glass (30 to 33 dB).
+        const QString why = test::imagesDisagree(QStringLiteral("smooth_icosphere_%1").arg(material), smoothImage,
+            reference, edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        QVERIFY(smoothDifference.psnr > flatDifference.psnr);
+    }
+
+    // --no-specialize has the triangle path too for a scene with triangles (every kind
+    // in the hierarchy, counts from uniforms): the same image, to test_sample_scenes'
+    // specialisation tolerance (1e-5).
+    void unspecialisedProgramGivesTheSpecialisedMeshImage()
+    {
+        constexpr int w = 64, h = 48;
+        Scene scene = triangleStage();
+        scene.spheres.push_back({{-1.6, 0.5, -1.0}, 0.5, 2});
+        scene.boxes.push_back({{-0.3, 0, -0.3}, {0.3, 0.6, 0.3}, 4, turnedBoxTransform(true, {1.3, 0.05, 0.6})});
+        test::addMesh(scene, test::icosphere(3), {0.0, 0.8, 0.0}, 0.8, 3, test::Normals::Smooth);
+        m_renderer->setScene(scene);
+        const Image specialised = m_renderer->renderImage(w, h);
+        m_renderer->setScene(scene, false);
+        QVERIFY(m_renderer->features().triangles && m_renderer->features().sphereHierarchy);
+        const Image full = m_renderer->renderImage(w, h);
+        const QString why = test::imagesDisagree(QStringLiteral("unspecialised_mesh"), full, specialised, 1e-5, 0.0);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
     void cameraFrameFollowsTheContract()

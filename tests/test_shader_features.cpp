@@ -139,6 +139,53 @@ private slots:
         QCOMPARE(f.sphereCount, hierarchyCrossoverObjects);
     }
 
+    void trianglesAlwaysGoThroughTheHierarchy()
+    {
+        // One triangle, or one box with a transform (twelve triangles), is enough: there is
+        // no triangle loop. Axis-aligned boxes keep the slab test and their own count.
+        Scene scene;
+        Material textured = phong();
+        textured.texture = 0;
+        scene.materials = {phong(), textured};
+        scene.boxes = {{{0, 0, 0}, {1, 1, 1}, 0}, {{0, 0, 0}, {1, 1, 1}, 1, Transform {}}};
+        ShaderFeatures f = featuresFor(scene);
+        QVERIFY(f.triangles && f.triangleHierarchy && f.hierarchy && f.boxes && !f.boxHierarchy);
+        QVERIFY(f.triangleTextures && f.textures && !f.boxTextures); // the textured box is triangles
+        QCOMPARE(f.boxCount, 1);
+        for (const char *name : {"triangles", "triangle_hierarchy", "hierarchy", "triangle_textures", "boxes"})
+            QVERIFY2(has(f, name), name);
+        const std::string defines = f.defines();
+        for (const char *define :
+            {"#define FEATURE_TRIANGLES\n", "#define HIERARCHY_TRIANGLES\n", "#define FEATURE_TRIANGLE_TEXTURES\n"})
+            QVERIFY2(defines.find(define) != std::string::npos, define);
+        // Only transformed boxes: no slab test compiled in.
+        scene.boxes.erase(scene.boxes.begin());
+        f = featuresFor(scene);
+        QVERIFY(f.triangles && !f.boxes);
+        // A mesh's triangles, untextured.
+        Scene mesh;
+        mesh.materials = {phong()};
+        mesh.meshes = {{"m.obj", 0, {}, 0, 1}};
+        mesh.triangles.resize(1);
+        f = featuresFor(mesh);
+        QVERIFY(f.triangles && f.triangleHierarchy && !f.triangleTextures && !f.textures && !f.boxes);
+        QVERIFY(allFeatures(mesh).triangles && allFeatures(mesh).triangleHierarchy);
+    }
+
+    void sceneWithoutTrianglesCompilesWhatItDidBefore()
+    {
+        // Neither specialised nor unspecialised: the triangle path is compiled in only for
+        // a scene that has triangles.
+        Scene scene;
+        scene.materials = {phong()};
+        scene.spheres = {{{0, 0, 0}, 1, 0}};
+        scene.boxes = {{{0, 0, 0}, {1, 1, 1}, 0}};
+        for (const ShaderFeatures &f : {featuresFor(scene), allFeatures(scene)}) {
+            QVERIFY(!f.triangles && !f.triangleHierarchy && !f.triangleTextures);
+            QVERIFY(f.defines().find("TRIANGLE") == std::string::npos);
+        }
+    }
+
     void baselineHasEveryEffect()
     {
         Scene scene;

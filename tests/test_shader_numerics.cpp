@@ -1,5 +1,5 @@
 // Shader unit harness: the GLSL tracer's own intersection, optics and texel functions
-// (raytrace_shaders/geometry.glsl, optics.glsl, texels.glsl and boxes.glsl, the very files glsl.frag
+// (raytrace_shaders/geometry.glsl, optics.glsl, texels.glsl, boxes.glsl and triangles.glsl, the very files glsl.frag
 // includes, assembled by app/shader/ShaderSource) compiled into a small compute shader,
 // fed tables of hard inputs through a buffer (and texels through a buffer texture, as
 // glsl.frag gets them), and compared with expectations worked out here in long double
@@ -23,6 +23,7 @@
 #include "reference/TextureLookup.h"
 #include "scene/Scene.h"
 #include "shader/ShaderSource.h"
+#include "support/TestMeshes.h"
 
 #include <QtTest>
 
@@ -34,6 +35,7 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -84,7 +86,8 @@ enum Kernel {
     BoxKernel,
     SkyKernel,
     TextureKernel,
-    BoundsKernel
+    BoundsKernel,
+    TriangleKernel
 };
 
 struct GpuCase {
@@ -144,6 +147,12 @@ void main()
     } else if (k.kernel.x == 8) { // the hierarchy's node test: origin, direction, lo, hi, limit
         bool entered = bounds_entered(k.v[0].xyz, slab_inverse(k.v[1].xyz), k.v[2].xyz, k.v[3].xyz, k.v[4].x);
         a = vec4(entered ? 1.0 : 0.0, 0.0, 0.0, 0.0);
+    } else if (k.kernel.x == 9) { // triangle, the watertight test: origin, direction, vertices a, b, c
+        vec3 barycentric;
+        bool hit = line_triangle_intersection(k.v[0].xyz, triangle_ray_setup(k.v[1].xyz), k.v[2].xyz, k.v[3].xyz,
+                                              k.v[4].xyz, dist, barycentric);
+        a = vec4(hit ? 1.0 : 0.0, dist, 0.0, 0.0);
+        b = vec4(barycentric, 0.0);
     }
     results[i] = NumericsResult(a, b);
 }
@@ -159,7 +168,7 @@ public:
         // assembleShader puts `#version` first, so the later files' copies of that line go.
         const std::string version = "#version 450 core\n";
         std::string source = version;
-        for (const char *module : {"geometry.glsl", "optics.glsl", "texels.glsl", "boxes.glsl"}) {
+        for (const char *module : {"geometry.glsl", "optics.glsl", "texels.glsl", "boxes.glsl", "triangles.glsl"}) {
             std::string text = assembleShader(module, "");
             if (text.rfind(version, 0) != 0)
                 throw ShaderSourceError("assembleShader no longer starts with " + version);
@@ -828,6 +837,119 @@ double maxChannelError(const glm::vec4 &shader, const glm::dvec3 &reference)
         {std::abs(shader.x - reference.x), std::abs(shader.y - reference.y), std::abs(shader.z - reference.z)});
 }
 
+// ---- triangle cases: the watertight test ---------------------------------------------------
+
+struct TriangleCase {
+    QString name;
+    glm::vec3 origin;
+    glm::vec3 direction;
+    std::array<glm::vec3, 3> vertices;
+    // Where the exact answer lies on an edge or a corner (to float rounding of the ray),
+    // either outcome is right for one triangle alone; the watertightness test judges the pair.
+    bool outcomeResolvable = true;
+};
+
+struct ExactTriangleHit {
+    bool hit = false;
+    Real t = 0;
+    std::array<Real, 3> barycentric {};
+    // How much rounding of the edge functions can move the barycentrics: the sum of the
+    // magnitudes of their products over their sum (1 for a ray head-on, large grazing).
+    Real condition = 1;
+    Real scale = 0; // the largest |vertex - origin|
+    Real edge = 0; // the longest edge
+    Real projectedArea = 0; // |n.D|: twice the area the ray sees
+};
+
+// The line O + tD and the float triangle in long double: the plane's normal n, t from
+// n.(a - O) / n.D, the barycentrics as the signed areas of (P, edge) over n.n. A zero
+// normal (a degenerate triangle) or a line in the plane is no hit; edges and corners are in.
+ExactTriangleHit exactTriangleHit(const TriangleCase &c)
+{
+    const RVec o = exact(c.origin), d = exact(c.direction);
+    const RVec a = exact(c.vertices[0]), b = exact(c.vertices[1]), v2 = exact(c.vertices[2]);
+    ExactTriangleHit e;
+    e.scale = std::max({glm::length(a - o), glm::length(b - o), glm::length(v2 - o)});
+    const RVec n = glm::cross(b - a, v2 - a);
+    const Real nn = glm::dot(n, n);
+    const Real nd = glm::dot(n, d);
+    if (nn == 0 || nd == 0)
+        return e;
+    e.t = glm::dot(n, a - o) / nd;
+    const RVec p = o + e.t * d;
+    e.barycentric = {glm::dot(glm::cross(b - p, v2 - p), n) / nn, glm::dot(glm::cross(v2 - p, a - p), n) / nn,
+        glm::dot(glm::cross(a - p, b - p), n) / nn};
+    // The edge functions' condition, in the frame the shader shears to: |n| |D| |e_i| over
+    // |n.D| bounds each product's size against the determinant.
+    e.condition = std::sqrt(nn) * glm::length(d) / std::abs(nd);
+    e.edge = std::max({glm::length(b - a), glm::length(v2 - b), glm::length(a - v2)});
+    e.projectedArea = std::abs(nd);
+    e.hit = e.t > 0 && e.barycentric[0] >= 0 && e.barycentric[1] >= 0 && e.barycentric[2] >= 0;
+    return e;
+}
+
+// Distance and barycentric bounds. The sheared vertices are within a few eps of their
+// distance from the origin (scale): so is the distance, moved by the condition (grazing
+// rays see the triangle foreshortened); an edge function moves by that error times an edge
+// (length `edge`), against twice the triangle's area as the ray sees it (|n.D|).
+double triangleDistanceBound(const ExactTriangleHit &e, double eps)
+{
+    return 32.0 * eps * double(e.scale) * double(e.condition);
+}
+
+double triangleBarycentricBound(const ExactTriangleHit &e, double eps)
+{
+    return 32.0 * eps * double(e.scale) * double(e.edge) / double(e.projectedArea);
+}
+
+std::vector<TriangleCase> triangleCases()
+{
+    std::vector<TriangleCase> cases;
+    const std::array<glm::vec3, 3> unitTriangle {glm::vec3(-1, -1, -2), glm::vec3(1, -1, -2), glm::vec3(0, 1, -2)};
+    cases.push_back({"head-on, inside", {0, 0, 0}, {0, 0, -1}, unitTriangle});
+    cases.push_back({"head-on, from behind (back face)", {0, 0, -4}, {0, 0, 1}, unitTriangle});
+    cases.push_back({"oblique, inside", {3, 2, 1}, unit(glm::dvec3(-3.1, -2.2, -3)), unitTriangle});
+    cases.push_back({"beside the triangle (miss)", {0, 0, 0}, unit(glm::dvec3(0.9, 0.5, -2)), unitTriangle});
+    cases.push_back({"triangle behind the origin (miss)", {0, 0, -3}, {0, 0, -1}, unitTriangle});
+    cases.push_back({"at the midpoint of an edge", {0, 0, 0}, unit(glm::dvec3(0, -1, -2)), unitTriangle, false});
+    cases.push_back({"at a vertex", {0.5f, 0.25f, 0}, unit(glm::dvec3(-0.5, 0.75, -2)), unitTriangle, false});
+    cases.push_back({"at a vertex, axis-aligned", {0, 1, 0}, {0, 0, -1}, unitTriangle, false});
+    cases.push_back({"1e-3 inside an edge", {0, 0, 0}, unit(glm::dvec3(0, -0.999, -2)), unitTriangle});
+    cases.push_back({"1e-3 outside an edge (miss)", {0, 0, 0}, unit(glm::dvec3(0, -1.001, -2)), unitTriangle});
+    // Grazing: the ray meets the plane at 0.01 and 0.0001 rad.
+    for (double angle : {1e-2, 1e-4}) {
+        const glm::dvec3 target(0.1, -0.2, -2);
+        const glm::dvec3 along = glm::normalize(glm::dvec3(1, 0.3, 0));
+        const glm::dvec3 direction = std::cos(angle) * along - std::sin(angle) * glm::dvec3(0, 0, 1);
+        cases.push_back({QStringLiteral("grazing at %1 rad").arg(angle), toFloat(target - 2.0 * direction),
+            toFloat(direction), unitTriangle});
+    }
+    cases.push_back({"parallel, in the plane (miss)", {-3, 0, -2}, {1, 0, 0}, unitTriangle});
+    cases.push_back({"parallel, beside the plane (miss)", {-3, 0, -1.5f}, {1, 0, 0}, unitTriangle});
+    // Huge and tiny triangles far from the origin (camera-relative coordinates keep the
+    // ones near the viewer small, but a far one is what it is).
+    const glm::dvec3 far(3e4, -2e4, -5e4);
+    const double hugeSide = 1e4, tinySide = 1e-2;
+    for (const auto &[size, label] : {std::pair {hugeSide, "huge (1e4)"}, std::pair {tinySide, "tiny (1e-2)"}}) {
+        const std::array<glm::vec3, 3> v {toFloat(far + size * glm::dvec3(-1, -1, 0.2)),
+            toFloat(far + size * glm::dvec3(1, -0.5, -0.1)), toFloat(far + size * glm::dvec3(0.2, 1, 0))};
+        const glm::dvec3 centroid = (glm::dvec3(v[0]) + glm::dvec3(v[1]) + glm::dvec3(v[2])) / 3.0;
+        cases.push_back({QStringLiteral("%1 at 6e4, centroid").arg(label), {0, 0, 0}, unit(centroid), v});
+        cases.push_back({QStringLiteral("%1 at 6e4, beside (miss)").arg(label), {0, 0, 0},
+            unit(centroid + 3.0 * size * glm::dvec3(1, 0, 0)), v});
+    }
+    // Degenerate: the loader drops them, packTriangle collapses the ones float rounding
+    // makes (to a repeated vertex): no hit and no NaN, wherever the ray goes.
+    const std::array<glm::vec3, 3> repeated {glm::vec3(-1, -1, -2), glm::vec3(-1, -1, -2), glm::vec3(0, 1, -2)};
+    const std::array<glm::vec3, 3> point {glm::vec3(0, 0, -2), glm::vec3(0, 0, -2), glm::vec3(0, 0, -2)};
+    cases.push_back({"repeated vertex, at its segment", {0, 0, 0}, unit(glm::dvec3(-0.5, 0, -2)), repeated});
+    cases.push_back({"repeated vertex, at the repeated one", {-1, -1, 0}, {0, 0, -1}, repeated});
+    cases.push_back({"all three vertices equal, at them", {0, 0, 0}, {0, 0, -1}, point});
+    const std::array<glm::vec3, 3> collinear {glm::vec3(-1, -1, -2), glm::vec3(0, 0, -2), glm::vec3(1, 1, -2)};
+    cases.push_back({"collinear, beside the line", {0, 0, 0}, unit(glm::dvec3(0.5, -0.5, -2)), collinear});
+    return cases;
+}
+
 } // namespace
 
 class ShaderNumericsTest : public QObject {
@@ -1038,6 +1160,159 @@ private slots:
             "line_box_intersection, the slab test (shader), and intersectPlane over a box's six faces (reference)",
             {{QStringLiteral("rays through a crack between faces"), QStringLiteral("count"), 0.0, double(shaderCracks),
                 0.0, double(referenceCracks), 0.0, QString()}});
+    }
+
+    void triangleIntersectionMatchesExactArithmetic()
+    {
+        // line_triangle_intersection (triangles.glsl), the watertight test of Woop, Benthin
+        // and Wald: inside, outside, on edges and vertices, grazing, parallel, huge and tiny
+        // far away, degenerate; the distance and the barycentric weights of every hit.
+        const std::vector<TriangleCase> cases = triangleCases();
+        std::vector<GpuCase> gpu;
+        for (const TriangleCase &c : cases)
+            gpu.push_back(gpuCase(TriangleKernel,
+                {v4(c.origin), v4(c.direction), v4(c.vertices[0]), v4(c.vertices[1]), v4(c.vertices[2])}));
+        const std::vector<GpuResult> results = m_harness->run(gpu);
+        std::vector<Row> rows;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            const TriangleCase &c = cases[i];
+            const ExactTriangleHit e = exactTriangleHit(c);
+            const bool shaderHit = results[i].a.x != 0.0f;
+            QVERIFY2(isFinite(results[i].a) && isFinite(results[i].b), qPrintable(c.name));
+            rows.push_back({c.name, QStringLiteral("hit?"), e.hit ? 1.0 : 0.0,
+                shaderHit == e.hit || !c.outcomeResolvable ? 0.0 : wrongOutcome, 0.0, 0.0, 0.0, QString()});
+            if (!e.hit || !shaderHit)
+                continue;
+            rows.push_back({c.name, QStringLiteral("t"), double(e.t), std::abs(double(results[i].a.y - e.t)),
+                triangleDistanceBound(e, floatEps), 0.0, 0.0, QStringLiteral("abs")});
+            double barycentricError = 0.0;
+            for (int k = 0; k < 3; ++k)
+                barycentricError = std::max(barycentricError, std::abs(double(results[i].b[k] - e.barycentric[k])));
+            rows.push_back({c.name, QStringLiteral("bary"), 0.0, barycentricError,
+                triangleBarycentricBound(e, floatEps), 0.0, 0.0, QStringLiteral("abs")});
+        }
+        checkTable("line_triangle_intersection (shader, float, watertight) against long double (the reference's "
+                   "triangles are tested by its own tests)",
+            rows);
+    }
+
+    void closedMeshesLeaveNoCrack()
+    {
+        // Rays aimed at points on every edge (its two vertices and seven points between)
+        // of closed meshes, from many directions outside and from inside: wherever exact
+        // arithmetic on the float ray hits one of the triangles that share the point, the
+        // shader hits one of them too. The meshes: an octahedron, an icosphere of 1 280
+        // triangles, and that icosphere of radius 3 at 6e3 from the origin.
+        struct Placed {
+            const char *name;
+            test::IndexedMesh mesh;
+            double radius;
+            glm::dvec3 center;
+        };
+        const std::vector<Placed> meshes = {{"octahedron", test::octahedron(), 1.0, {0.25, -0.5, -4}},
+            {"icosphere (1280)", test::icosphere(3), 1.0, {0.0, 0.0, -3.0}},
+            {"icosphere at 6e3", test::icosphere(3), 3.0, {4e3, -2e3, -4e3}}};
+        std::mt19937 random(13); // fixed seed
+        std::normal_distribution<double> gauss;
+        int totalRays = 0, totalExact = 0, totalCracks = 0;
+        for (const Placed &placed : meshes) {
+            std::vector<glm::vec3> vertices;
+            for (const glm::dvec3 &v : placed.mesh.vertices)
+                vertices.push_back(toFloat(placed.center + placed.radius * v));
+            // The triangles around each point: an edge's two, a vertex's whole fan.
+            std::map<int, std::vector<int>> fans;
+            std::map<std::pair<int, int>, std::vector<int>> edges;
+            for (int t = 0; t < int(placed.mesh.triangles.size()); ++t) {
+                const std::array<int, 3> &tri = placed.mesh.triangles[std::size_t(t)];
+                for (int k = 0; k < 3; ++k) {
+                    fans[tri[std::size_t(k)]].push_back(t);
+                    const int a = tri[std::size_t(k)], b = tri[std::size_t((k + 1) % 3)];
+                    edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+                }
+            }
+            struct Target {
+                glm::dvec3 point;
+                std::vector<int> triangles;
+            };
+            std::vector<Target> targets;
+            for (const auto &[edge, sharing] : edges) {
+                QCOMPARE(sharing.size(), std::size_t(2)); // closed: every edge has two triangles
+                const glm::dvec3 a(vertices[std::size_t(edge.first)]), b(vertices[std::size_t(edge.second)]);
+                for (int k = 1; k < 8; ++k)
+                    targets.push_back({a + (b - a) * (k / 8.0), sharing});
+            }
+            for (const auto &[vertex, fan] : fans)
+                targets.push_back({glm::dvec3(vertices[std::size_t(vertex)]), fan});
+            std::vector<TriangleCase> rays; // one per (ray, triangle it might hit)
+            std::vector<std::pair<std::size_t, std::size_t>> rayRanges;
+            for (const Target &target : targets) {
+                const glm::dvec3 outward = glm::normalize(target.point - placed.center);
+                for (int k = 0; k < 12; ++k) {
+                    glm::dvec3 origin;
+                    if (k < 8) { // from outside, 2 to 20 radii away, entering the mesh
+                        glm::dvec3 away;
+                        do
+                            away = glm::normalize(
+                                outward + 0.6 * glm::dvec3(gauss(random), gauss(random), gauss(random)));
+                        while (glm::dot(away, outward) < 0.3);
+                        origin = target.point + placed.radius * (2.0 + 18.0 * (k / 7.0)) * away;
+                    } else { // from inside, near the centre
+                        origin = placed.center
+                            + 0.3 * placed.radius * glm::dvec3(gauss(random), gauss(random), gauss(random)) / 3.0;
+                    }
+                    const std::size_t first = rays.size();
+                    for (int t : target.triangles) {
+                        const std::array<int, 3> &tri = placed.mesh.triangles[std::size_t(t)];
+                        rays.push_back({QString(), toFloat(origin), unit(target.point - origin),
+                            {vertices[std::size_t(tri[0])], vertices[std::size_t(tri[1])],
+                                vertices[std::size_t(tri[2])]}});
+                    }
+                    rayRanges.push_back({first, rays.size()});
+                }
+            }
+            std::vector<GpuCase> gpu;
+            gpu.reserve(rays.size());
+            for (const TriangleCase &c : rays)
+                gpu.push_back(gpuCase(TriangleKernel,
+                    {v4(c.origin), v4(c.direction), v4(c.vertices[0]), v4(c.vertices[1]), v4(c.vertices[2])}));
+            const std::vector<GpuResult> results = m_harness->run(gpu);
+            // A ray through the point goes into the (convex) mesh, or out of it, exactly when
+            // every triangle around the point faces it the same way (n.D of one sign); where
+            // they disagree the line only touches the mesh at a silhouette edge or vertex, one
+            // rounding from a miss either way, and lets nothing through (as a box's edges:
+            // boxEdgesLeaveNoCrack). Those are counted, not judged.
+            int exactHits = 0, touching = 0, cracks = 0;
+            for (const auto &[first, last] : rayRanges) {
+                bool exactHit = false, shaderHit = false, facesIn = true, facesOut = true;
+                for (std::size_t r = first; r < last; ++r) {
+                    QVERIFY(isFinite(results[r].a) && isFinite(results[r].b));
+                    const TriangleCase &c = rays[r];
+                    exactHit = exactHit || exactTriangleHit(c).hit;
+                    shaderHit = shaderHit || results[r].a.x != 0.0f;
+                    const RVec n = glm::cross(
+                        exact(c.vertices[1]) - exact(c.vertices[0]), exact(c.vertices[2]) - exact(c.vertices[0]));
+                    const Real facing = glm::dot(n, exact(c.direction));
+                    facesIn = facesIn && facing < 0;
+                    facesOut = facesOut && facing > 0;
+                }
+                const bool throughTheInside = facesIn || facesOut;
+                exactHits += exactHit ? 1 : 0;
+                touching += exactHit && !throughTheInside ? 1 : 0;
+                cracks += exactHit && throughTheInside && !shaderHit ? 1 : 0;
+            }
+            qInfo("%s: %zu triangles, %zu rays at %zu points on its edges and vertices (%zu ray-triangle tests), %d "
+                  "hitting it in exact arithmetic, %d of them only touching it, %d through a crack",
+                placed.name, placed.mesh.triangles.size(), rayRanges.size(), targets.size(), rays.size(), exactHits,
+                touching, cracks);
+            totalRays += int(rayRanges.size());
+            totalExact += exactHits - touching;
+            totalCracks += cracks;
+        }
+        qInfo("closed meshes: %d rays, %d going through the inside in exact arithmetic, %d cracks", totalRays,
+            totalExact, totalCracks);
+        // Most rays must go through the inside (else the test would test nothing).
+        QVERIFY(totalExact > totalRays * 9 / 10);
+        QCOMPARE(totalCracks, 0);
     }
 
     void boxSlabTestMatchesExactArithmetic()

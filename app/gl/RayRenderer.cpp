@@ -5,6 +5,7 @@
 #include "glcore/GlObjects.h"
 #include "glcore/GlProgram.h"
 #include "glcore/Readback.h"
+#include "scene/TracedTriangles.h"
 #include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
 #include "shader/ViewDefines.h"
@@ -29,6 +30,8 @@ enum HierarchyBinding : GLuint {
     HierarchySpheres,
     HierarchyPlanes,
     HierarchyBoxes,
+    HierarchyTriangles,
+    HierarchyTriangleShading,
     HierarchyBufferCount
 };
 
@@ -143,7 +146,7 @@ struct RayRenderer::GlState {
     std::array<GlBuffer, BlockCount> blocks {
         GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by BlockBinding
     std::array<GlBuffer, HierarchyBufferCount> hierarchy {
-        GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by HierarchyBinding
+        GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by HierarchyBinding
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
     GlBuffer queueOverflows {gl}; // glsl.frag's atomic counter queue_overflows
@@ -336,6 +339,8 @@ void RayRenderer::uploadGeometry()
         uploadStorage(gl, buffers[HierarchySpheres], hierarchy.spheres);
         uploadStorage(gl, buffers[HierarchyPlanes], hierarchy.planes);
         uploadStorage(gl, buffers[HierarchyBoxes], hierarchy.boxes);
+        uploadStorage(gl, buffers[HierarchyTriangles], hierarchy.triangles);
+        uploadStorage(gl, buffers[HierarchyTriangleShading], hierarchy.triangleShading);
     }
     uploadBlock(gl, blocks[Materials], Materials, packed.materials, gpuCapacity::materials);
     uploadBlock(gl, blocks[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
@@ -393,7 +398,7 @@ bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.glUniform3f(program.cameraForward, frame.forward.x, frame.forward.y, frame.forward.z);
     gl.glUniform1i(program.sphereCount, static_cast<int>(m_scene.spheres.size()));
     gl.glUniform1i(program.planeCount, static_cast<int>(m_scene.planes.size()));
-    gl.glUniform1i(program.boxCount, static_cast<int>(m_scene.boxes.size()));
+    gl.glUniform1i(program.boxCount, axisAlignedBoxCount(m_scene)); // the others are triangles
     gl.glUniform1i(program.lightCount, static_cast<int>(m_scene.lights.size()));
     const glm::vec3 ambient(m_scene.ambient);
     gl.glUniform3f(program.sceneAmbient, ambient.x, ambient.y, ambient.z);

@@ -29,9 +29,21 @@ void appendTexels(std::vector<glm::vec4> &texels, const Image &image)
         texels.emplace_back(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], 1.0f);
 }
 
-GpuBox packBox(const Box &box, const glm::dvec3 &origin)
+// An axis-aligned box with its number in the scene.
+GpuBox packBox(const Box &box, int index, const glm::dvec3 &origin)
 {
-    return {relative(box.min, origin, static_cast<float>(box.material)), relative(box.max, origin, 0.0f)};
+    return {relative(box.min, origin, static_cast<float>(box.material)),
+        relative(box.max, origin, static_cast<float>(index))}; // exact below 2^24
+}
+
+GpuTriangleShading packTriangleShading(const TracedTriangle &triangle)
+{
+    GpuTriangleShading shading {};
+    for (std::size_t k = 0; k < 3; ++k)
+        shading.normalU[k] = glm::vec4(glm::vec3(triangle.normals[k]), static_cast<float>(triangle.uvs[k].x));
+    shading.v = glm::vec4(static_cast<float>(triangle.uvs[0].y), static_cast<float>(triangle.uvs[1].y),
+        static_cast<float>(triangle.uvs[2].y), 0.0f);
+    return shading;
 }
 
 // x as a float no greater (down) or no less (up) than x - pad or x + pad.
@@ -62,6 +74,16 @@ GpuNode packNode(const HierarchyNode &node, const glm::dvec3 &origin)
 
 } // namespace
 
+GpuTriangle packTriangle(const TracedTriangle &triangle, const glm::dvec3 &origin, int shading)
+{
+    glm::vec3 a(triangle.vertices[0] - origin), b(triangle.vertices[1] - origin), c(triangle.vertices[2] - origin);
+    // The float vertices' cross product in double (exact enough to tell zero from not).
+    const glm::dvec3 area = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+    if (area == glm::dvec3(0.0))
+        b = c = a;
+    return {a, triangle.object, b, triangle.material, c, shading};
+}
+
 GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
 {
     return {relative(sphere.center, origin, static_cast<float>(sphere.radius)), glm::ivec4(sphere.material, 0, 0, 0)};
@@ -84,9 +106,15 @@ PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarch
         packed.planes.push_back(packPlane(scene.planes[static_cast<std::size_t>(index)], origin));
         packed.planes.back().width.w = static_cast<float>(index); // exact below 2^24
     }
-    for (int index : hierarchy.boxOrder) {
-        packed.boxes.push_back(packBox(scene.boxes[static_cast<std::size_t>(index)], origin));
-        packed.boxes.back().max.w = static_cast<float>(index);
+    for (int index : hierarchy.boxOrder)
+        packed.boxes.push_back(packBox(scene.boxes[static_cast<std::size_t>(index)], index, origin));
+    // The shading records in the same leaf order: triangle i's is record i.
+    packed.triangles.reserve(hierarchy.triangleOrder.size());
+    packed.triangleShading.reserve(hierarchy.triangleOrder.size());
+    for (int index : hierarchy.triangleOrder) {
+        const TracedTriangle &triangle = hierarchy.triangles[static_cast<std::size_t>(index)];
+        packed.triangles.push_back(packTriangle(triangle, origin, static_cast<int>(packed.triangleShading.size())));
+        packed.triangleShading.push_back(packTriangleShading(triangle));
     }
     return packed;
 }
@@ -103,8 +131,10 @@ PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds 
         packed.spheres.push_back(packSphere(scene.spheres[i], origin));
     for (std::size_t i = 0; objects.planes && i < scene.planes.size(); ++i)
         packed.planes.push_back(packPlane(scene.planes[i], origin));
-    for (std::size_t i = 0; objects.boxes && i < scene.boxes.size(); ++i)
-        packed.boxes.push_back(packBox(scene.boxes[i], origin));
+    for (std::size_t i = 0; objects.boxes && i < scene.boxes.size(); ++i) {
+        if (!tracedAsTriangles(scene.boxes[i]))
+            packed.boxes.push_back(packBox(scene.boxes[i], static_cast<int>(i), origin));
+    }
     for (const Light &l : scene.lights) {
         packed.lights.push_back({relative(l.position, origin, static_cast<float>(l.radius)),
             glm::vec4(glm::vec3(l.color), static_cast<float>(l.samples))});

@@ -71,6 +71,29 @@ static_assert(sizeof(GpuNode) == 32 && offsetof(GpuNode, skip) == 12 && offsetof
         && offsetof(GpuNode, leaf) == 28,
     "GpuNode std430");
 
+// A triangle as hierarchy.glsl's walk tests it (std430: each int fills its vec3's fourth
+// word): vertices relative to the camera, its object number (docs/views.md), material and
+// the index of its GpuTriangleShading, read once for the nearest hit after the walk.
+struct GpuTriangle {
+    glm::vec3 a;
+    int object;
+    glm::vec3 b;
+    int material;
+    glm::vec3 c;
+    int shading;
+};
+static_assert(sizeof(GpuTriangle) == 48 && offsetof(GpuTriangle, object) == 12 && offsetof(GpuTriangle, b) == 16
+        && offsetof(GpuTriangle, material) == 28 && offsetof(GpuTriangle, c) == 32
+        && offsetof(GpuTriangle, shading) == 44,
+    "GpuTriangle std430");
+// What only the hit triangle needs: the vertex normals (xyz) with the u of each vertex
+// (w), and the three v.
+struct GpuTriangleShading {
+    glm::vec4 normalU[3];
+    glm::vec4 v;
+};
+static_assert(sizeof(GpuTriangleShading) == 64 && offsetof(GpuTriangleShading, v) == 48, "GpuTriangleShading std430");
+
 struct PackedScene {
     std::vector<GpuMaterial> materials;
     std::vector<GpuSphere> spheres;
@@ -85,18 +108,25 @@ struct PackedScene {
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds objects = {});
 // One sphere as packScene and packHierarchy pack it: a moving sphere is re-packed alone.
 GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin);
+// One triangle relative to origin, shifted in double then rounded once per coordinate. A
+// triangle that float rounding makes degenerate (its float vertices collinear) comes out
+// as a point (all three at its first vertex), which the watertight test never hits (its
+// edge functions are exactly 0: raytrace_shaders/triangles.glsl).
+GpuTriangle packTriangle(const TracedTriangle &triangle, const glm::dvec3 &origin, int shading);
 
 // The hierarchy's nodes and the objects in leaf order (hierarchy.glsl's buffers),
 // relative to origin like packScene's. A node's float bounds contain its float objects:
 // each bound is rounded outward from double and widened by 2^-20 of the node's largest
 // coordinate, far above the rounding of the objects' float coordinates and of the slab test.
 // The objects carry their number in the scene (for the object-id view): a sphere's
-// materialIndex.y, a plane's width.w, a box's max.w.
+// materialIndex.y, a plane's width.w, a box's max.w, a triangle's object.
 struct PackedHierarchy {
     std::vector<GpuNode> nodes; // directionOctants layouts of the hierarchy's nodes, in octant order
     std::vector<GpuSphere> spheres;
     std::vector<GpuPlane> planes;
     std::vector<GpuBox> boxes;
+    std::vector<GpuTriangle> triangles;
+    std::vector<GpuTriangleShading> triangleShading; // triangles[i].shading's
 };
 PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin);
 

@@ -28,8 +28,18 @@ Bounds boxBounds(const Box &box)
     return b;
 }
 
+Bounds triangleBounds(const TracedTriangle &triangle)
+{
+    Bounds b;
+    for (const glm::dvec3 &vertex : triangle.vertices)
+        b.grow(vertex);
+    return b;
+}
+
 namespace {
 
+// Appends the subtree over objects' bounds (of the given kind) and returns its leaf order:
+// leaf position -> index into objects.
 template<typename Object>
 std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> &objects,
     Bounds (*boundsOf)(const Object &), PrimitiveKind kind, int leafSize)
@@ -74,8 +84,23 @@ SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int le
         hierarchy.sphereOrder = appendSubtree(hierarchy, scene.spheres, sphereBounds, PrimitiveKind::Sphere, leafSize);
     if (kinds.planes)
         hierarchy.planeOrder = appendSubtree(hierarchy, scene.planes, planeBounds, PrimitiveKind::Plane, leafSize);
-    if (kinds.boxes)
-        hierarchy.boxOrder = appendSubtree(hierarchy, scene.boxes, boxBounds, PrimitiveKind::Box, leafSize);
+    if (kinds.boxes) {
+        // The axis-aligned boxes only; their order maps back to scene.boxes.
+        std::vector<Box> axisAligned;
+        std::vector<int> sceneIndex;
+        for (std::size_t b = 0; b < scene.boxes.size(); ++b) {
+            if (!tracedAsTriangles(scene.boxes[b])) {
+                axisAligned.push_back(scene.boxes[b]);
+                sceneIndex.push_back(static_cast<int>(b));
+            }
+        }
+        hierarchy.boxOrder = appendSubtree(hierarchy, axisAligned, boxBounds, PrimitiveKind::Box, leafSize);
+        for (int &index : hierarchy.boxOrder)
+            index = sceneIndex[static_cast<std::size_t>(index)];
+    }
+    hierarchy.triangles = tracedTriangles(scene);
+    hierarchy.triangleOrder
+        = appendSubtree(hierarchy, hierarchy.triangles, triangleBounds, PrimitiveKind::Triangle, leafSize);
     layOutOctants(hierarchy);
     return hierarchy;
 }
@@ -96,6 +121,10 @@ Bounds leafBounds(const HierarchyNode &leaf, const SceneHierarchy &hierarchy, co
             break;
         case PrimitiveKind::Box:
             bounds.grow(boxBounds(scene.boxes.at(static_cast<std::size_t>(hierarchy.boxOrder.at(position)))));
+            break;
+        case PrimitiveKind::Triangle:
+            bounds.grow(
+                triangleBounds(hierarchy.triangles.at(static_cast<std::size_t>(hierarchy.triangleOrder.at(position)))));
             break;
         }
     }

@@ -12,9 +12,9 @@ namespace rt {
 enum class FrameView {
     Shaded, // the picture
     Heatmap, // per pixel: R queue rays traced (primary, reflected, refracted), G shadow rays, B their sum
-    Normals, // the outward geometric normal at the pixel centre's first hit, raw in [-1, 1]; (0, 0, 0) on a miss
+    Normals, // the outward (shading) normal at the pixel centre's first hit, raw in [-1, 1]; (0, 0, 0) on a miss
     Depth, // the distance along the pixel centre's unit primary ray to its first hit; 0 on a miss
-    ObjectId, // 1 + the hit object's index (spheres, then planes, then boxes, in file order); 0 on a miss
+    ObjectId, // 1 + the hit object's index (spheres, planes, boxes, then meshes, in file order); 0 on a miss
 };
 
 // The names of --view and of the docs: "shaded", "heatmap", "normals", "depth", "id".

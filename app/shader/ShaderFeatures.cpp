@@ -1,5 +1,6 @@
 #include "shader/ShaderFeatures.h"
 
+#include "scene/TracedTriangles.h"
 #include "shader/ShaderCapacities.h"
 
 #include <algorithm>
@@ -23,10 +24,33 @@ template<typename Objects> bool anyTextured(const Scene &scene, const Objects &o
     });
 }
 
-// More objects of a kind than the crossover (or than the brute-force loops hold).
-template<typename Objects> bool needsHierarchy(const Objects &objects, int loopCapacity)
+// Whether some triangle the GPU traces (docs/tracing-conventions.md, "Triangles") has a
+// textured material: a mesh's or a box's with a transform.
+bool anyTexturedTriangle(const Scene &scene)
 {
-    return objects.size() > static_cast<std::size_t>(std::min(hierarchyCrossoverObjects, loopCapacity));
+    const auto textured = [&scene](int material) {
+        const auto index = static_cast<std::size_t>(material);
+        return index < scene.materials.size() && scene.materials[index].texture >= 0;
+    };
+    return std::any_of(scene.meshes.begin(), scene.meshes.end(),
+               [&](const Mesh &mesh) { return mesh.triangleCount > 0 && textured(mesh.material); })
+        || std::any_of(scene.boxes.begin(), scene.boxes.end(),
+            [&](const Box &box) { return tracedAsTriangles(box) && textured(box.material); });
+}
+
+// The axis-aligned boxes: the slab test's (a box with a transform is twelve triangles).
+std::vector<Box> axisAlignedBoxes(const Scene &scene)
+{
+    std::vector<Box> boxes;
+    std::copy_if(scene.boxes.begin(), scene.boxes.end(), std::back_inserter(boxes),
+        [](const Box &box) { return !tracedAsTriangles(box); });
+    return boxes;
+}
+
+// More objects of a kind than the crossover (or than the brute-force loops hold).
+bool needsHierarchy(std::size_t objects, int loopCapacity)
+{
+    return objects > static_cast<std::size_t>(std::min(hierarchyCrossoverObjects, loopCapacity));
 }
 
 bool phong(const Scene &scene)
@@ -52,7 +76,12 @@ const FeatureRow featureTable[] = {
     {&ShaderFeatures::planes, "planes", "FEATURE_PLANES",
         [](const Scene &s, const ShaderFeatures &) { return !s.planes.empty(); }, true},
     {&ShaderFeatures::boxes, "boxes", "FEATURE_BOXES",
-        [](const Scene &s, const ShaderFeatures &) { return !s.boxes.empty(); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return axisAlignedBoxCount(s) > 0; }, true},
+    // Not in the baseline: a scene without triangles gets the program it had before they
+    // existed, unspecialised too (the shading normal and the triangle walk would cost every
+    // pixel and change nothing); a scene with them has them in both.
+    {&ShaderFeatures::triangles, "triangles", "FEATURE_TRIANGLES",
+        [](const Scene &s, const ShaderFeatures &) { return hasTracedTriangles(s); }, false},
     {&ShaderFeatures::local, "local_shading", "FEATURE_LOCAL",
         [](const Scene &s, const ShaderFeatures &) {
             return anyMaterial(s, [](const Material &m) { return m.phongFactor > 0.0; });
@@ -86,22 +115,36 @@ const FeatureRow featureTable[] = {
     {&ShaderFeatures::planeTextures, "plane_textures", "FEATURE_PLANE_TEXTURES",
         [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.planes); }, true},
     {&ShaderFeatures::boxTextures, "box_textures", "FEATURE_BOX_TEXTURES",
-        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.boxes); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, axisAlignedBoxes(s)); }, true},
+    {&ShaderFeatures::triangleTextures, "triangle_textures", "FEATURE_TRIANGLE_TEXTURES",
+        [](const Scene &s, const ShaderFeatures &f) { return f.triangles && anyTexturedTriangle(s); }, false},
     {&ShaderFeatures::textures, "textures", "FEATURE_TEXTURES",
-        [](const Scene &, const ShaderFeatures &f) { return f.sphereTextures || f.planeTextures || f.boxTextures; },
+        [](const Scene &, const ShaderFeatures &f) {
+            return f.sphereTextures || f.planeTextures || f.boxTextures || f.triangleTextures;
+        },
         true},
     {&ShaderFeatures::skybox, "skybox", "FEATURE_SKYBOX",
         [](const Scene &s, const ShaderFeatures &) { return s.skybox.has_value(); }, true},
     {&ShaderFeatures::supersampling, "supersampling", "FEATURE_SUPERSAMPLING",
         [](const Scene &s, const ShaderFeatures &) { return s.render.samplesPerPixel > 1; }, true},
     {&ShaderFeatures::sphereHierarchy, "sphere_hierarchy", "HIERARCHY_SPHERES",
-        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.spheres, gpuCapacity::spheres); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.spheres.size(), gpuCapacity::spheres); },
+        true},
     {&ShaderFeatures::planeHierarchy, "plane_hierarchy", "HIERARCHY_PLANES",
-        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.planes, gpuCapacity::planes); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.planes.size(), gpuCapacity::planes); },
+        true},
     {&ShaderFeatures::boxHierarchy, "box_hierarchy", "HIERARCHY_BOXES",
-        [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.boxes, gpuCapacity::boxes); }, true},
+        [](const Scene &s, const ShaderFeatures &) {
+            return needsHierarchy(static_cast<std::size_t>(axisAlignedBoxCount(s)), gpuCapacity::boxes);
+        },
+        true},
+    // Triangles have no brute-force loop: always found through the hierarchy.
+    {&ShaderFeatures::triangleHierarchy, "triangle_hierarchy", "HIERARCHY_TRIANGLES",
+        [](const Scene &, const ShaderFeatures &f) { return f.triangles; }, false},
     {&ShaderFeatures::hierarchy, "hierarchy", "FEATURE_HIERARCHY",
-        [](const Scene &, const ShaderFeatures &f) { return f.sphereHierarchy || f.planeHierarchy || f.boxHierarchy; },
+        [](const Scene &, const ShaderFeatures &f) {
+            return f.sphereHierarchy || f.planeHierarchy || f.boxHierarchy || f.triangleHierarchy;
+        },
         true},
     {&ShaderFeatures::phongShading, "phong_only", "SHADING_PHONG",
         [](const Scene &s, const ShaderFeatures &) { return phong(s); }, false},
@@ -161,7 +204,7 @@ ShaderFeatures featuresFor(const Scene &scene)
     // A kind in the hierarchy has no count compiled in: one program serves every size.
     f.sphereCount = f.sphereHierarchy ? -1 : static_cast<int>(scene.spheres.size());
     f.planeCount = f.planeHierarchy ? -1 : static_cast<int>(scene.planes.size());
-    f.boxCount = f.boxHierarchy ? -1 : static_cast<int>(scene.boxes.size());
+    f.boxCount = f.boxHierarchy ? -1 : axisAlignedBoxCount(scene);
     f.lightCount = static_cast<int>(scene.lights.size());
     return f;
 }

@@ -25,14 +25,15 @@ constexpr int hierarchyCrossoverObjects = 48;
 struct ShaderFeatures {
     bool spheres = false;
     bool planes = false; // free planes
-    bool boxes = false;
+    bool boxes = false; // axis-aligned boxes (the slab test)
+    bool triangles = false; // meshes' triangles or boxes with a transform (always in the hierarchy)
     bool local = false; // some material has phong_factor > 0
     bool shadows = false; // local shading with lights and ray-traced shading
     bool softShadows = false; // some light with radius > 0 (sampled on its disc, even once)
     bool transport = false; // some material has phong_factor < 1: the ray queue
     bool refraction = false; // ... with eta > 0
     bool textures = false; // some object's material has a texture; by kind of object:
-    bool sphereTextures = false, planeTextures = false, boxTextures = false;
+    bool sphereTextures = false, planeTextures = false, boxTextures = false, triangleTextures = false;
     bool skybox = false;
     bool supersampling = false; // samples_per_pixel > 1
     bool phongShading = false; // render.shading "phong"
@@ -40,7 +41,7 @@ struct ShaderFeatures {
     // for the kinds with more objects than hierarchyCrossoverObjects (the rest keep the
     // brute-force loops); `hierarchy` when any kind is in it.
     bool hierarchy = false;
-    bool sphereHierarchy = false, planeHierarchy = false, boxHierarchy = false;
+    bool sphereHierarchy = false, planeHierarchy = false, boxHierarchy = false, triangleHierarchy = false;
     // QMAX, the queue entries compiled in. The scene's queue_size is the contract's
     // capacity; the specialised shader starts with at most initialQueueEntries, and the
     // renderer doubles them while some pixel wants more (the queue's cost grows with its
