@@ -16,6 +16,8 @@ option(RT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test LinguistTools)
 find_package(glm CONFIG REQUIRED)
+# Wavefront OBJ meshes (app/scene/ObjFile), in double precision: tinyobjloader_double.
+find_package(tinyobjloader CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

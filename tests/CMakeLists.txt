@@ -29,6 +29,8 @@ rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader
 
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
+# the OBJ files of its meshes (app/scene/ObjFile)
+rt_add_test(test_obj_file SOURCES test_obj_file.cpp LIBS rt_scene)
 
 # --- the CPU reference tracer (app/reference): intersections, optics, lookups, light sampling, the tracer
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)

@@ -138,7 +138,7 @@ struct Box {
     glm::dvec3 min {0.0};
     glm::dvec3 max {1.0};
     int material = 0;
-    std::optional<Transform> transform; // empty: axis-aligned in world coordinates
+    std::optional<Transform> transform {}; // empty: axis-aligned in world coordinates
 };
 
 // One triangle of a mesh, in world coordinates (the loader applies the mesh's transform).
@@ -147,10 +147,10 @@ struct Box {
 // that true under a mirroring transform (it swaps v1 and v2) and drops triangles of zero
 // area, so every Triangle has a geometric normal.
 struct Triangle {
-    std::array<glm::dvec3, 3> vertices;
+    std::array<glm::dvec3, 3> vertices {};
     // Unit vertex normals in world coordinates, for smooth shading: the file's where the
     // face gives one at each of its corners, else the geometric normal at all three (flat).
-    std::array<glm::dvec3, 3> normals;
+    std::array<glm::dvec3, 3> normals {};
     // Texture coordinates at the vertices: the file's where the face gives them at each of
     // its corners, else (0, 0), (1, 0), (0, 1) (so u, v are the barycentric coordinates).
     std::array<glm::dvec2, 3> uvs {glm::dvec2(0.0, 0.0), glm::dvec2(1.0, 0.0), glm::dvec2(0.0, 1.0)};

@@ -1,6 +1,7 @@
 #include "scene/SceneLoader.h"
 
 #include "image/ImageFile.h"
+#include "scene/ObjFile.h"
 #include "scene/RenderSettingRanges.h"
 #include "skybox/SkyboxLoader.h"
 
@@ -12,6 +13,7 @@
 #include <QJsonObject>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -306,6 +308,56 @@ std::optional<std::pair<std::string, std::string>> findStructureProblem(const QB
     return std::nullopt;
 }
 
+// The sine and cosine of an angle in degrees, exact at multiples of 90 degrees (a box turned
+// by 90 degrees stays exactly axis-aligned): the angle is reduced to its nearest quarter turn
+// and a rest within 45 degrees of it, and only the rest goes through sin and cos.
+std::pair<double, double> sinCosDegrees(double degrees)
+{
+    constexpr double radiansPerDegree = 3.14159265358979323846 / 180.0;
+    const double turn = std::remainder(degrees, 360.0); // in [-180, 180], exactly
+    const double quarters = std::nearbyint(turn / 90.0);
+    const double rest = (turn - 90.0 * quarters) * radiansPerDegree;
+    const double s = std::sin(rest), c = std::cos(rest);
+    switch (static_cast<int>(quarters) & 3) {
+    case 0:
+        return {s, c};
+    case 1: // rest + 90 degrees
+        return {c, -s};
+    case 2: // rest + 180 degrees
+        return {-s, -c};
+    default: // rest - 90 degrees
+        return {-c, s};
+    }
+}
+
+// Rotations counter-clockwise looking down an axis towards the origin (glm's matrices are
+// built column by column).
+glm::dmat3 rotationX(double degrees)
+{
+    const auto [s, c] = sinCosDegrees(degrees);
+    return glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, c, s), glm::dvec3(0, -s, c));
+}
+glm::dmat3 rotationY(double degrees)
+{
+    const auto [s, c] = sinCosDegrees(degrees);
+    return glm::dmat3(glm::dvec3(c, 0, -s), glm::dvec3(0, 1, 0), glm::dvec3(s, 0, c));
+}
+glm::dmat3 rotationZ(double degrees)
+{
+    const auto [s, c] = sinCosDegrees(degrees);
+    return glm::dmat3(glm::dvec3(c, s, 0), glm::dvec3(-s, c, 0), glm::dvec3(0, 0, 1));
+}
+
+bool isFinite(const glm::dvec3 &v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// The smallest |det| a transform's 3x3 part may have, relative to the product of its
+// columns' lengths (scene format, "Transforms"): below it the map all but flattens the
+// object to a plane or a line.
+constexpr double minRelativeDeterminant = 1e-12;
+
 // A bouncing ball's largest restitution below 1 (see readBounce).
 constexpr double maxDampedRestitution = 0.999;
 // The window's keys 1 to 9 choose among a sphere's key_materials.
@@ -337,6 +389,13 @@ private:
         QString file;
         std::string path;
     };
+    // A mesh whose keys have been read; its OBJ file is read once every cheap check has passed.
+    struct PendingMesh {
+        Mesh mesh;
+        QString file;
+        std::string path; // meshes[i]
+        bool hasTransform = false;
+    };
 
     [[noreturn]] void fail(const std::string &path, const std::string &problem) const
     {
@@ -367,10 +426,17 @@ private:
     std::vector<int> readKeyMaterials(const QJsonValue &value, const std::string &path) const;
     Plane readPlane(const QJsonValue &value, const std::string &path) const;
     Box readBox(const QJsonValue &value, const std::string &path) const;
+    Transform readTransform(const QJsonValue &value, const std::string &path) const;
+    glm::dvec3 readScale(const QJsonValue &value, const std::string &path) const;
+    Transform readMatrix(const QJsonValue &value, const std::string &path) const;
+    void checkInvertible(const Transform &transform, const std::string &path) const;
+    void readMesh(const QJsonValue &value, const std::string &path);
     RenderSettings readRender(const QJsonValue &value, const std::string &path) const;
     void checkExtra(const QJsonValue &value, const std::string &path) const;
     std::optional<QString> readSkyboxName(const QJsonObject &root) const;
     std::vector<Image> loadTextures(std::vector<Material> &materials);
+    void loadMeshes(Scene &scene);
+    void appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &mesh) const;
 
     std::string m_file;
     std::string m_baseDir;
@@ -379,6 +445,7 @@ private:
     std::map<QString, int> m_materialIndex;
     std::vector<QString> m_materialNames;
     std::vector<PendingTexture> m_textures;
+    std::vector<PendingMesh> m_meshes;
 };
 
 QJsonObject SceneReader::parseDocument(const QByteArray &json) const
@@ -709,7 +776,7 @@ Plane SceneReader::readPlane(const QJsonValue &value, const std::string &path) c
 Box SceneReader::readBox(const QJsonValue &value, const std::string &path) const
 {
     const QJsonObject o = object(value, path);
-    checkKeys(o, path, {"min", "max", "material"});
+    checkKeys(o, path, {"min", "max", "material", "transform"});
     Box b;
     b.min = vector3(required(o, "min", path), memberPath(path, "min"));
     b.max = vector3(required(o, "max", path), memberPath(path, "max"));
@@ -720,7 +787,133 @@ Box SceneReader::readBox(const QJsonValue &value, const std::string &path) const
                     + formatNumber(b.max[axis]));
     }
     b.material = materialIndex(o, path);
+    if (o.contains("transform")) {
+        const std::string transformPath = memberPath(path, "transform");
+        b.transform = readTransform(o.value("transform"), transformPath);
+        // As a plane's sides must be: the placed faces in the finite doubles, with an area.
+        for (const Plane &face : boxFaces(b)) {
+            const double area = glm::length(glm::cross(face.width, face.height));
+            if (!isFinite(face.point) || !(area > 0.0) || !std::isfinite(area))
+                fail(transformPath, "places the box's faces outside what a double holds (too large or too small)");
+        }
+    }
     return b;
+}
+
+// scale, rotate and translate (world = T Rz Ry Rx S own), or matrix alone.
+Transform SceneReader::readTransform(const QJsonValue &value, const std::string &path) const
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"matrix", "rotate", "scale", "translate"});
+    if (o.contains("matrix")) {
+        for (const char *other : {"rotate", "scale", "translate"}) {
+            if (o.contains(QLatin1String(other)))
+                fail(memberPath(path, QLatin1String(other)),
+                    "cannot be combined with matrix (give either matrix alone, or scale, rotate and translate)");
+        }
+        const std::string matrixPath = memberPath(path, "matrix");
+        const Transform t = readMatrix(o.value("matrix"), matrixPath);
+        checkInvertible(t, matrixPath);
+        return t;
+    }
+    Transform t;
+    const glm::dvec3 scale
+        = o.contains("scale") ? readScale(o.value("scale"), memberPath(path, "scale")) : glm::dvec3(1.0);
+    const glm::dvec3 angles
+        = o.contains("rotate") ? vector3(o.value("rotate"), memberPath(path, "rotate")) : glm::dvec3(0.0);
+    if (o.contains("translate"))
+        t.translation = vector3(o.value("translate"), memberPath(path, "translate"));
+    const glm::dmat3 scaling(glm::dvec3(scale.x, 0, 0), glm::dvec3(0, scale.y, 0), glm::dvec3(0, 0, scale.z));
+    t.linear = rotationZ(angles.z) * rotationY(angles.y) * rotationX(angles.x) * scaling;
+    checkInvertible(t, path);
+    return t;
+}
+
+glm::dvec3 SceneReader::readScale(const QJsonValue &value, const std::string &path) const
+{
+    if (value.isDouble()) {
+        const double s = number(value, path);
+        if (!(s > 0.0))
+            fail(path, "must be > 0 (a vector of three scales may mirror), got " + formatNumber(s));
+        return glm::dvec3(s);
+    }
+    if (!value.isArray())
+        fail(path, "must be a number > 0 or an array of 3 non-zero numbers, got " + describe(value));
+    const glm::dvec3 s = vector3(value, path);
+    for (int axis = 0; axis < 3; ++axis) {
+        if (s[axis] == 0.0)
+            fail(elementPath(path, axis), "must not be 0 (it would flatten the object)");
+    }
+    return s;
+}
+
+// 16 numbers, the 4x4 matrix row after row; the last row 0 0 0 1.
+Transform SceneReader::readMatrix(const QJsonValue &value, const std::string &path) const
+{
+    constexpr int size = 16;
+    if (!value.isArray() || value.toArray().size() != size) {
+        const std::string got
+            = value.isArray() ? "an array of " + std::to_string(value.toArray().size()) + " elements" : describe(value);
+        fail(path, "must be an array of 16 numbers (the 4x4 matrix row after row), got " + got);
+    }
+    const QJsonArray array = value.toArray();
+    double m[size];
+    for (int i = 0; i < size; ++i)
+        m[i] = number(array[i], elementPath(path, i));
+    const double affineRow[4] = {0.0, 0.0, 0.0, 1.0};
+    for (int column = 0; column < 4; ++column) {
+        if (m[12 + column] != affineRow[column])
+            fail(elementPath(path, 12 + column),
+                "must be " + formatNumber(affineRow[column]) + ": the last row is 0 0 0 1 (an affine map), got "
+                    + formatNumber(m[12 + column]));
+    }
+    Transform t;
+    for (int row = 0; row < 3; ++row) {
+        for (int column = 0; column < 3; ++column)
+            t.linear[column][row] = m[4 * row + column];
+        t.translation[row] = m[4 * row + 3];
+    }
+    return t;
+}
+
+void SceneReader::checkInvertible(const Transform &transform, const std::string &path) const
+{
+    const glm::dmat3 &m = transform.linear;
+    // |det| / (|c0| |c1| |c2|) is the determinant of the unit columns: no overflow or
+    // underflow however large or small the scale.
+    const auto c0 = direction(m[0]), c1 = direction(m[1]), c2 = direction(m[2]);
+    const double relative = c0 && c1 && c2 ? std::abs(glm::determinant(glm::dmat3(*c0, *c1, *c2))) : 0.0;
+    if (!(relative >= minRelativeDeterminant))
+        fail(path,
+            "must be invertible: |det| is " + formatNumber(relative)
+                + " times the product of its columns' lengths, below 1e-12 (it flattens the object)");
+    // The tracers carry normals by the inverse: it must exist in double precision too.
+    const glm::dmat3 inverse = glm::inverse(m);
+    const double det = glm::determinant(m);
+    bool finite = std::isfinite(det) && det != 0.0;
+    for (int column = 0; column < 3; ++column)
+        finite = finite && isFinite(inverse[column]);
+    if (!finite)
+        fail(path, "its determinant or inverse is not finite as a double (a scale too large or too small)");
+}
+
+void SceneReader::readMesh(const QJsonValue &value, const std::string &path)
+{
+    const QJsonObject o = object(value, path);
+    checkKeys(o, path, {"file", "material", "transform"});
+    PendingMesh pending;
+    pending.path = path;
+    const std::string filePath = memberPath(path, "file");
+    pending.file = text(required(o, "file", path), filePath);
+    if (pending.file.isEmpty())
+        fail(filePath, "must name an OBJ file, got an empty string");
+    pending.mesh.file = pending.file.toStdString();
+    pending.mesh.material = materialIndex(o, path);
+    if (o.contains("transform")) {
+        pending.mesh.transform = readTransform(o.value("transform"), memberPath(path, "transform"));
+        pending.hasTransform = true;
+    }
+    m_meshes.push_back(std::move(pending));
 }
 
 RenderSettings SceneReader::readRender(const QJsonValue &value, const std::string &path) const
@@ -785,6 +978,121 @@ std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials)
     return textures;
 }
 
+// Each distinct OBJ file is read once (and its bytes charged once); every mesh naming it
+// adds its triangles, placed by its own transform.
+void SceneReader::loadMeshes(Scene &scene)
+{
+    std::map<QString, ObjMesh> objOfFile; // canonical path -> the file, read
+    long long bytes = 0;
+    for (const PendingMesh &pending : m_meshes) {
+        const std::string filePath = memberPath(pending.path, "file");
+        const std::string name = printable(pending.file);
+        const QFileInfo info(QDir(QString::fromStdString(m_baseDir)).filePath(pending.file));
+        if (!info.exists())
+            fail(filePath, name + ": no such file (looked for " + info.filePath().toStdString() + ")");
+        // A FIFO or device would block or never end: only plain files are meshes.
+        if (!info.isFile())
+            fail(filePath, name + ": not a regular file");
+        const int triangleRoom = limits::maxTriangles - static_cast<int>(scene.triangles.size());
+        const QString key = info.canonicalFilePath();
+        auto it = objOfFile.find(key);
+        if (it == objOfFile.end()) {
+            if (bytes + info.size() > limits::maxSceneMeshFileBytes)
+                fail(filePath,
+                    name + ": its " + std::to_string(info.size()) + " bytes bring the scene's OBJ files to "
+                        + std::to_string(bytes + info.size()) + " bytes, more than the limit of "
+                        + std::to_string(limits::maxSceneMeshFileBytes));
+            try {
+                ObjMesh obj
+                    = readObjFile(info.filePath().toStdString(), limits::maxSceneMeshFileBytes - bytes, triangleRoom);
+                it = objOfFile.emplace(key, std::move(obj)).first;
+            } catch (const ObjError &e) {
+                fail(filePath, name + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " + e.what());
+            }
+            bytes += info.size();
+        } else if (it->second.triangles.size() > static_cast<std::size_t>(triangleRoom)) {
+            fail(filePath,
+                name + ": the scene's meshes have more than " + std::to_string(limits::maxTriangles)
+                    + " triangles together (the program's limit)");
+        }
+        Mesh mesh = pending.mesh;
+        mesh.firstTriangle = static_cast<int>(scene.triangles.size());
+        appendTriangles(scene, it->second, pending);
+        mesh.triangleCount = static_cast<int>(scene.triangles.size()) - mesh.firstTriangle;
+        scene.meshes.push_back(std::move(mesh));
+    }
+}
+
+// The file's triangles in the world: the transform applied, turned around where it mirrors
+// (so that outward stays outward), zero-area ones dropped, normals and uvs filled in.
+void SceneReader::appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &pending) const
+{
+    const std::string filePath = memberPath(pending.path, "file");
+    const std::string transformPath = memberPath(pending.path, "transform");
+    const std::string name = printable(pending.file);
+    const Transform &transform = pending.mesh.transform;
+    const bool mirrored = mirrors(transform);
+    const int meshIndex = static_cast<int>(scene.meshes.size());
+
+    std::vector<glm::dvec3> positions;
+    positions.reserve(obj.positions.size());
+    for (const glm::dvec3 &p : obj.positions)
+        positions.push_back(transformPoint(transform, p));
+    std::vector<glm::dvec3> normals;
+    normals.reserve(obj.normals.size());
+    for (const glm::dvec3 &n : obj.normals) {
+        // The file's normals are finite and not zero (ObjFile), so they have a direction.
+        normals.push_back(transformNormal(transform, *direction(n)));
+        if (!isFinite(normals.back()))
+            fail(
+                transformPath, "takes " + name + "'s vertex normals outside what a double holds (too extreme a scale)");
+    }
+
+    // Grown by doubling, not to the exact size: a scene of many meshes would copy the ones
+    // before each time.
+    const std::size_t needed = scene.triangles.size() + obj.triangles.size();
+    if (scene.triangles.capacity() < needed)
+        scene.triangles.reserve(std::max(needed, 2 * scene.triangles.capacity()));
+    const std::size_t first = scene.triangles.size();
+    for (const ObjTriangle &objTriangle : obj.triangles) {
+        std::array<ObjCorner, 3> corners = objTriangle.corners;
+        if (mirrored)
+            std::swap(corners[1], corners[2]);
+        Triangle triangle;
+        for (int k = 0; k < 3; ++k)
+            triangle.vertices[k] = positions[static_cast<std::size_t>(corners[k].position)];
+        const glm::dvec3 cross
+            = glm::cross(triangle.vertices[1] - triangle.vertices[0], triangle.vertices[2] - triangle.vertices[0]);
+        const double length = glm::length(cross);
+        if (!std::isfinite(length)) {
+            const std::string at = name + ":" + std::to_string(objTriangle.line) + ": ";
+            for (const glm::dvec3 &v : triangle.vertices) {
+                if (!isFinite(v))
+                    fail(transformPath, at + "takes this face outside what a double holds");
+            }
+            fail(filePath, at + "the face is too large for double precision (its edges' cross product overflows)");
+        }
+        // Zero area in double precision (also where |cross|^2 underflows): no normal, and
+        // no ray can hit it.
+        if (!(length > 0.0))
+            continue;
+        const glm::dvec3 geometricNormal = cross / length;
+        const bool smooth = corners[0].normal >= 0 && corners[1].normal >= 0 && corners[2].normal >= 0;
+        const bool mapped = corners[0].uv >= 0 && corners[1].uv >= 0 && corners[2].uv >= 0;
+        for (int k = 0; k < 3; ++k) {
+            triangle.normals[k] = smooth ? normals[static_cast<std::size_t>(corners[k].normal)] : geometricNormal;
+            if (mapped)
+                triangle.uvs[k] = obj.uvs[static_cast<std::size_t>(corners[k].uv)];
+        }
+        triangle.mesh = meshIndex;
+        scene.triangles.push_back(triangle);
+    }
+    if (scene.triangles.size() == first)
+        fail(filePath,
+            name + ": every face has zero area" + (pending.hasTransform ? " (after the transform)" : "")
+                + ": nothing to draw");
+}
+
 std::optional<QString> SceneReader::readSkyboxName(const QJsonObject &root) const
 {
     const QJsonValue value = root.value("skybox");
@@ -819,7 +1127,8 @@ Scene SceneReader::read(const QByteArray &json)
     const QJsonObject root = parseDocument(json);
     readVersion(root);
     checkKeys(root, "",
-        {"version", "camera", "skybox", "ambient", "lights", "materials", "spheres", "planes", "boxes", "render"});
+        {"version", "camera", "skybox", "ambient", "lights", "materials", "spheres", "planes", "boxes", "meshes",
+            "render"});
 
     Scene scene;
     scene.fileName = m_file;
@@ -869,9 +1178,14 @@ Scene SceneReader::read(const QByteArray &json)
     const QJsonArray boxes = list(root, "boxes", limits::maxBoxes, "boxes");
     for (int i = 0; i < boxes.size(); ++i)
         scene.boxes.push_back(readBox(boxes[i], elementPath("boxes", i)));
+    const QJsonArray meshes = list(root, "meshes", limits::maxMeshes, "meshes");
+    for (int i = 0; i < meshes.size(); ++i)
+        readMesh(meshes[i], elementPath("meshes", i));
     if (root.contains("render"))
         scene.render = readRender(root.value("render"), "render");
 
+    // The files, after every cheap check: the meshes' OBJ files, the textures, the skybox.
+    loadMeshes(scene);
     scene.textures = loadTextures(scene.materials);
     if (skyboxName)
         scene.skybox = loadSkybox(*skyboxName);
