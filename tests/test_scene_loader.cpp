@@ -1,10 +1,13 @@
 // Tests for app/scene's SceneLoader: every refusal of the table tests/data/bad_scenes/cases.json
 // (shared with the CLI test) names its path and problem; a valid scene fills every field and
-// every default of the contract; "extra" is ignored; the sample scenes load.
+// every default of the contract; "extra" is ignored; transforms are the contract's matrices;
+// meshes become world triangles (mirrors kept outward, zero-area faces dropped) within their
+// limits; the sample scenes load.
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -12,6 +15,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
 #include <optional>
 
 using namespace rt;
@@ -50,6 +56,13 @@ QByteArray minimalScene(const QByteArray &more = {})
         "camera": { "position": [0, 1, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45 },
         "materials": { "red": { "phong_factor": 1, "eta": 0 } })"
         + (more.isEmpty() ? QByteArray() : ", " + more) + " }";
+}
+
+void writeFile(const QString &path, const QByteArray &content)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(content) != content.size())
+        qFatal("cannot write %s", qPrintable(path));
 }
 
 QJsonArray badSceneCases()
@@ -402,6 +415,248 @@ private slots:
                         QStringLiteral("has %1 %2, more than the limit of %3").arg(limit + 1).arg(kind).arg(limit)),
                 e->what());
         }
+    }
+
+    // world = T Rz Ry Rx S own, each rotation counter-clockwise looking down its axis: the
+    // columns below are the images of the own axes, worked out by hand one step at a time
+    // (x: S (2,0,0), Rx the same, Ry(90) takes x to -z, Rz keeps z: (0,0,-2); and so on).
+    void transformAppliesScaleThenRotationsXYZThenTranslation()
+    {
+        const Scene s = parseScene(minimalScene(R"("boxes": [
+                { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red",
+                  "transform": { "scale": [2, 3, 4], "rotate": [90, 90, 90], "translate": [10, 20, 30] } },
+                { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red", "transform": { "rotate": [0, 0, 30] } },
+                { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red", "transform": { "scale": 0.5 } },
+                { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red", "transform": {} },
+                { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red" } ])"),
+            "transforms.json", fixturesDir().toStdString());
+        QCOMPARE(s.boxes.size(), std::size_t(5));
+        QVERIFY(s.boxes[0].transform);
+        const Transform &t = *s.boxes[0].transform;
+        // Multiples of 90 degrees are exact.
+        QCOMPARE_VEC(t.linear[0], glm::dvec3(0, 0, -2));
+        QCOMPARE_VEC(t.linear[1], glm::dvec3(0, 3, 0));
+        QCOMPARE_VEC(t.linear[2], glm::dvec3(4, 0, 0));
+        QCOMPARE_VEC(t.translation, glm::dvec3(10, 20, 30));
+        QCOMPARE_VEC(transformPoint(t, glm::dvec3(1, 1, 1)), glm::dvec3(14, 23, 28));
+        // min and max stay in the box's own coordinates.
+        QCOMPARE_VEC(s.boxes[0].max, glm::dvec3(1, 1, 1));
+
+        const glm::dmat3 &z30 = s.boxes[1].transform->linear;
+        const double c = std::sqrt(3.0) / 2.0;
+        const glm::dvec3 expected[3] = {{c, 0.5, 0}, {-0.5, c, 0}, {0, 0, 1}};
+        for (int column = 0; column < 3; ++column)
+            QVERIFY2(glm::length(z30[column] - expected[column]) < 1e-15, qPrintable(text(z30[column])));
+        QCOMPARE_VEC(s.boxes[2].transform->linear[1], glm::dvec3(0, 0.5, 0));
+        // Present but empty: the identity; absent: no transform at all.
+        QVERIFY(s.boxes[3].transform);
+        QVERIFY(s.boxes[3].transform->linear == glm::dmat3(1.0));
+        QVERIFY(!s.boxes[4].transform);
+    }
+
+    void transformMatrixIsReadRowAfterRow()
+    {
+        const Scene s = parseScene(minimalScene(R"("boxes": [ { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red",
+                "transform": { "matrix": [0, -1, 0, 5,  1, 0, 0, 6,  0, 0, 2, 7,  0, 0, 0, 1] } } ])"),
+            "matrix.json", fixturesDir().toStdString());
+        const Transform &t = *s.boxes[0].transform;
+        QCOMPARE_VEC(t.linear[0], glm::dvec3(0, 1, 0)); // the first column: M's first entries of rows 1-3
+        QCOMPARE_VEC(t.linear[1], glm::dvec3(-1, 0, 0));
+        QCOMPARE_VEC(t.linear[2], glm::dvec3(0, 0, 2));
+        QCOMPARE_VEC(t.translation, glm::dvec3(5, 6, 7));
+        QCOMPARE_VEC(transformPoint(t, glm::dvec3(1, 2, 3)), glm::dvec3(3, 7, 13));
+    }
+
+    void nearlySingularTransformIsRefusedAndAMirrorAccepted()
+    {
+        // A shear whose columns are 1e-11 rad apart passes the 1e-12 rule; 1e-13 does not.
+        const auto box = [](const QByteArray &transform) {
+            return minimalScene(R"("boxes": [ { "min": [0, 0, 0], "max": [1, 1, 1], "material": "red", "transform": )"
+                + transform + " } ]");
+        };
+        QVERIFY(!refusal(box(R"({ "matrix": [1, 1, 0, 0,  0, 1e-11, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1] })")));
+        const auto e = refusal(box(R"({ "matrix": [1, 1, 0, 0,  0, 1e-13, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1] })"));
+        QVERIFY(e);
+        QCOMPARE(QString::fromStdString(e->jsonPath()), QStringLiteral("boxes[0].transform.matrix"));
+        // A huge uniform scale is no flattening: the rule is relative to the columns' lengths.
+        QVERIFY(!refusal(box(R"({ "scale": 1e50 })")));
+        const Scene mirrored = parseScene(box(R"({ "scale": [-1, 1, 1] })"), "m.json", fixturesDir().toStdString());
+        QVERIFY(mirrors(*mirrored.boxes[0].transform));
+    }
+
+    void meshQuadBecomesTwoWorldTrianglesWithSmoothNormalsAndUvs()
+    {
+        const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red",
+                "transform": { "scale": 2, "translate": [0, 0, -2] } } ])"),
+            "mesh.json", fixturesDir().toStdString());
+        QCOMPARE(s.meshes.size(), std::size_t(1));
+        QCOMPARE(QString::fromStdString(s.meshes[0].file), QStringLiteral("quad.obj"));
+        QCOMPARE(s.meshes[0].material, 0);
+        QCOMPARE(s.meshes[0].firstTriangle, 0);
+        QCOMPARE(s.meshes[0].triangleCount, 2);
+        QCOMPARE(s.triangles.size(), std::size_t(2));
+        // f 1 2 3 4 is the fan (1 2 3), (1 3 4).
+        const Triangle &a = s.triangles[0], &b = s.triangles[1];
+        QCOMPARE_VEC(a.vertices[0], glm::dvec3(0, 0, -2));
+        QCOMPARE_VEC(a.vertices[1], glm::dvec3(2, 0, -2));
+        QCOMPARE_VEC(a.vertices[2], glm::dvec3(2, 2, -2));
+        QCOMPARE_VEC(b.vertices[1], glm::dvec3(2, 2, -2));
+        QCOMPARE_VEC(b.vertices[2], glm::dvec3(0, 2, -2));
+        // The file's normals, normalised (a uniform scale keeps their direction).
+        const double h = std::sqrt(0.5);
+        QVERIFY(glm::length(a.normals[0] - glm::dvec3(-h, 0, h)) < 1e-15);
+        QVERIFY(glm::length(a.normals[1] - glm::dvec3(h, 0, h)) < 1e-15);
+        QVERIFY(glm::length(b.normals[2] - glm::dvec3(-h, 0, h)) < 1e-15);
+        QVERIFY(a.uvs[2] == glm::dvec2(1, 1));
+        QVERIFY(b.uvs[2] == glm::dvec2(0, 1));
+        QCOMPARE(a.mesh, 0);
+    }
+
+    void meshWithoutNormalsOrUvsIsFlatWithBarycentricUvs()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        writeFile(dir.filePath(QStringLiteral("flat.obj")), "v 0 0 0\nv 0 0 -1\nv 0 1 0\nvn 1 0 0\nf 1//1 2//1 3\n");
+        const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "flat.obj", "material": "red",
+                "transform": { "rotate": [0, 90, 0] } } ])"),
+            "flat.json", dir.path().toStdString());
+        const Triangle &t = s.triangles[0];
+        // Outward (0 0 -1) x (0 1 0) = +x in the file, turned to -z by the rotation about y.
+        for (const glm::dvec3 &n : t.normals)
+            QCOMPARE_VEC(n, glm::dvec3(0, 0, -1));
+        QVERIFY(t.uvs[0] == glm::dvec2(0, 0) && t.uvs[1] == glm::dvec2(1, 0) && t.uvs[2] == glm::dvec2(0, 1));
+    }
+
+    // A closed tetrahedron whose faces turn counter-clockwise seen from outside: under a
+    // mirror every geometric normal still points away from the middle, and the smooth
+    // normals go with their corners.
+    void mirroringTransformKeepsOutwardOutward()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        writeFile(dir.filePath(QStringLiteral("tetra.obj")),
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 -1\nvt 0.25 0.75\n"
+            "f 1//1 3//1 2//1\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1/1 2/1 3/1\n");
+        for (const char *transform :
+            {"{}", R"({ "scale": [1, -1, 1] })", R"({ "matrix": [0, 1, 0, 3,  1, 0, 0, 0,  0, 0, 2, 0,  0, 0, 0, 1] })",
+                R"({ "scale": [-1, -2, -3], "rotate": [10, 20, 30] })"}) {
+            const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "tetra.obj", "material": "red",
+                    "transform": )" + QByteArray(transform)
+                                           + " } ]"),
+                "tetra.json", dir.path().toStdString());
+            QCOMPARE(s.triangles.size(), std::size_t(5));
+            glm::dvec3 middle(0.0);
+            for (int i = 0; i < 4; ++i)
+                middle += s.triangles[i].vertices[0] + s.triangles[i].vertices[1] + s.triangles[i].vertices[2];
+            middle /= 12.0;
+            for (int i = 0; i < 4; ++i) {
+                const Triangle &t = s.triangles[i];
+                const glm::dvec3 n = glm::cross(t.vertices[1] - t.vertices[0], t.vertices[2] - t.vertices[0]);
+                const glm::dvec3 centre = (t.vertices[0] + t.vertices[1] + t.vertices[2]) / 3.0;
+                QVERIFY2(glm::dot(n, centre - middle) > 0.0, transform);
+                QVERIFY2(glm::dot(t.normals[0], n) > 0.0, transform);
+            }
+            // The -z face's file normal is carried by the inverse transpose: along its normal.
+            const Triangle &bottom = s.triangles[0];
+            const glm::dvec3 n = glm::normalize(
+                glm::cross(bottom.vertices[1] - bottom.vertices[0], bottom.vertices[2] - bottom.vertices[0]));
+            QVERIFY2(glm::length(bottom.normals[1] - n) < 1e-12, transform);
+            // The last face is mapped at every corner: its uvs stay with it (also when v1 and v2 swap).
+            // (tinyobjloader reads numbers to within a few units in the last place.)
+            QVERIFY(glm::length(s.triangles[4].uvs[1] - glm::dvec2(0.25, 0.75)) < 1e-15);
+        }
+    }
+
+    void zeroAreaFacesAreDropped()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        // A repeated corner, three corners on a line, and a face of area 1e-200 squared
+        // (its cross product's square underflows): dropped. The good face is kept.
+        writeFile(dir.filePath(QStringLiteral("some_flat.obj")),
+            "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1e-200 0 0\nv 0 1e-200 0\n"
+            "f 1 1 2\nf 1 2 3\nf 1 2 4\nf 1 5 6\n");
+        const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "some_flat.obj", "material": "red" },
+                { "file": "some_flat.obj", "material": "red", "transform": { "translate": [0, 0, 1] } } ])"),
+            "flat.json", dir.path().toStdString());
+        QCOMPARE(s.triangles.size(), std::size_t(2));
+        QCOMPARE(s.meshes[1].firstTriangle, 1);
+        QCOMPARE(s.meshes[1].triangleCount, 1);
+        QCOMPARE(s.triangles[1].mesh, 1);
+        QCOMPARE_VEC(s.triangles[1].vertices[2], glm::dvec3(0, 1, 1));
+        QCOMPARE_VEC(s.triangles[1].normals[0], glm::dvec3(0, 0, 1));
+    }
+
+    void meshFileIsFoundBesideTheSceneAsTexturesAre()
+    {
+        // One file under two names is read once; a file next to a scene on disk is found
+        // relative to that scene's folder.
+        const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red" },
+                { "file": "./quad.obj", "material": "red" } ])"),
+            "two.json", fixturesDir().toStdString());
+        QCOMPARE(s.triangles.size(), std::size_t(4));
+        QCOMPARE(s.meshes[1].firstTriangle, 2);
+        const auto e
+            = refusal(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red" } ])"), badScenesDir());
+        QVERIFY(e);
+        QVERIFY2(
+            QString::fromStdString(e->problem()).contains(badScenesDir() + QStringLiteral("/quad.obj")), e->what());
+    }
+
+    void meshFilesOverTheByteLimitAreRefusedBeforeTheyAreRead()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        // A sparse file: its size is all that is looked at.
+        QFile big(dir.filePath(QStringLiteral("big.obj")));
+        QVERIFY(big.open(QIODevice::WriteOnly));
+        QVERIFY(big.resize(limits::maxSceneMeshFileBytes + 1));
+        big.close();
+        writeFile(dir.filePath(QStringLiteral("small.obj")), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        QElapsedTimer timer;
+        timer.start();
+        const auto alone
+            = refusal(minimalScene(R"("meshes": [ { "file": "big.obj", "material": "red" } ])"), dir.path());
+        QVERIFY(alone);
+        QCOMPARE(QString::fromStdString(alone->jsonPath()), QStringLiteral("meshes[0].file"));
+        QVERIFY2(QString::fromStdString(alone->problem())
+                     .startsWith(QStringLiteral("big.obj: its 268435457 bytes bring the scene's OBJ files to 268435457 "
+                                                "bytes, more than the limit of 268435456")),
+            alone->what());
+        // At the limit by itself, but not after the small one.
+        QVERIFY(big.resize(limits::maxSceneMeshFileBytes));
+        const auto after = refusal(minimalScene(R"("meshes": [ { "file": "small.obj", "material": "red" },
+                { "file": "big.obj", "material": "red" } ])"),
+            dir.path());
+        QVERIFY(after);
+        QCOMPARE(QString::fromStdString(after->jsonPath()), QStringLiteral("meshes[1].file"));
+        QVERIFY2(QString::fromStdString(after->problem()).contains(QStringLiteral("more than the limit of 268435456")),
+            after->what());
+        // Reported, not asserted (a timed test would flake on a busy machine): no byte was read.
+        qInfo("both refused in %lld ms", static_cast<long long>(timer.elapsed()));
+    }
+
+    void trianglesPastTheSceneLimitAreRefusedAtTheFaceThatGoesPastIt()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        // quad.obj's 2 triangles first leave room for maxTriangles - 2: face number
+        // maxTriangles - 1 of this file (line 3 + maxTriangles - 1) is one too many.
+        QByteArray obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+        obj.reserve(obj.size() + 8 * limits::maxTriangles);
+        for (int i = 0; i < limits::maxTriangles; ++i)
+            obj += "f 1 2 3\n";
+        writeFile(dir.filePath(QStringLiteral("many.obj")), obj);
+        QVERIFY(QFile::copy(fixturesDir() + QStringLiteral("/quad.obj"), dir.filePath(QStringLiteral("quad.obj"))));
+        const auto e = refusal(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red" },
+                { "file": "many.obj", "material": "red" } ])"),
+            dir.path());
+        QVERIFY(e);
+        QCOMPARE(QString::fromStdString(e->jsonPath()), QStringLiteral("meshes[1].file"));
+        QVERIFY2(QString::fromStdString(e->problem())
+                     .startsWith(QStringLiteral("many.obj:%1: the scene's meshes have more than 1048576 triangles")
+                                     .arg(3 + limits::maxTriangles - 1)),
+            e->what());
     }
 
     void skyboxValueOutsideAFileGoesThroughTheSameRule()
