@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <istream>
+#include <memory>
 #include <optional>
 #include <streambuf>
 
@@ -163,8 +164,12 @@ public:
     {
     }
 
-    ObjMesh read()
+    ObjMesh read(std::size_t textSize)
     {
+        // A face line gives at most one triangle per two bytes ("f 1 2 3 4 5 ..."): reserved
+        // (address space only, until used) so that a large file's triangles are not copied
+        // as the array grows.
+        m_mesh.triangles.reserve(std::min(static_cast<std::size_t>(m_triangleRoom), textSize / 2));
         tinyobj::callback_t callbacks;
         callbacks.vertex_cb = [](void *reader, double x, double y, double z, double) {
             static_cast<ObjReader *>(reader)->addPosition({x, y, z});
@@ -404,7 +409,7 @@ ObjError::ObjError(int line, const std::string &problem)
 
 ObjMesh parseObj(std::string_view text, int triangleRoom)
 {
-    return ObjReader(text, triangleRoom).read();
+    return ObjReader(text, triangleRoom).read(text.size());
 }
 
 ObjMesh readObjFile(const std::string &path, std::int64_t maxBytes, int triangleRoom)
@@ -415,14 +420,14 @@ ObjMesh readObjFile(const std::string &path, std::int64_t maxBytes, int triangle
     const std::streamoff size = file.tellg();
     if (size < 0 || size > maxBytes)
         throw ObjError(0, "grew past the meshes' size limit after it was measured");
-    std::string text(static_cast<std::size_t>(size), '\0');
+    // Not zero-filled first: a file of a hundred megabytes is read straight into it.
+    const std::unique_ptr<char[]> text(new char[static_cast<std::size_t>(size)]);
     file.seekg(0);
-    file.read(text.data(), static_cast<std::streamsize>(size));
+    file.read(text.get(), static_cast<std::streamsize>(size));
     if (file.bad())
         throw ObjError(0, "cannot read");
     // A file that shrank since: what is there.
-    text.resize(static_cast<std::size_t>(file.gcount()));
-    return parseObj(text, triangleRoom);
+    return parseObj(std::string_view(text.get(), static_cast<std::size_t>(file.gcount())), triangleRoom);
 }
 
 } // namespace rt
