@@ -1,5 +1,5 @@
-# libFuzzer targets for the loaders: the scene loader and the image/skybox loading path fed
-# arbitrary bytes, under AddressSanitizer and UndefinedBehaviorSanitizer. A project of its
+# libFuzzer targets for the loaders: the scene loader, the image/skybox loading path and the
+# meshes' OBJ files fed arbitrary bytes, under AddressSanitizer and UndefinedBehaviorSanitizer. A project of its
 # own, because libFuzzer needs clang (the project builds with g++); tests/fuzz/run.sh builds
 # and runs it (CI: .ci/run). The loaders' own sources are compiled here, instrumented.
 #   cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
@@ -21,9 +21,15 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 set(RT_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(RT_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
+# tinyobjloader from its header, instrumented like the loaders (its warnings are its own).
+add_library(rt_fuzz_tinyobjloader STATIC TinyObjLoader.cpp)
+target_compile_definitions(rt_fuzz_tinyobjloader PUBLIC TINYOBJLOADER_USE_DOUBLE)
+target_compile_options(rt_fuzz_tinyobjloader PRIVATE -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
+
 add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/scene/Scene.cpp
   ${RT_ROOT}/app/scene/SceneLoader.cpp
+  ${RT_ROOT}/app/scene/ObjFile.cpp
   ${RT_ROOT}/app/image/ImageFile.cpp
   ${RT_ROOT}/app/image/ImageHeader.cpp
   ${RT_ROOT}/app/image/MetadataStripping.cpp
@@ -36,11 +42,11 @@ add_library(rt_fuzz_loaders STATIC
 )
 target_include_directories(rt_fuzz_loaders PUBLIC ${RT_ROOT}/app ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_DATA_DIR="${RT_ROOT}")
-target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO)
+target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO rt_fuzz_tinyobjloader)
 target_compile_options(rt_fuzz_loaders PUBLIC -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy
   -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
 
-foreach(target fuzz_scene_loader fuzz_image_loading)
+foreach(target fuzz_scene_loader fuzz_image_loading fuzz_obj_file)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE rt_fuzz_loaders)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer ${RT_SANITIZERS})

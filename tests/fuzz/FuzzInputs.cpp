@@ -99,4 +99,23 @@ void loadImageBytes(const std::uint8_t *data, std::size_t size, const std::strin
     }
 }
 
+void loadObjBytes(const std::uint8_t *data, std::size_t size, const std::string &scratchDir)
+{
+    // The second mesh's transform mirrors (det < 0), so both ways round of a face are met.
+    static const QByteArray scene = R"({ "version": 1,
+        "camera": { "position": [0, 0, 5], "target": [0, 0, 0], "up": [0, 1, 0], "fov_y": 45 },
+        "materials": { "m": { "phong_factor": 1, "eta": 0 } },
+        "meshes": [ { "file": "mesh.obj", "material": "m" },
+                    { "file": "mesh.obj", "material": "m",
+                      "transform": { "matrix": [-2, 1, 0, 3,  0, 1, 0, 0,  0, 0, 0.5, -1,  0, 0, 0, 1] } } ] })";
+    const fs::path folder(scratchDir);
+    fs::create_directories(folder);
+    writeFile(folder / "mesh.obj", data, size);
+    try {
+        parseScene(scene, "fuzz.json", scratchDir);
+    } catch (const SceneError &) {
+        // Refused with a message, naming the OBJ line where one is at fault.
+    }
+}
+
 } // namespace rt::fuzz

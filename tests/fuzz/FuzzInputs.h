@@ -1,5 +1,5 @@
-// One fuzz input through the project's loaders: the code both the libFuzzer targets
-// (fuzz_scene_loader, fuzz_image_loading) and the replay of their findings
+// One fuzz input through the project's loaders: the code the libFuzzer targets
+// (fuzz_scene_loader, fuzz_image_loading, fuzz_obj_file) and the replay of their findings
 // (test_fuzz_regressions) run, so a regression file exercises exactly what found it.
 //
 // A loader may accept an input or refuse it with its own error (SceneError, ImageError):
@@ -23,5 +23,10 @@ void loadSceneBytes(const std::uint8_t *data, std::size_t size, const std::strin
 // (rt::loadCubeMap), both with a side limit of 64 (the scene loader's is 4096: the same
 // code, with smaller allocations).
 void loadImageBytes(const std::uint8_t *data, std::size_t size, const std::string &scratchDir);
+
+// The bytes as the OBJ file of a scene's two meshes, one as it is and one mirrored, sheared
+// and moved (rt::parseScene, which reads it through app/scene/ObjFile): written to mesh.obj
+// in scratchDir (a folder of the caller's).
+void loadObjBytes(const std::uint8_t *data, std::size_t size, const std::string &scratchDir);
 
 } // namespace rt::fuzz

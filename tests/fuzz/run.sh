@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (clang, in build-fuzz/) and runs each, side by side, from
 # the seed corpus: the sample scenes, the bad-scene table, the
 # invariant scenes and tests/fuzz/seeds/ for the scene loader; tiny images of each format
-# for the image loading; and every earlier finding (tests/data/fuzz_regressions/).
+# for the image loading; hand-written OBJ files (tests/fuzz/seeds/obj/ and the bad scenes')
+# for the meshes' OBJ files; and every earlier finding (tests/data/fuzz_regressions/).
 # Fails on any finding: crash, sanitizer report, leak (scene loader), hang, or a limit
 # that lets a file make the loader allocate past libFuzzer's 2 GB. The input is kept in
 # build-fuzz/run/<target>/findings/; a person adds it to tests/data/fuzz_regressions/<target>/
@@ -13,7 +14,8 @@
 # takes a fresh seed unless one is given (docs/numerical-stability.md):
 #   tests/fuzz/run.sh                                    CI: RT_FUZZ_RUNS inputs, seed 1
 #   RT_FUZZ_SECONDS=3600 tests/fuzz/run.sh               an hour per target, random seed
-#   RT_FUZZ_RUNS     inputs per target (default 20000 for the scene loader, 6000 for images)
+#   RT_FUZZ_RUNS     inputs per target (default 10000 for the scene loader, 400 for images,
+#                    20000 for OBJ files)
 #   RT_FUZZ_SECONDS  run for this long per target instead of a fixed number of inputs
 #   RT_FUZZ_SEED     libFuzzer's random seed (default 1 for fixed runs, 0 = random for hunts)
 set -euo pipefail
@@ -21,10 +23,12 @@ cd "$(dirname "$0")/../.."
 if [ -n "${RT_FUZZ_SECONDS:-}" ]; then
   budget_scene=(-max_total_time="$RT_FUZZ_SECONDS")
   budget_image=(-max_total_time="$RT_FUZZ_SECONDS")
+  budget_obj=(-max_total_time="$RT_FUZZ_SECONDS")
   seed=${RT_FUZZ_SEED:-0}
 else
   budget_scene=(-runs="${RT_FUZZ_RUNS:-10000}")
   budget_image=(-runs="${RT_FUZZ_RUNS:-400}")
+  budget_obj=(-runs="${RT_FUZZ_RUNS:-20000}")
   seed=${RT_FUZZ_SEED:-1}
 fi
 
@@ -33,7 +37,7 @@ cmake --build build-fuzz
 
 run=build-fuzz/run
 rm -rf "$run"
-for target in scene_loader image_loading; do
+for target in scene_loader image_loading obj_file; do
   mkdir -p "$run/$target/corpus" "$run/$target/findings"
 done
 # The corpora are copies: what the fuzzer adds stays in build-fuzz/, out of the repository.
@@ -41,6 +45,10 @@ cp scenes/*.json tests/data/bad_scenes/*.json tests/data/invariants/*.json tests
   tests/data/fuzz_regressions/scene_loader/* "$run/scene_loader/corpus/"
 cp tests/fuzz/seeds/images/* tests/data/scene_loader/quad.png tests/data/bad_scenes/*.png \
   tests/data/fuzz_regressions/image_loading/* "$run/image_loading/corpus/"
+cp tests/fuzz/seeds/obj/* tests/data/scene_loader/*.obj tests/data/bad_scenes/*.obj "$run/obj_file/corpus/"
+if [ -d tests/data/fuzz_regressions/obj_file ]; then
+  cp tests/data/fuzz_regressions/obj_file/* "$run/obj_file/corpus/"
+fi
 
 # What else would make two machines' runs of one seed differ: libFuzzer's table of recent
 # comparisons feeds compared values (pointers, which ASLR moves; scratch paths, which carry
@@ -60,7 +68,7 @@ if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
   cp -r tests/data/scene_loader "$fixed/scene_loader"
   cp -r skyboxes "$fixed/skyboxes"
   export RT_FUZZ_SCENE_BASE_DIR="$fixed/scene_loader" RAYTRACE_SKYBOX_DIR="$fixed/skyboxes"
-  export RT_FUZZ_SCRATCH_DIR="$fixed/image-scratch"
+  export RT_FUZZ_SCRATCH_DIR="$fixed/image-scratch" RT_FUZZ_OBJ_SCRATCH_DIR="$fixed/obj-scratch"
 fi
 # Whole stacks, so that the suppressions of third-party leaks match (Qt has no frame pointers).
 ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
@@ -77,11 +85,18 @@ scene_pid=$!
 ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "${launch[@]}" build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
+# The meshes' OBJ files, checked for leaks as the scene loader is. Three runs on CI's two
+# cores: this one's inputs are quick, so it adds about half its own time to the step.
+ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp \
+  "${launch[@]}" build-fuzz/fuzz_obj_file "${common[@]}" "${budget_obj[@]}" -dict=tests/fuzz/obj.dict \
+  -artifact_prefix="$run/obj_file/findings/" "$run/obj_file/corpus" >"$run/obj_file/log" 2>&1 &
+obj_pid=$!
 
 status=0
-for target in scene_loader image_loading; do
+for target in scene_loader image_loading obj_file; do
   pid=$scene_pid
   [ "$target" = image_loading ] && pid=$image_pid
+  [ "$target" = obj_file ] && pid=$obj_pid
   rc=0
   wait "$pid" || rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/$target/log")

@@ -66,6 +66,16 @@ private slots:
             [&](const std::uint8_t *bytes, std::size_t size) { rt::fuzz::loadSceneBytes(bytes, size, baseDir); });
     }
 
+    void objInputsAreAcceptedOrRefused()
+    {
+        QTemporaryDir scratch;
+        QVERIFY(scratch.isValid());
+        const std::string folder = scratch.path().toStdString();
+        replay({rt::test::testDataDir() + QStringLiteral("/fuzz_regressions/obj_file"),
+                   rt::test::sourceDir() + QStringLiteral("/tests/fuzz/seeds/obj")},
+            [&](const std::uint8_t *bytes, std::size_t size) { rt::fuzz::loadObjBytes(bytes, size, folder); });
+    }
+
     void imageInputsAreAcceptedOrRefused()
     {
         QTemporaryDir scratch;
