@@ -228,9 +228,9 @@ private:
         m_buffer.skipToEnd();
     }
 
-    // The line's numbers, checked: between minCount and maxCount of them (and no other
-    // count in forbidden), each well formed, the first finiteCount of values finite.
-    bool checkNumbers(const char *what, int minCount, int maxCount, const char *forms, const double *values,
+    // The line's numbers, checked: minCount to maxCount of them (but not forbiddenCount),
+    // each well formed, the first finiteCount of them (tinyobjloader's values) finite.
+    bool checkNumbers(const char *what, int minCount, int maxCount, const char *forms, const glm::dvec3 &values,
         int finiteCount, int forbiddenCount = -1)
     {
         Words words(m_line);
@@ -259,7 +259,7 @@ private:
             return;
         findLine();
         // x y z, then w (rational curves, ignored) or the common r g b colour extension.
-        if (checkNumbers("a vertex (v)", 3, 6, "3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b)", &position.x, 3, 5))
+        if (checkNumbers("a vertex (v)", 3, 6, "3 numbers (x y z), 4 (x y z w) or 6 (x y z r g b)", position, 3, 5))
             m_mesh.positions.push_back(position);
     }
 
@@ -268,7 +268,7 @@ private:
         if (m_failure)
             return;
         findLine();
-        if (!checkNumbers("a vertex normal (vn)", 3, 3, "3 numbers (x y z)", &normal.x, 3))
+        if (!checkNumbers("a vertex normal (vn)", 3, 3, "3 numbers (x y z)", normal, 3))
             return;
         if (normal == glm::dvec3(0.0)) {
             fail("vertex normal 0 0 0 has no direction");
@@ -282,7 +282,7 @@ private:
         if (m_failure)
             return;
         findLine();
-        if (checkNumbers("a texture coordinate (vt)", 1, 3, "1 to 3 numbers (u [v [w]])", &uv.x, 2))
+        if (checkNumbers("a texture coordinate (vt)", 1, 3, "1 to 3 numbers (u [v [w]])", glm::dvec3(uv, 0.0), 2))
             m_mesh.uvs.push_back(uv);
     }
 
