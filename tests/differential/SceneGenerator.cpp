@@ -2,6 +2,8 @@
 
 #include <QJsonArray>
 
+#include <glm/mat3x3.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -115,6 +117,59 @@ QJsonObject material(Random &v, const MaterialPlan &plan, const QString &assets)
     return m;
 }
 
+// The meshes the generator places (tests/data/differential/assets/meshes): closed and
+// open, flat and smooth, with and without texture coordinates, triangles and quads.
+struct MeshAsset {
+    const char *file;
+    int triangles;
+};
+constexpr std::array<MeshAsset, 4> meshAssets {{
+    {"meshes/octahedron.obj", 8}, // closed, flat, circumradius 1
+    {"meshes/icosphere_smooth.obj", 80}, // closed, vertex normals, radius 1
+    {"meshes/sheet_uv.obj", 32}, // open, curved, texture coordinates, negative indices
+    {"meshes/cube_quads.obj", 12}, // closed, quads, texture coordinates, [-1, 1]^3
+}};
+
+// A transform (docs/scene-format.md, "Transforms") that takes an object of size about 1
+// around its own origin to `centre` at size about `size`: scale, rotate and translate,
+// each key sometimes left out, a mirroring scale now and then; or the same as a matrix.
+QJsonObject randomTransform(Random &v, const QJsonArray &centre, double size)
+{
+    const double sx = size * v.range(0.5, 1.5), sy = size * v.range(0.5, 1.5), sz = size * v.range(0.5, 1.5);
+    const bool uniform = v.chance(0.4);
+    const bool mirror = v.chance(0.15);
+    const glm::dvec3 scale = uniform ? glm::dvec3(sx) : glm::dvec3(mirror ? -sx : sx, sy, sz);
+    const glm::dvec3 degrees
+        = v.chance(0.8) ? glm::dvec3(v.range(-180, 180), v.range(-180, 180), v.range(-180, 180)) : glm::dvec3(0.0);
+    const glm::dvec3 move(component(centre, 0), component(centre, 1), component(centre, 2));
+    if (v.chance(0.2)) {
+        // world = T Rz Ry Rx S, written out as the 4x4 matrix form
+        const glm::dvec3 r = glm::radians(degrees);
+        const glm::dmat3 rx(1, 0, 0, 0, std::cos(r.x), std::sin(r.x), 0, -std::sin(r.x), std::cos(r.x));
+        const glm::dmat3 ry(std::cos(r.y), 0, -std::sin(r.y), 0, 1, 0, std::sin(r.y), 0, std::cos(r.y));
+        const glm::dmat3 rz(std::cos(r.z), std::sin(r.z), 0, -std::sin(r.z), std::cos(r.z), 0, 0, 0, 1);
+        const glm::dmat3 linear = rz * ry * rx * glm::dmat3(scale.x, 0, 0, 0, scale.y, 0, 0, 0, scale.z);
+        QJsonArray m;
+        for (int row = 0; row < 3; ++row) {
+            for (int column = 0; column < 3; ++column)
+                m.append(linear[column][row]); // glm is column-major
+            m.append(move[row]);
+        }
+        for (double x : {0.0, 0.0, 0.0, 1.0})
+            m.append(x);
+        return QJsonObject {{"matrix", m}};
+    }
+    QJsonObject t;
+    if (uniform && !mirror)
+        t["scale"] = sx;
+    else
+        t["scale"] = vec(scale.x, scale.y, scale.z);
+    if (degrees != glm::dvec3(0.0) || v.chance(0.3))
+        t["rotate"] = vec(degrees.x, degrees.y, degrees.z);
+    t["translate"] = centre;
+    return t;
+}
+
 // Rough work per pixel in object tests, to keep a scene's cost bounded: rays traced per
 // primary ray times (1 + shadow rays) times objects.
 double costPerPixel(int spp, int rays, int shadowRays, int objects)
@@ -164,6 +219,21 @@ QJsonObject generateScene(std::uint64_t seed, const GeneratorOptions &options)
         planeMaterials.push_back(pickMaterial());
     for (int i = 0; i < boxCount; ++i)
         boxMaterials.push_back(pickMaterial());
+    // Meshes and box transforms draw from streams of their own, so that the scenes of
+    // every seed from before meshes existed stay as they were, but for these additions.
+    Draws meshDraws {
+        Random((seed / perStructure) * 0x2545f4914f6cdd1dull + 0x6d657368ull), Random(seed ^ 0x6d65736864726177ull)};
+    const int meshCount = meshDraws.structure.chance(0.25) ? meshDraws.structure.integer(1, 2) : 0;
+    std::vector<int> meshKinds;
+    std::vector<QString> meshMaterials;
+    for (int i = 0; i < meshCount; ++i) {
+        meshKinds.push_back(meshDraws.structure.integer(0, static_cast<int>(meshAssets.size()) - 1));
+        meshMaterials.push_back(
+            plans[static_cast<std::size_t>(meshDraws.structure.integer(0, materialCount - 1))].name);
+    }
+    std::vector<bool> transformedBoxes;
+    for (int i = 0; i < boxCount; ++i)
+        transformedBoxes.push_back(meshDraws.structure.chance(0.3));
     std::vector<bool> areaLights;
     for (int i = 0; i < lightCount; ++i)
         areaLights.push_back(s.chance(0.35));
@@ -235,8 +305,33 @@ QJsonObject generateScene(std::uint64_t seed, const GeneratorOptions &options)
         const double x = v.range(-2.5, 2), y = v.range(-1.5, 1.5), z = v.range(-2.5, 2);
         o["min"] = place(x, y, z);
         o["max"] = place(x + v.logRange(0.05, 2), y + v.logRange(0.05, 2), z + v.logRange(0.05, 2));
+        if (transformedBoxes[static_cast<std::size_t>(i)]) {
+            // The same box in its own coordinates around the origin, turned and placed.
+            const QJsonArray lo = o["min"].toArray(), hi = o["max"].toArray();
+            QJsonArray half, centre;
+            for (int k = 0; k < 3; ++k) {
+                half.append(0.5 * (component(hi, k) - component(lo, k)));
+                centre.append(0.5 * (component(hi, k) + component(lo, k)));
+            }
+            o["min"] = vec(-component(half, 0), -component(half, 1), -component(half, 2));
+            o["max"] = half;
+            QJsonObject t = randomTransform(meshDraws.value, centre, 1.0);
+            o["transform"] = t;
+        }
         o["material"] = boxMaterials[static_cast<std::size_t>(i)];
         boxes.append(o);
+    }
+    QJsonArray meshes;
+    for (int i = 0; i < meshCount; ++i) {
+        Random &mv = meshDraws.value;
+        const QJsonArray centre = place(mv.range(-2, 2), mv.range(-1, 1.5), mv.range(-2, 2));
+        QJsonObject o;
+        o["file"]
+            = options.assetsPrefix + meshAssets[static_cast<std::size_t>(meshKinds[static_cast<std::size_t>(i)])].file;
+        o["material"] = meshMaterials[static_cast<std::size_t>(i)];
+        if (mv.chance(0.9))
+            o["transform"] = randomTransform(mv, centre, scale * mv.logRange(0.2, 1.5));
+        meshes.append(o);
     }
 
     // ---- render settings, each key sometimes left out (the defaults)
@@ -252,7 +347,8 @@ QJsonObject generateScene(std::uint64_t seed, const GeneratorOptions &options)
     // Keep the work bounded (a tiny image, but depth 64 through glass with 256 shadow rays
     // and 256 samples per pixel would take minutes): lower the per-pixel samples, then the
     // shadow rays, then the depth, until the scene is cheap. Only values change.
-    const int objects = sphereCount + planeCount + 6 * boxCount;
+    // A mesh through the hierarchy costs about a box's faces per ray in both tracers.
+    const int objects = sphereCount + planeCount + 6 * boxCount + 6 * meshCount;
     const auto raysPerPixel = [&]() {
         if (phongMode || !anyTransport)
             return 1;
@@ -342,6 +438,8 @@ QJsonObject generateScene(std::uint64_t seed, const GeneratorOptions &options)
         scene["planes"] = planes;
     if (!boxes.isEmpty() || v.chance(0.5))
         scene["boxes"] = boxes;
+    if (!meshes.isEmpty() || meshDraws.value.chance(0.1))
+        scene["meshes"] = meshes;
 
     QJsonObject render;
     if (depth != 8 || v.chance(0.5))

@@ -10,11 +10,12 @@ namespace rt::differential {
 namespace {
 
 // Optional keys by where they are (docs/scene-format.md: every key with a default).
-const char *const topLevelOptional[] = {"skybox", "ambient", "lights", "spheres", "planes", "boxes", "render", "extra"};
+const char *const topLevelOptional[]
+    = {"skybox", "ambient", "lights", "spheres", "planes", "boxes", "meshes", "render", "extra"};
 const char *const materialOptional[] = {"texture", "ambient", "diffuse", "specular", "shininess", "extra"};
 const char *const lightOptional[] = {"color", "radius", "samples", "extra"};
 const char *const renderOptional[] = {"max_depth", "queue_size", "min_power", "samples_per_pixel", "shading", "extra"};
-const char *const objectArrays[] = {"spheres", "planes", "boxes", "lights"};
+const char *const objectArrays[] = {"spheres", "planes", "boxes", "meshes", "lights"};
 
 // x to `digits` significant digits (exact for what it already is).
 double rounded(double x, int digits)
@@ -74,7 +75,7 @@ private:
     bool dropUnusedMaterials()
     {
         QSet<QString> used;
-        for (const char *key : {"spheres", "planes", "boxes"})
+        for (const char *key : {"spheres", "planes", "boxes", "meshes"})
             for (const QJsonValue &object : m_best.scene.value(key).toArray())
                 used.insert(object.toObject().value("material").toString());
         bool progress = false;
@@ -133,6 +134,20 @@ private:
                     l.remove(key);
                     lights[i] = l;
                     s["lights"] = lights;
+                    return true;
+                });
+        // A box or mesh without its transform (a box then axis-aligned where its own
+        // coordinates put it).
+        for (const char *array : {"boxes", "meshes"})
+            for (int i = 0; i < m_best.scene.value(array).toArray().size(); ++i)
+                progress |= attemptEdit([i, array](QJsonObject &s) {
+                    QJsonArray objects = s.value(array).toArray();
+                    QJsonObject o = objects[i].toObject();
+                    if (!o.contains("transform"))
+                        return false;
+                    o.remove("transform");
+                    objects[i] = o;
+                    s[array] = objects;
                     return true;
                 });
         for (const char *key : renderOptional)
