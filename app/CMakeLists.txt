@@ -3,6 +3,7 @@
 #   image/     Image type, OpenImageIO file access, image comparison
 #   skybox/    finds and reads the six cube-map faces (shared with bounce_demo)
 #   scene/     scene model and the JSON loader that validates it
+#   meshgen/   meshes the project makes itself (icosphere, torus knot, rounded cube) and OBJ text
 #   motion/    moving scenes: the ball physics (shared with bounce_demo), the scene at a time
 #   hierarchy/ the bounding volume hierarchy over the scene's objects (built on the CPU)
 #   context/   headless GL context providers: EGL surfaceless and OSMesa
@@ -16,7 +17,7 @@
 #   ui/        what both windows draw over their frame: key table with F1 help, overlay text, UI language
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene motion hierarchy context glcore shader gl reference views cli ui window bench)
+foreach(module program image skybox scene meshgen motion hierarchy context glcore shader gl reference views cli ui window bench)
   add_subdirectory(${module})
 endforeach()
 

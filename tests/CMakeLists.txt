@@ -30,6 +30,9 @@ rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
 
+# --- generated meshes (app/meshgen): closed, outward, analytic volumes, OBJ text
+rt_add_test(test_meshgen SOURCES test_meshgen.cpp LIBS rt_meshgen)
+
 # --- the CPU reference tracer (app/reference): intersections, optics, lookups, light sampling, the tracer
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)
 rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)

@@ -1,2 +1,3 @@
-# Small tools for the project's documentation, built with it, not installed.
+# Small tools for the project's documentation and data, built with it, not installed.
 add_subdirectory(frame_strip)
+add_subdirectory(mesh_generator)
