@@ -115,7 +115,7 @@ rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 # --- raytrace --bench --scaling: generated scenes, the POV-Ray export (render checks skip
 # without povray), the sweep's rows, table and plot
 rt_add_test(test_scaling_scene SOURCES test_scaling_scene.cpp LIBS rt_bench)
-rt_add_test(test_povray_export SOURCES test_povray_export.cpp LIBS rt_bench)
+rt_add_test(test_povray_export SOURCES test_povray_export.cpp LIBS rt_bench rt_meshgen)
 rt_add_test(test_scaling_sweep SOURCES test_scaling_sweep.cpp LIBS rt_bench)
 
 # --- install rules and data found beside the prefix (packaging/, app/program)

@@ -2,8 +2,10 @@
 // 3.7 and shows what the CPU reference tracer shows where the formats agree — each ball
 // where the reference puts it (centroids within a pixel: camera, handedness and field of
 // view), and the sky and a textured floor where the reference puts them (face
-// orientation of OpenGL's table 8.19, the plane's (u, v) mapping). The trace time is read
-// from POV-Ray's statistics.
+// orientation of OpenGL's table 8.19, the plane's (u, v) mapping); a mesh2 (a generated
+// icosphere) covers what the reference's analytic sphere of its radius covers, and a
+// rotated box under POV-Ray's matrix what the reference's transformed box covers. The
+// trace time is read from POV-Ray's statistics.
 //
 // The render checks need the povray program (Debian package povray, installed by
 // .ci/install-deps, found on PATH or as $RAYTRACE_POVRAY); without it the test fails
@@ -13,6 +15,7 @@
 #include "bench/PovRayRun.h"
 #include "image/ImageCompare.h"
 #include "image/ImageFile.h"
+#include "meshgen/Icosphere.h"
 #include "reference/ReferenceTracer.h"
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
@@ -21,6 +24,7 @@
 #include <QtTest>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/vec2.hpp>
 
 #include <functional>
@@ -60,6 +64,21 @@ const char *skyAndFloor = R"({
   "planes": [ { "point": [-1, 0, 1], "width": [4, 0, 0], "height": [0, 0, -4], "material": "floor" } ]
 })";
 
+// A green Phong ball up right (the reference's analytic sphere; a mesh in its place for
+// POV-Ray) and a blue box down left, turned 30 degrees about y and 20 about x.
+const char *ballAndTurnedBox = R"({
+  "version": 1,
+  "camera": { "position": [0, 2, 8], "target": [0, 0.8, 0], "up": [0, 1, 0], "fov_y": 45 },
+  "ambient": [0.2, 0.2, 0.2],
+  "lights": [ { "position": [4, 6, 4] } ],
+  "materials": {
+    "green": { "phong_factor": 1, "eta": 0, "ambient": [0, 0.3, 0], "diffuse": [0, 0.9, 0] },
+    "blue":  { "phong_factor": 1, "eta": 0, "ambient": [0, 0, 0.3], "diffuse": [0, 0, 0.9] }
+  },
+  "spheres": [ { "center": [1.3, 1.4, -0.5], "radius": 0.8, "material": "green" } ],
+  "boxes": [ { "min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5], "material": "blue" } ]
+})";
+
 Scene parse(const char *json, const char *name)
 {
     return parseScene(QByteArray(json), name, test::scenesDir().toStdString());
@@ -86,6 +105,43 @@ Centroid centroid(const Image &image, const std::function<bool(const glm::vec3 &
     return c;
 }
 
+// The scene with its sphere replaced by the unit icosphere of level 5 (20 480 triangles,
+// smooth normals) scaled to the sphere's radius: one Mesh, its triangles in world
+// coordinates as the loader would give them.
+Scene withSphereAsMesh(Scene scene)
+{
+    const Sphere sphere = scene.spheres.front();
+    scene.spheres.clear();
+    const GeneratedMesh icosahedral = icosphere(5);
+    Mesh mesh;
+    mesh.file = "icosphere-5.obj";
+    mesh.material = sphere.material;
+    mesh.transform.linear = glm::dmat3(sphere.radius);
+    mesh.transform.translation = sphere.center;
+    mesh.triangleCount = static_cast<int>(icosahedral.faces.size());
+    for (const auto &face : icosahedral.faces) {
+        Triangle triangle;
+        for (std::size_t k = 0; k < 3; ++k) {
+            triangle.vertices[k]
+                = transformPoint(mesh.transform, icosahedral.positions[static_cast<std::size_t>(face[k].position)]);
+            triangle.normals[k] = icosahedral.normals[static_cast<std::size_t>(face[k].normal)];
+        }
+        scene.triangles.push_back(triangle);
+    }
+    scene.meshes.push_back(mesh);
+    return scene;
+}
+
+// The box turned 30 degrees about y, then 20 about x, and moved down left.
+void turnBox(Scene &scene)
+{
+    Transform turn;
+    turn.linear = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(20.0), glm::dvec3(1, 0, 0))
+        * glm::rotate(glm::dmat4(1.0), glm::radians(30.0), glm::dvec3(0, 1, 0)));
+    turn.translation = glm::dvec3(-1.4, 0.4, 1.0);
+    scene.boxes.front().transform = turn;
+}
+
 bool reddish(const glm::vec3 &c)
 {
     return c.r > 0.1f && c.r > 4.0f * c.b && c.r > 4.0f * c.g;
@@ -93,6 +149,24 @@ bool reddish(const glm::vec3 &c)
 bool bluish(const glm::vec3 &c)
 {
     return c.b > 0.1f && c.b > 4.0f * c.r && c.b > 4.0f * c.g;
+}
+bool greenish(const glm::vec3 &c)
+{
+    return c.g > 0.1f && c.g > 4.0f * c.r && c.g > 4.0f * c.b;
+}
+
+// The pixels select picks in ours and in theirs: their centroids within maxDistance
+// pixels, their numbers within maxCountShare of ours.
+void verifySameCoverage(const char *what, const Image &ours, const Image &theirs,
+    const std::function<bool(const glm::vec3 &)> &select, double maxDistance, double maxCountShare)
+{
+    const Centroid a = centroid(ours, select), b = centroid(theirs, select);
+    const double distance = glm::length(a.at - b.at);
+    qInfo("%s: reference (%.2f, %.2f) from %d pixels, POV-Ray (%.2f, %.2f) from %d: %.2f px apart", what, a.at.x,
+        a.at.y, a.pixels, b.at.x, b.at.y, b.pixels, distance);
+    QVERIFY(a.pixels > 50);
+    QVERIFY2(std::abs(a.pixels - b.pixels) <= maxCountShare * a.pixels, "the covered area differs");
+    QVERIFY2(distance < maxDistance, what);
 }
 
 } // namespace
@@ -154,15 +228,39 @@ private slots:
         const Image ours = renderReference(scene, width, height);
         writeImage((test::outputDir() + QStringLiteral("/two_balls-reference.png")).toStdString(), ours);
         const Image theirs = renderWithPovRay(scene, QStringLiteral("two_balls"));
-        for (const auto &[colour, select] : {std::pair {"red", &reddish}, std::pair {"blue", &bluish}}) {
-            const Centroid a = centroid(ours, select), b = centroid(theirs, select);
-            const double distance = glm::length(a.at - b.at);
-            qInfo("%s ball: reference (%.2f, %.2f) from %d pixels, POV-Ray (%.2f, %.2f) from %d: %.2f px apart", colour,
-                a.at.x, a.at.y, a.pixels, b.at.x, b.at.y, b.pixels, distance);
-            QVERIFY(a.pixels > 50);
-            QVERIFY2(std::abs(a.pixels - b.pixels) < 0.1 * a.pixels, "the ball's size differs");
-            QVERIFY2(distance < 1.0, colour);
-        }
+        for (const auto &[colour, select] : {std::pair {"red ball", &reddish}, std::pair {"blue ball", &bluish}})
+            verifySameCoverage(colour, ours, theirs, select, 1.0, 0.1);
+    }
+
+    void exportWritesAMeshAsMesh2AndATransformedBoxWithItsMatrix()
+    {
+        Scene scene = withSphereAsMesh(parse(ballAndTurnedBox, "ball_and_box.json"));
+        turnBox(scene);
+        const PovRayScene pov = povRayScene(scene, width, height);
+        QCOMPARE(QString::fromStdString(pov.sdl).count(QStringLiteral("mesh2 {")), 1);
+        QVERIFY(pov.sdl.find("face_indices { 20480,") != std::string::npos);
+        QVERIFY(pov.sdl.find("normal_vectors {") != std::string::npos);
+        QVERIFY(pov.sdl.find("uv_vectors {") != std::string::npos);
+        QCOMPARE(QString::fromStdString(pov.sdl).count(QStringLiteral("box {")), 1);
+        // The box in its own coordinates, then the images of x, y and z and the translation.
+        const std::size_t box = pov.sdl.find("box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5> material {");
+        QVERIFY(box != std::string::npos);
+        QVERIFY(pov.sdl.find("} matrix <0.86602540378443871, ", box) < pov.sdl.find('\n', box));
+    }
+
+    void meshAndTurnedBoxCoverWhatTheReferencesShapesCover()
+    {
+        Scene scene = parse(ballAndTurnedBox, "ball_and_box.json");
+        turnBox(scene);
+        const Image ours = renderReference(scene, width, height);
+        writeImage((test::outputDir() + QStringLiteral("/ball_and_box-reference.png")).toStdString(), ours);
+        const Image theirs = renderWithPovRay(withSphereAsMesh(scene), QStringLiteral("ball_and_box"));
+        // The icosphere is inscribed in the sphere: its silhouette is smaller by the
+        // flattening of its edges, about 2.5e-4 of the radius at level 5, far below a pixel.
+        // Edge pixels may go either way (the two tracers' sample positions and
+        // anti-aliasing differ): 2 % of the area, a third of a pixel for the centroid.
+        verifySameCoverage("green mesh ball", ours, theirs, greenish, 0.35, 0.02);
+        verifySameCoverage("blue turned box", ours, theirs, bluish, 0.35, 0.02);
     }
 
     void skyAndFloorTextureMatchTheReference()

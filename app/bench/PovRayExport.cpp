@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace rt {
 
@@ -42,10 +43,30 @@ std::string matrix(const glm::dvec3 &x, const glm::dvec3 &y, const glm::dvec3 &z
 // The unit square of the xy plane, closed (POV-Ray's polygon repeats its first point).
 constexpr const char *unitSquare = "polygon { 5, <0, 0>, <1, 0>, <1, 1>, <0, 1>, <0, 0>";
 
-std::string imageMap(const std::string &fileName, bool spherical)
+// How an image_map is laid on an object: planar (POV-Ray's default: the xy unit square,
+// which the planes' matrix puts where the contract's (u, v) are), spherical, or by the
+// mesh2's uv_vectors.
+enum class TextureMapping { Planar, Spherical, Uv };
+
+// The suffix of a material's name for each mapping (a textured material is declared once
+// per mapping its objects need).
+const char *mappingSuffix(TextureMapping mapping)
+{
+    switch (mapping) {
+    case TextureMapping::Spherical:
+        return "_sphere";
+    case TextureMapping::Uv:
+        return "_uv";
+    default:
+        return "";
+    }
+}
+
+std::string imageMap(const std::string &fileName, TextureMapping mapping)
 {
     // gamma 1: the contract's images are used as stored; interpolate 2: bilinear.
-    return "image_map { png \"" + fileName + "\" gamma 1.0 interpolate 2" + (spherical ? " map_type 1" : "") + " }";
+    return std::string(mapping == TextureMapping::Uv ? "uv_mapping " : "") + "image_map { png \"" + fileName
+        + "\" gamma 1.0 interpolate 2" + (mapping == TextureMapping::Spherical ? " map_type 1" : "") + " }";
 }
 
 std::string textureFile(int index)
@@ -60,14 +81,14 @@ double ambientFactor(double ambient, double pigment)
     return pigment > 0.0 ? ambient / pigment : 0.0;
 }
 
-std::string material(const Material &m, int index, bool spherical)
+std::string material(const Material &m, int index, TextureMapping mapping)
 {
     const bool dielectric = m.eta > 0.0;
     const double local = m.phongFactor, transported = 1.0 - m.phongFactor;
     std::string pigment;
     std::string ambient;
     if (m.texture >= 0) {
-        pigment = imageMap(textureFile(m.texture), spherical);
+        pigment = imageMap(textureFile(m.texture), mapping);
         ambient = vector3(local * m.ambient);
     } else {
         const glm::dvec3 d = m.diffuse;
@@ -93,8 +114,8 @@ std::string material(const Material &m, int index, bool spherical)
         else
             finish += " reflection { rgb " + number(transported) + " }";
     }
-    std::string text = "#declare Material_" + std::to_string(index) + (spherical ? "_sphere" : "")
-        + " = material {  // " + m.name + "\n  texture { pigment { " + pigment + " } finish { " + finish + " } }\n";
+    std::string text = "#declare Material_" + std::to_string(index) + mappingSuffix(mapping) + " = material {  // "
+        + m.name + "\n  texture { pigment { " + pigment + " } finish { " + finish + " } }\n";
     if (dielectric)
         text += "  interior { ior " + number(m.eta) + " }\n";
     return text + "}\n";
@@ -155,7 +176,12 @@ std::string skybox(const Scene &scene, std::vector<PovRayScene::ImageFile> &imag
     for (const Plane &p : scene.planes)
         extent = std::max(extent, glm::length(p.point - eye) + glm::length(p.width) + glm::length(p.height));
     for (const Box &b : scene.boxes)
-        extent = std::max({extent, glm::length(b.min - eye), glm::length(b.max - eye)});
+        for (const Plane &face : boxFaces(b))
+            extent
+                = std::max(extent, glm::length(face.point - eye) + glm::length(face.width) + glm::length(face.height));
+    for (const Triangle &t : scene.triangles)
+        for (const glm::dvec3 &vertex : t.vertices)
+            extent = std::max(extent, glm::length(vertex - eye));
     for (const Light &l : scene.lights)
         extent = std::max(extent, glm::length(l.position - eye));
     const double size = skyDistanceFactor * extent;
@@ -167,12 +193,69 @@ std::string skybox(const Scene &scene, std::vector<PovRayScene::ImageFile> &imag
         const SkyFace &f = skyFaces[i];
         const glm::dvec3 corner = f.corner - 0.5 * skyFaceOverlap * (f.columns + f.rows);
         const glm::dvec3 normal = glm::normalize(glm::cross(f.columns, f.rows));
-        text += std::string(unitSquare) + "\n  texture { pigment { " + imageMap(file, false)
+        text += std::string(unitSquare) + "\n  texture { pigment { " + imageMap(file, TextureMapping::Planar)
             + " } finish { ambient 0 diffuse 0 emission 1 } }\n  "
             + matrix((1.0 + skyFaceOverlap) * f.columns, (1.0 + skyFaceOverlap) * f.rows, normal, corner) + "\n  scale "
             + number(size) + " translate " + vector3(eye) + "\n  no_shadow\n}\n";
     }
     return text;
+}
+
+// The corners' positions, normals and texture coordinates of a mesh's triangles, each
+// distinct corner once (mesh2 indexes them; a corner shared by several triangles with the
+// same normal and texture coordinates is written once).
+struct MeshCorners {
+    std::vector<std::array<double, 8>> corners; // position, normal, uv
+    std::vector<std::array<int, 3>> faces;
+};
+
+MeshCorners meshCorners(const std::vector<Triangle> &triangles, int first, int count)
+{
+    MeshCorners mesh;
+    std::map<std::array<double, 8>, int> indexOf;
+    for (int i = first; i < first + count; ++i) {
+        const Triangle &t = triangles[static_cast<std::size_t>(i)];
+        std::array<int, 3> face {};
+        for (std::size_t k = 0; k < 3; ++k) {
+            const glm::dvec3 &p = t.vertices[k], &n = t.normals[k];
+            const glm::dvec2 &uv = t.uvs[k];
+            const std::array<double, 8> corner {p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y};
+            const auto [found, added] = indexOf.emplace(corner, static_cast<int>(mesh.corners.size()));
+            if (added)
+                mesh.corners.push_back(corner);
+            face[k] = found->second;
+        }
+        mesh.faces.push_back(face);
+    }
+    return mesh;
+}
+
+// One mesh as POV-Ray's mesh2: its triangles are in world coordinates already (the
+// loader applied the transform), smooth where the scene gives vertex normals (a flat
+// triangle's three normals are its geometric one, which POV-Ray then draws flat), with the
+// triangles' texture coordinates for a textured material (uv_mapping).
+std::string mesh2(const Scene &scene, const Mesh &m, const std::string &materialUse)
+{
+    const MeshCorners mesh = meshCorners(scene.triangles, m.firstTriangle, m.triangleCount);
+    const std::size_t count = mesh.corners.size();
+    std::string text = "mesh2 {  // " + m.file + ", " + std::to_string(m.triangleCount) + " triangles\n";
+    auto list = [&](const char *name, int offset, int size) {
+        text += std::string("  ") + name + " { " + std::to_string(count);
+        for (const auto &corner : mesh.corners) {
+            text += ", <" + number(corner[static_cast<std::size_t>(offset)]);
+            for (int i = 1; i < size; ++i)
+                text += ", " + number(corner[static_cast<std::size_t>(offset + i)]);
+            text += ">";
+        }
+        text += " }\n";
+    };
+    list("vertex_vectors", 0, 3);
+    list("normal_vectors", 3, 3);
+    list("uv_vectors", 6, 2);
+    text += "  face_indices { " + std::to_string(mesh.faces.size());
+    for (const auto &[a, b, c] : mesh.faces)
+        text += ", <" + std::to_string(a) + ", " + std::to_string(b) + ", " + std::to_string(c) + ">";
+    return text + " }\n " + materialUse + "\n}\n";
 }
 
 } // namespace
@@ -194,24 +277,37 @@ PovRayScene povRayScene(const Scene &scene, int width, int height)
     for (std::size_t i = 0; i < scene.textures.size(); ++i)
         pov.images.push_back({textureFile(static_cast<int>(i)), &scene.textures[i]});
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
-        sdl += material(scene.materials[i], static_cast<int>(i), false);
-        if (scene.materials[i].texture >= 0)
-            sdl += material(scene.materials[i], static_cast<int>(i), true);
+        sdl += material(scene.materials[i], static_cast<int>(i), TextureMapping::Planar);
+        if (scene.materials[i].texture >= 0) {
+            sdl += material(scene.materials[i], static_cast<int>(i), TextureMapping::Spherical);
+            sdl += material(scene.materials[i], static_cast<int>(i), TextureMapping::Uv);
+        }
     }
-    auto use = [&](int index, bool spherical) {
+    auto use = [&](int index, TextureMapping mapping) {
         const bool textured = scene.materials[static_cast<std::size_t>(index)].texture >= 0;
-        return " material { Material_" + std::to_string(index) + (spherical && textured ? "_sphere" : "") + " }";
+        return " material { Material_" + std::to_string(index)
+            + mappingSuffix(textured ? mapping : TextureMapping::Planar) + " }";
     };
 
     for (const Sphere &s : scene.spheres)
-        sdl += "sphere { " + vector3(s.center) + ", " + number(s.radius) + use(s.material, true) + " }\n";
+        sdl += "sphere { " + vector3(s.center) + ", " + number(s.radius) + use(s.material, TextureMapping::Spherical)
+            + " }\n";
     for (const Plane &p : scene.planes) {
         const glm::dvec3 normal = glm::normalize(glm::cross(p.width, p.height));
-        sdl += std::string(unitSquare) + use(p.material, false) + "\n  " + matrix(p.width, p.height, normal, p.point)
-            + "\n}\n";
+        sdl += std::string(unitSquare) + use(p.material, TextureMapping::Planar) + "\n  "
+            + matrix(p.width, p.height, normal, p.point) + "\n}\n";
     }
-    for (const Box &b : scene.boxes)
-        sdl += "box { " + vector3(b.min) + ", " + vector3(b.max) + use(b.material, false) + " }\n";
+    for (const Box &b : scene.boxes) {
+        sdl += "box { " + vector3(b.min) + ", " + vector3(b.max) + use(b.material, TextureMapping::Planar);
+        // The box's own coordinates to the world: the images of x, y, z are linear's columns.
+        if (b.transform)
+            sdl += " "
+                + matrix(
+                    b.transform->linear[0], b.transform->linear[1], b.transform->linear[2], b.transform->translation);
+        sdl += " }\n";
+    }
+    for (const Mesh &m : scene.meshes)
+        sdl += mesh2(scene, m, use(m.material, TextureMapping::Uv));
     if (scene.skybox)
         sdl += skybox(scene, pov.images);
     return pov;

@@ -11,9 +11,12 @@
 //   (N·H)^shininess), the ambient colour through ambient_light = the scene's ambient;
 //   a mirror (eta 0) as `reflection` 1 − phong_factor; a dielectric as a transmitting
 //   pigment with `interior { ior eta }` and Fresnel reflection under conserve_energy;
-// - objects: spheres, boxes, and bounded planes as unit polygons under a matrix that maps
-//   (u, v) to point + u·width + v·height, so a texture's image_map lands where the
-//   contract's (u, v) puts it (repeating, bilinear);
+// - objects: spheres, boxes (a transformed one under POV-Ray's matrix), bounded planes as
+//   unit polygons under a matrix that maps (u, v) to point + u·width + v·height, so a
+//   texture's image_map lands where the contract's (u, v) puts it (repeating, bilinear),
+//   and each mesh as a mesh2 of its triangles in world coordinates (vertex_vectors,
+//   normal_vectors, uv_vectors with uv_mapping, face_indices; corners shared where they
+//   are equal);
 // - skybox: six emitting polygons with the face images, far around the camera, oriented
 //   by OpenGL's table 8.19 as the tracers read them;
 // - depth: max_trace_level = max_depth + 1 (POV-Ray counts the primary ray as level 1),
