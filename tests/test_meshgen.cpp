@@ -9,12 +9,15 @@
 // - vertex normals are unit and within a stated angle of the faces they touch;
 // - triangle and position counts are the headers' formulas;
 // - the OBJ text reads back (a parser here, 1-based indices) to the same mesh, and is the
-//   same bytes on a second run.
+//   same bytes on a second run; the sample scenes' OBJ files (scenes/meshes/) are exactly
+//   what their commands in scenes/meshes/README.md write.
 #include "meshgen/Icosphere.h"
 #include "meshgen/ObjWriter.h"
 #include "meshgen/RoundedCube.h"
 #include "meshgen/TorusKnot.h"
+#include "support/TestSupport.h"
 
+#include <QFile>
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -318,6 +321,23 @@ private slots:
         QVERIFY(text.find("\nv -0.5257311 0.8506508 0\n") != std::string::npos);
         QVERIFY(text.find("-0 ") == std::string::npos && text.find("-0\n") == std::string::npos);
         QVERIFY(text.find("\nf 1//1 12//12 6//6\n") != std::string::npos);
+    }
+
+    void committedSampleMeshesAreWhatTheGeneratorWrites()
+    {
+        // The meshes of scenes/meshes/README.md's commands.
+        const std::vector<std::pair<const char *, GeneratedMesh>> samples = {
+            {"torus_knot.obj", torusKnot({2, 3, 0.35, 256, 24})},
+            {"icosphere_4.obj", icosphere(4)},
+            {"rounded_cube.obj", roundedCube({6.0, 16})},
+        };
+        for (const auto &[name, mesh] : samples) {
+            QFile file(test::scenesDir() + QStringLiteral("/meshes/") + QString::fromUtf8(name));
+            QVERIFY2(file.open(QIODevice::ReadOnly), name);
+            const QByteArray committed = file.readAll();
+            QVERIFY2(committed.size() < 1500000, name); // small enough to commit
+            QVERIFY2(committed.toStdString() == objText(mesh), name);
+        }
     }
 };
 
