@@ -119,6 +119,8 @@ rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 rt_add_test(test_scaling_scene SOURCES test_scaling_scene.cpp LIBS rt_bench)
 rt_add_test(test_povray_export SOURCES test_povray_export.cpp LIBS rt_bench rt_meshgen)
 rt_add_test(test_scaling_sweep SOURCES test_scaling_sweep.cpp LIBS rt_bench)
+# --- raytrace --bench --mesh: the generated glass mesh, end to end, beside POV-Ray
+rt_add_test(test_mesh_bench SOURCES test_mesh_bench.cpp LIBS rt_bench)
 
 # --- install rules and data found beside the prefix (packaging/, app/program)
 rt_add_test(test_install SOURCES test_install.cpp)

@@ -4,6 +4,7 @@
 #include "bench/BenchPlot.h"
 #include "bench/BenchReport.h"
 #include "bench/BenchRunner.h"
+#include "bench/MeshBench.h"
 #include "bench/PovRayRun.h"
 #include "bench/ScalingScene.h"
 #include "bench/ScalingSweep.h"
@@ -95,6 +96,18 @@ QJsonObject showcaseDocument()
     return QJsonDocument::fromJson(builtinSceneJson()).object();
 }
 
+// The povray program where options ask for it and it is installed; empty otherwise (the
+// tracer is then timed alone, and the user is told why).
+std::string povRayIfAsked(const CliOptions &options)
+{
+    if (!options.povRay)
+        return {};
+    std::string povRay = findPovRay();
+    if (povRay.empty())
+        std::cerr << "raytrace: povray is not installed (Debian package povray): timing the tracer alone" << std::endl;
+    return povRay;
+}
+
 int runScalingBench(const CliOptions &options)
 {
     try {
@@ -109,12 +122,7 @@ int runScalingBench(const CliOptions &options)
         scaling.rounds = options.benchRounds;
         scaling.backend = options.backend;
         scaling.outDir = options.benchOutDir;
-        if (options.povRay) {
-            scaling.povRay = findPovRay();
-            if (scaling.povRay.empty())
-                std::cerr << "raytrace: povray is not installed (Debian package povray): timing the tracer alone"
-                          << std::endl;
-        }
+        scaling.povRay = povRayIfAsked(options);
         const std::string loadAtStart = loadAverage();
         const ScalingResult result = runScalingSweep(showcaseDocument(), sampleSceneDir(), scaling,
             [](const std::string &line) { std::cerr << line << std::endl; });
@@ -125,6 +133,39 @@ int runScalingBench(const CliOptions &options)
         writeTextFile(base + ".md", markdown);
         writeImage(base + ".png", imageFromQImage(plotScaling(result, machine)));
         std::cout << markdown << "raytrace: wrote " << base << ".csv, .md and .png" << std::endl;
+        return 0;
+    } catch (const GlContextError &e) {
+        return fail(1, std::string("no GL context: ") + e.what());
+    } catch (const SceneError &e) {
+        return fail(1, std::string("the generated scene was refused: ") + e.what());
+    } catch (const std::exception &e) {
+        return fail(1, e.what());
+    }
+}
+
+int runMeshBenchCommand(const CliOptions &options)
+{
+    try {
+        const QString outDir = QString::fromStdString(options.benchOutDir);
+        if (!QDir().mkpath(outDir))
+            return fail(1, "cannot create the folder " + options.benchOutDir);
+        MeshBenchOptions mesh;
+        mesh.triangles = options.meshTriangles;
+        mesh.timing.width = options.width;
+        mesh.timing.height = options.height;
+        mesh.timing.rounds = options.benchRounds;
+        mesh.timing.povRay = povRayIfAsked(options);
+        mesh.backend = options.backend;
+        mesh.outDir = options.benchOutDir;
+        const std::string loadAtStart = loadAverage();
+        const MeshBenchResult result = runMeshBench(showcaseDocument(), sampleSceneDir(), mesh,
+            [](const std::string &line) { std::cerr << line << std::endl; });
+        const std::string machine = machineText(result.glRenderer, loadAtStart);
+        const std::string base = QDir(outDir).filePath(QStringLiteral("mesh")).toStdString();
+        writeTextFile(base + ".csv", meshBenchCsv(result));
+        const std::string markdown = meshBenchMarkdown(result, machine);
+        writeTextFile(base + ".md", markdown);
+        std::cout << markdown << "raytrace: wrote " << base << ".csv and .md" << std::endl;
         return 0;
     } catch (const GlContextError &e) {
         return fail(1, std::string("no GL context: ") + e.what());
@@ -157,6 +198,8 @@ int runBench(const CliOptions &options)
 {
     if (options.benchScaling)
         return runScalingBench(options);
+    if (options.benchMesh)
+        return runMeshBenchCommand(options);
 
     std::vector<Knob> knobs;
     for (const std::string &name : options.benchKnobs) {

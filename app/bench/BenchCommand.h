@@ -1,7 +1,9 @@
 // raytrace --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa]
 // raytrace --bench --scaling [--counts LIST] [--no-povray] [--out DIR] [--size WxH] [--rounds N] [--backend ...]
+// raytrace --bench --mesh [--triangles N] [--no-povray] [--out DIR] [--size WxH] [--rounds N] [--backend ...]
 //
 // With --scaling: the sweep of ScalingSweep.h, written to DIR/scaling.csv, .md and .png.
+// With --mesh: the glass mesh of MeshBench.h, written to DIR/mesh.csv and .md.
 // Sweeps each scene's accuracy knobs (BenchPlan.h), times and measures every variant
 // (BenchRunner.h), and writes DIR/bench.csv, DIR/bench.md and DIR/bench.png, with
 // progress on stderr. Returns the exit status: 0 done, 2 a refused scene or bad

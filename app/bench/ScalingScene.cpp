@@ -117,18 +117,6 @@ MaterialRoles materialRoles(const QJsonObject &materials)
     return roles;
 }
 
-// The showcase without its objects other than the floor.
-QJsonObject baseDocument(const QJsonObject &showcase)
-{
-    QJsonObject document = showcase;
-    document.remove(QStringLiteral("spheres"));
-    document.remove(QStringLiteral("boxes"));
-    QJsonArray planes;
-    planes.append(showcase.value(QStringLiteral("planes")).toArray().at(0));
-    document.insert(QStringLiteral("planes"), planes);
-    return document;
-}
-
 // count material names: round(0.7 count) drawn from phong, round(0.15 count) mirror,
 // the rest glass, in random order.
 std::vector<QString> mixedMaterials(
@@ -177,6 +165,17 @@ QJsonArray colour(const glm::dvec3 &c)
 
 } // namespace
 
+QJsonObject showcaseFloorDocument(const QJsonObject &showcase)
+{
+    QJsonObject document = showcase;
+    for (const char *objects : {"spheres", "boxes", "meshes"})
+        document.remove(QString::fromLatin1(objects));
+    QJsonArray planes;
+    planes.append(showcase.value(QStringLiteral("planes")).toArray().at(0));
+    document.insert(QStringLiteral("planes"), planes);
+    return document;
+}
+
 QByteArray GeneratedScene::json() const
 {
     // Indented, with each vector on one line ("[0, 3.4, 8.2]") instead of one number a line.
@@ -219,7 +218,7 @@ GeneratedScene scalingScene(const QJsonObject &showcase, int sphereCount, std::u
     Random random(seed);
 
     GeneratedScene generated;
-    generated.document = baseDocument(showcase);
+    generated.document = showcaseFloorDocument(showcase);
     generated.document.insert(QStringLiteral("extra"),
         QJsonObject {{QStringLiteral("title"), QStringLiteral("Scaling sweep, %1 spheres").arg(sphereCount)},
             {QStringLiteral("description"),
@@ -262,7 +261,7 @@ GeneratedScene ballField(const QJsonObject &showcase, int smallBalls, std::uint3
     Random random(seed);
 
     GeneratedScene generated;
-    generated.document = baseDocument(showcase);
+    generated.document = showcaseFloorDocument(showcase);
     generated.document.insert(QStringLiteral("extra"),
         QJsonObject {{QStringLiteral("title"), QStringLiteral("Ball field, %1 balls").arg(smallBalls + 3)},
             {QStringLiteral("description"),

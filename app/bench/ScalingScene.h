@@ -48,6 +48,11 @@ GeneratedScene scalingScene(const QJsonObject &showcase, int sphereCount, std::u
 // above the floor's front edge, with extra.title and extra.description.
 GeneratedScene ballField(const QJsonObject &showcase, int smallBalls, std::uint32_t seed = defaultScalingSeed);
 
+// The showcase without its objects but its floor (its first plane): camera, skybox,
+// ambient light, lights, materials and render settings as they are. What the generated
+// scenes here and the mesh benchmark (MeshBench.h) place their objects on.
+QJsonObject showcaseFloorDocument(const QJsonObject &showcase);
+
 // Rewrites the materials' relative texture paths, which name files relative to fromDir
 // (the showcase's folder), to name the same files relative to toDir, where the scene
 // file is written.

@@ -1,10 +1,9 @@
 #include "bench/ScalingSweep.h"
 
 #include "bench/BenchReport.h"
+#include "bench/InterleavedTiming.h"
 #include "bench/PovRayExport.h"
-#include "bench/PovRayRun.h"
 #include "bench/ScalingScene.h"
-#include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
 #include "image/ImageFile.h"
 #include "scene/SceneLoader.h"
@@ -28,19 +27,6 @@ std::string format(const char *pattern, double value)
 std::string sceneName(int spheres)
 {
     return "scaling-" + std::to_string(spheres);
-}
-
-// One POV-Ray render of the exported scene; its trace time, or the error in row.
-std::optional<double> timePovRay(
-    const ScalingOptions &options, const std::string &povFile, const std::string &image, ScalingRow &row)
-{
-    const PovRayResult result
-        = runPovRay(options.povRay, povFile, image, options.width, options.height, options.povRayThreads);
-    if (!result.ok) {
-        row.povRayError = result.error;
-        return std::nullopt;
-    }
-    return result.traceMs;
 }
 
 } // namespace
@@ -84,33 +70,23 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
             povImage = imagePath(name + "-povray.png");
         }
 
-        if (scene) {
-            progress(name + ": first frame (compile, upload, first draw) ...");
-            const FrameClock::time_point start = FrameClock::now();
-            renderer->setScene(*scene);
-            renderer->renderImage(options.width, options.height);
-            row.msFirstFrame = millisecondsSince(start);
-        }
-        // Interleaved: a warm frame of the tracer, then a POV-Ray render, round after
-        // round; once POV-Ray has failed, the tracer's rounds go on without it.
-        std::vector<double> frames, povFrames;
-        Image image;
-        for (int round = 0; round < options.rounds; ++round) {
-            if (scene) {
-                const FrameClock::time_point start = FrameClock::now();
-                image = renderer->renderImage(options.width, options.height);
-                frames.push_back(millisecondsSince(start));
-            }
-            if (!povFile.empty() && row.povRayError.empty()) {
-                if (const auto ms = timePovRay(options, povFile, povImage, row))
-                    povFrames.push_back(*ms);
-            }
-        }
-        if (!image.empty())
-            writeImage(imagePath(name + "-raytrace.png"), image);
-        row.msMedian = median(frames);
-        if (!povFrames.empty() && row.povRayError.empty())
-            row.povRayMs = median(povFrames);
+        if (scene)
+            progress(name + ": first frame (compile, upload, first draw), then " + std::to_string(options.rounds)
+                + " rounds ...");
+        InterleavedSettings settings;
+        settings.width = options.width;
+        settings.height = options.height;
+        settings.rounds = options.rounds;
+        settings.povRay = options.povRay;
+        settings.povRayThreads = options.povRayThreads;
+        const InterleavedTiming timing
+            = timeInterleaved(*renderer, scene ? &*scene : nullptr, povFile, povImage, settings);
+        if (!timing.lastFrame.empty())
+            writeImage(imagePath(name + "-raytrace.png"), timing.lastFrame);
+        row.msFirstFrame = timing.msFirstFrame;
+        row.msMedian = timing.msMedian;
+        row.povRayMs = timing.povRayMs;
+        row.povRayError = timing.povRayError;
 
         std::string line = name + ": raytrace "
             + (scene ? format("%.1f", row.msMedian) + " ms/frame (first " + format("%.0f", row.msFirstFrame) + " ms)"

@@ -78,8 +78,12 @@ struct Parser {
     QCommandLineOption counts {QStringLiteral("counts"),
         QStringLiteral("--bench --scaling: the numbers of spheres (default 8,64,256,1024,4096,16384)."),
         QStringLiteral("LIST")};
-    QCommandLineOption noPovRay {
-        QStringLiteral("no-povray"), QStringLiteral("--bench --scaling: do not time POV-Ray beside the tracer.")};
+    QCommandLineOption noPovRay {QStringLiteral("no-povray"),
+        QStringLiteral("--bench --scaling or --mesh: do not time POV-Ray beside the tracer.")};
+    QCommandLineOption mesh {QStringLiteral("mesh"),
+        QStringLiteral("--bench: time per frame of a generated glass mesh on the showcase floor, beside POV-Ray.")};
+    QCommandLineOption triangles {QStringLiteral("triangles"),
+        QStringLiteral("--bench --mesh: about how many triangles the mesh has (default 100000)."), QStringLiteral("N")};
     QCommandLineOption ballField {QStringLiteral("ball-field"),
         QStringLiteral("Write the generated sample scene of N small balls around three large ones to -o OUT.json."),
         QStringLiteral("N")};
@@ -90,7 +94,7 @@ struct Parser {
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view,
             effectsOff, camera, help, version});
         parser.addOptions({time, sequence});
-        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, ballField});
+        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, mesh, triangles, ballField});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
     }
@@ -203,6 +207,21 @@ void parseScaling(const Parser &p, CliOptions &options)
     }
 }
 
+// --bench --mesh [--triangles N] [--no-povray]: a generated scene, no SCENE, no knobs.
+void parseMesh(const Parser &p, CliOptions &options)
+{
+    if (!options.benchScenes.empty())
+        throw UsageError("--mesh generates its scene and takes no SCENE");
+    for (const auto *other : {&p.knobs, &p.scaling, &p.counts})
+        if (p.parser.isSet(*other))
+            throw UsageError("--" + other->names().last().toStdString() + " does not apply to --mesh");
+    options.width = 640;
+    options.height = 480;
+    options.povRay = !p.parser.isSet(p.noPovRay);
+    if (p.parser.isSet(p.triangles))
+        options.meshTriangles = positiveInt(p.parser.value(p.triangles), "triangles", limits::maxTriangles);
+}
+
 // --ball-field N -o OUT.json
 CliOptions parseBallField(const Parser &p)
 {
@@ -237,7 +256,12 @@ CliOptions parseBench(const Parser &p)
     for (const QString &scene : p.parser.positionalArguments())
         options.benchScenes.push_back(scene.toStdString());
     options.benchScaling = p.parser.isSet(p.scaling);
-    if (options.benchScaling) {
+    options.benchMesh = p.parser.isSet(p.mesh);
+    if (!options.benchMesh && p.parser.isSet(p.triangles))
+        throw UsageError("--triangles needs --mesh");
+    if (options.benchMesh) {
+        parseMesh(p, options);
+    } else if (options.benchScaling) {
         parseScaling(p, options);
     } else {
         for (const auto *scalingOnly : {&p.counts, &p.noPovRay})
@@ -323,7 +347,8 @@ CliOptions parseCommandLine(const QStringList &arguments)
         return parseBench(p);
     if (p.parser.isSet(p.ballField))
         return parseBallField(p);
-    for (const auto *benchOnly : {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay})
+    for (const auto *benchOnly :
+        {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay, &p.mesh, &p.triangles})
         if (p.parser.isSet(*benchOnly))
             throw UsageError("--" + benchOnly->names().last().toStdString() + " needs --bench");
     const bool render = p.parser.isSet(p.render), reference = p.parser.isSet(p.reference);

@@ -51,6 +51,10 @@ struct CliOptions {
     bool benchScaling = false;
     std::vector<int> scalingCounts {8, 64, 256, 1024, 4096, 16384};
     bool povRay = true; // --no-povray: leave POV-Ray out even where it is installed
+    // --bench --mesh [--triangles N] [--no-povray]: a glass mesh of about N triangles
+    // beside POV-Ray (app/bench/MeshBench.h); with --mesh, --size defaults to 640x480.
+    bool benchMesh = false;
+    int meshTriangles = 100000;
 
     // --ball-field N -o OUT.json: writes the generated sample scene (app/bench/ScalingScene.h).
     int ballFieldBalls = 0;
