@@ -33,7 +33,7 @@ rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
 rt_add_test(test_obj_file SOURCES test_obj_file.cpp LIBS rt_scene)
 
 # --- generated meshes (app/meshgen): closed, outward, analytic volumes, OBJ text
-rt_add_test(test_meshgen SOURCES test_meshgen.cpp LIBS rt_meshgen)
+rt_add_test(test_meshgen SOURCES test_meshgen.cpp LIBS rt_meshgen rt_scene)
 
 # --- the CPU reference tracer (app/reference): intersections, optics, lookups, light sampling, the tracer
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)

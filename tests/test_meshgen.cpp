@@ -10,11 +10,13 @@
 // - triangle and position counts are the headers' formulas;
 // - the OBJ text reads back (a parser here, 1-based indices) to the same mesh, and is the
 //   same bytes on a second run; the sample scenes' OBJ files (scenes/meshes/) are exactly
-//   what their commands in scenes/meshes/README.md write.
+//   what their commands in scenes/meshes/README.md write, and the scene loader reads them
+//   back as the same solid (the volume of the world triangles is the scaled generator's).
 #include "meshgen/Icosphere.h"
 #include "meshgen/ObjWriter.h"
 #include "meshgen/RoundedCube.h"
 #include "meshgen/TorusKnot.h"
+#include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
 #include <QFile>
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 using namespace rt;
 
@@ -337,6 +340,39 @@ private slots:
             const QByteArray committed = file.readAll();
             QVERIFY2(committed.size() < 1500000, name); // small enough to commit
             QVERIFY2(committed.toStdString() == objText(mesh), name);
+        }
+    }
+
+    void sampleScenesLoadTheirMeshesAsTheSameOutwardSolids()
+    {
+        // scenes/glass_torus_knot.json scales its knot by 0.42, mirror_rounded_cube.json its
+        // cube by 0.8 and its icosphere by 0.65: the world volume is scale³ times the
+        // generator's, positive (outward) after the loader's transform and its OBJ reading.
+        const std::vector<std::tuple<const char *, double, GeneratedMesh>> samples = {
+            {"glass_torus_knot.json", 0.42, torusKnot({2, 3, 0.35, 256, 24})},
+            {"mirror_rounded_cube.json", 0.8, roundedCube({6.0, 16})},
+            {"mirror_rounded_cube.json", 0.65, icosphere(4)},
+        };
+        int meshOfScene = 0;
+        std::string previous;
+        for (const auto &[file, scale, mesh] : samples) {
+            meshOfScene = previous == file ? meshOfScene + 1 : 0;
+            previous = file;
+            const Scene scene = loadSceneFile((test::scenesDir() + QStringLiteral("/") + file).toStdString());
+            const Mesh &loaded = scene.meshes.at(static_cast<std::size_t>(meshOfScene));
+            QCOMPARE(static_cast<std::size_t>(loaded.triangleCount), mesh.faces.size());
+            double volume = 0.0;
+            for (int i = loaded.firstTriangle; i < loaded.firstTriangle + loaded.triangleCount; ++i) {
+                const auto &v = scene.triangles[static_cast<std::size_t>(i)].vertices;
+                // About a point inside the solid's bounds, so the sum is not a small
+                // difference of large terms far from the origin.
+                const glm::dvec3 o = loaded.transform.translation;
+                volume += glm::dot(v[0] - o, glm::cross(v[1] - o, v[2] - o)) / 6.0;
+            }
+            const double expected = scale * scale * scale * signedVolume(mesh);
+            qInfo("%s mesh %d: volume %.6f, expected %.6f", file, meshOfScene, volume, expected);
+            // Seven digits in the file: far below 1e-5 of the volume.
+            QVERIFY(std::abs(volume / expected - 1.0) < 1e-5);
         }
     }
 };
