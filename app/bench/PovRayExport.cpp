@@ -239,12 +239,12 @@ std::string mesh2(const Scene &scene, const Mesh &m, const std::string &material
     const MeshCorners mesh = meshCorners(scene.triangles, m.firstTriangle, m.triangleCount);
     const std::size_t count = mesh.corners.size();
     std::string text = "mesh2 {  // " + m.file + ", " + std::to_string(m.triangleCount) + " triangles\n";
-    auto list = [&](const char *name, int offset, int size) {
+    auto list = [&](const char *name, std::size_t offset, std::size_t size) {
         text += std::string("  ") + name + " { " + std::to_string(count);
         for (const auto &corner : mesh.corners) {
-            text += ", <" + number(corner[static_cast<std::size_t>(offset)]);
-            for (int i = 1; i < size; ++i)
-                text += ", " + number(corner[static_cast<std::size_t>(offset + i)]);
+            text += ", <" + number(corner[offset]);
+            for (std::size_t i = 1; i < size; ++i)
+                text += ", " + number(corner[offset + i]);
             text += ">";
         }
         text += " }\n";

@@ -18,6 +18,7 @@ std::vector<glm::dvec3> icosahedronVertices()
     const std::vector<glm::dvec3> corners = {{-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0}, {0, -1, phi},
         {0, 1, phi}, {0, -1, -phi}, {0, 1, -phi}, {phi, 0, -1}, {phi, 0, 1}, {-phi, 0, -1}, {-phi, 0, 1}};
     std::vector<glm::dvec3> unit;
+    unit.reserve(corners.size());
     for (const glm::dvec3 &corner : corners)
         unit.push_back(glm::normalize(corner));
     return unit;

@@ -24,7 +24,8 @@ glm::dvec3 torusKnotTangent(int p, int q, double t)
 
 GeneratedMesh torusKnot(const TorusKnotShape &shape)
 {
-    const auto &[p, q, tubeRadius, segments, sides] = shape;
+    const int p = shape.p, q = shape.q, segments = shape.segments, sides = shape.sides;
+    const double tubeRadius = shape.tubeRadius;
     if (p < 1 || q < 1 || std::gcd(p, q) != 1)
         throw std::invalid_argument("torus knot: p and q must be coprime and at least 1");
     if (!(tubeRadius > 0.0 && tubeRadius < 1.0))
