@@ -32,6 +32,9 @@ rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
 # the OBJ files of its meshes (app/scene/ObjFile)
 rt_add_test(test_obj_file SOURCES test_obj_file.cpp LIBS rt_scene)
 
+# --- generated meshes (app/meshgen): closed, outward, analytic volumes, OBJ text
+rt_add_test(test_meshgen SOURCES test_meshgen.cpp LIBS rt_meshgen rt_scene)
+
 # --- the CPU reference tracer (app/reference): intersections, optics, lookups, light sampling, the tracer
 rt_add_test(test_reference_sphere_intersection SOURCES test_reference_sphere_intersection.cpp LIBS rt_reference)
 rt_add_test(test_reference_plane_intersection SOURCES test_reference_plane_intersection.cpp LIBS rt_reference)
@@ -118,8 +121,10 @@ rt_add_test(test_bench SOURCES test_bench.cpp LIBS rt_bench)
 # --- raytrace --bench --scaling: generated scenes, the POV-Ray export (render checks skip
 # without povray), the sweep's rows, table and plot
 rt_add_test(test_scaling_scene SOURCES test_scaling_scene.cpp LIBS rt_bench)
-rt_add_test(test_povray_export SOURCES test_povray_export.cpp LIBS rt_bench)
+rt_add_test(test_povray_export SOURCES test_povray_export.cpp LIBS rt_bench rt_meshgen)
 rt_add_test(test_scaling_sweep SOURCES test_scaling_sweep.cpp LIBS rt_bench)
+# --- raytrace --bench --mesh: the generated glass mesh, end to end, beside POV-Ray
+rt_add_test(test_mesh_bench SOURCES test_mesh_bench.cpp LIBS rt_bench)
 
 # --- install rules and data found beside the prefix (packaging/, app/program)
 rt_add_test(test_install SOURCES test_install.cpp)
