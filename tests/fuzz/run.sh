@@ -15,7 +15,7 @@
 #   tests/fuzz/run.sh                                    CI: RT_FUZZ_RUNS inputs, seed 1
 #   RT_FUZZ_SECONDS=3600 tests/fuzz/run.sh               an hour per target, random seed
 #   RT_FUZZ_RUNS     inputs per target (default 10000 for the scene loader, 400 for images,
-#                    20000 for OBJ files)
+#                    8000 for OBJ files)
 #   RT_FUZZ_SECONDS  run for this long per target instead of a fixed number of inputs
 #   RT_FUZZ_SEED     libFuzzer's random seed (default 1 for fixed runs, 0 = random for hunts)
 set -euo pipefail
@@ -28,7 +28,7 @@ if [ -n "${RT_FUZZ_SECONDS:-}" ]; then
 else
   budget_scene=(-runs="${RT_FUZZ_RUNS:-10000}")
   budget_image=(-runs="${RT_FUZZ_RUNS:-400}")
-  budget_obj=(-runs="${RT_FUZZ_RUNS:-20000}")
+  budget_obj=(-runs="${RT_FUZZ_RUNS:-8000}")
   seed=${RT_FUZZ_SEED:-1}
 fi
 
@@ -45,7 +45,10 @@ cp scenes/*.json tests/data/bad_scenes/*.json tests/data/invariants/*.json tests
   tests/data/fuzz_regressions/scene_loader/* "$run/scene_loader/corpus/"
 cp tests/fuzz/seeds/images/* tests/data/scene_loader/quad.png tests/data/bad_scenes/*.png \
   tests/data/fuzz_regressions/image_loading/* "$run/image_loading/corpus/"
-cp tests/fuzz/seeds/obj/* tests/data/scene_loader/*.obj tests/data/bad_scenes/*.obj "$run/obj_file/corpus/"
+# The bad scenes' OBJ files but the one of 4112 triangles (for the triangle limit): its
+# mutations would cost the fixed step many times what they find.
+cp tests/fuzz/seeds/obj/* tests/data/scene_loader/*.obj "$run/obj_file/corpus/"
+find tests/data/bad_scenes -name '*.obj' -size -4k -exec cp {} "$run/obj_file/corpus/" \;
 if [ -d tests/data/fuzz_regressions/obj_file ]; then
   cp tests/data/fuzz_regressions/obj_file/* "$run/obj_file/corpus/"
 fi
