@@ -436,7 +436,7 @@ private:
     std::optional<QString> readSkyboxName(const QJsonObject &root) const;
     std::vector<Image> loadTextures(std::vector<Material> &materials);
     void loadMeshes(Scene &scene);
-    void appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &mesh) const;
+    void appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &pending) const;
 
     std::string m_file;
     std::string m_baseDir;
