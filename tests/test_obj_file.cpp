@@ -112,6 +112,13 @@ private slots:
         QCOMPARE(mesh.triangles[0].line, 14);
     }
 
+    void lineEndsAtANulByteAsTinyobjloaderReadsIt()
+    {
+        // What follows a NUL byte is not part of the line for tinyobjloader, nor for the checks.
+        const std::string text("v 0 0 0\0 x y\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", 37);
+        QCOMPARE(parseObj(text, limits::maxTriangles).positions.size(), std::size_t(3));
+    }
+
     void linesAreCountedOverEveryKindOfLineEnd()
     {
         // \n, \r\n, a lone \r and a blank line before the bad one: line 6.

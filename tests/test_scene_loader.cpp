@@ -589,13 +589,18 @@ private slots:
 
     void meshFileIsFoundBesideTheSceneAsTexturesAre()
     {
-        // One file under two names is read once; a file next to a scene on disk is found
-        // relative to that scene's folder.
+        // One file under two names is read once; a relative name is looked up in the scene's
+        // folder (here the one parseScene is given), an absolute one where it says.
         const Scene s = parseScene(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red" },
                 { "file": "./quad.obj", "material": "red" } ])"),
             "two.json", fixturesDir().toStdString());
         QCOMPARE(s.triangles.size(), std::size_t(4));
         QCOMPARE(s.meshes[1].firstTriangle, 2);
+        const QByteArray absolute = (fixturesDir() + QStringLiteral("/quad.obj")).toUtf8();
+        QCOMPARE(parseScene(minimalScene(R"("meshes": [ { "file": ")" + absolute + R"(", "material": "red" } ])"),
+                     "absolute.json", badScenesDir().toStdString())
+                     .triangles.size(),
+            std::size_t(2));
         const auto e
             = refusal(minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red" } ])"), badScenesDir());
         QVERIFY(e);
