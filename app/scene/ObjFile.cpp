@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <istream>
 #include <memory>
@@ -209,16 +210,22 @@ private:
         } else if (end > begin && end[-1] == '\r') {
             --end;
         }
-        const char *start = end;
-        while (start > begin && start[-1] != '\n' && start[-1] != '\r')
-            --start;
+        // The last \n before the end (memrchr, many bytes at a time), then any lone \r after it,
+        // which also ends a line; looked for only after the previous line, so that every byte
+        // of the file is looked at about once.
+        const void *newline = memrchr(m_previousLineEnd, '\n', static_cast<std::size_t>(end - m_previousLineEnd));
+        const char *start = newline ? static_cast<const char *>(newline) + 1 : m_previousLineEnd;
+        while (const void *cr = std::memchr(start, '\r', static_cast<std::size_t>(end - start)))
+            start = static_cast<const char *>(cr) + 1;
         for (const char *p = m_previousLineEnd; p < start; ++p) {
             if (*p == '\n' || (*p == '\r' && (p + 1 == m_buffer.end() || p[1] != '\n')))
                 ++m_lineNumber;
         }
         m_previousLineEnd = end;
         // tinyobjloader reads a line as a C string: it ends at a NUL byte.
-        m_line = std::string_view(start, static_cast<std::size_t>(std::find(start, end, '\0') - start));
+        const void *nul = std::memchr(start, '\0', static_cast<std::size_t>(end - start));
+        m_line
+            = std::string_view(start, static_cast<std::size_t>((nul ? static_cast<const char *>(nul) : end) - start));
     }
 
     // Refuses the file at the current line; tinyobjloader stops after it.
@@ -291,8 +298,13 @@ private:
     // a face come first); checkIndices checks them once the file is read.
     std::optional<int> resolve(int index, std::size_t readSoFar, const char *what, const char *plural)
     {
-        if (index > 0)
+        if (index > 0) // the common case, inline: a million-triangle file has 9 million
             return index - 1;
+        return resolveZeroOrNegative(index, readSoFar, what, plural);
+    }
+
+    std::optional<int> resolveZeroOrNegative(int index, std::size_t readSoFar, const char *what, const char *plural)
+    {
         if (index == 0) {
             fail(std::string(what) + " index 0 (OBJ indices count from 1, negative ones back from the last)");
             return std::nullopt;
@@ -375,17 +387,22 @@ private:
     // Every index against what the whole file holds, in file order.
     void checkIndices() const
     {
-        const auto check = [](int index, std::size_t size, const char *what, const char *plural, int line) {
-            if (index >= 0 && static_cast<std::size_t>(index) >= size)
-                throw ObjError(line,
-                    std::string(what) + " index " + std::to_string(index + 1) + " out of range (the file has "
-                        + std::to_string(size) + " " + plural + ")");
+        const auto outOfRange
+            = [](int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) >= size; };
+        const auto refuse = [](int index, std::size_t size, const char *what, const char *plural, int line) {
+            throw ObjError(line,
+                std::string(what) + " index " + std::to_string(index + 1) + " out of range (the file has "
+                    + std::to_string(size) + " " + plural + ")");
         };
+        const std::size_t positions = m_mesh.positions.size(), normals = m_mesh.normals.size(), uvs = m_mesh.uvs.size();
         for (const ObjTriangle &t : m_mesh.triangles) {
             for (const ObjCorner &c : t.corners) {
-                check(c.position, m_mesh.positions.size(), "vertex", "vertices", t.line);
-                check(c.normal, m_mesh.normals.size(), "vertex normal", "vertex normals", t.line);
-                check(c.uv, m_mesh.uvs.size(), "texture coordinate", "texture coordinates", t.line);
+                if (outOfRange(c.position, positions))
+                    refuse(c.position, positions, "vertex", "vertices", t.line);
+                if (outOfRange(c.normal, normals))
+                    refuse(c.normal, normals, "vertex normal", "vertex normals", t.line);
+                if (outOfRange(c.uv, uvs))
+                    refuse(c.uv, uvs, "texture coordinate", "texture coordinates", t.line);
             }
         }
     }
