@@ -511,39 +511,58 @@ struct RefractionCase {
     // Near the critical angle cos(theta_t) = sqrt(1 - sin^2) turns rounding of sin^2 of
     // eps into sqrt(eps): the rows say so and are bounded accordingly.
     bool nearCritical = false;
+    // Leaving glass of a high index (eta << 1) a little inside its critical angle, so the
+    // refracted ray grazes the surface: cos^2(theta_t) = 1 - |T_t|^2 is small and T_t, the
+    // tangential part v + cos(theta_i) n over eta, carries the rounding of unit vectors
+    // scaled by 1/eta. The rows are bounded by that conditioning (refractionBounds).
+    bool grazingExit = false;
 };
 
 struct ExactRefraction {
     bool total = false; // total internal reflection
     Real kr = 1;
     Real kt = 0; // from the transmission amplitudes: kr + kt = 1 checks the formulas
+    Real cosI = 0;
     Real cosT = 0;
     RVec t {0};
 };
+
+// The unpolarised Fresnel reflectance (rs^2 + rp^2)/2 for the given cosines.
+Real fresnelReflectance(Real cosI, Real cosT, Real eta)
+{
+    const Real rs = (cosI - eta * cosT) / (cosI + eta * cosT);
+    const Real rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+    return (rs * rs + rp * rp) / 2;
+}
 
 ExactRefraction exactRefraction(const RefractionCase &c)
 {
     const RVec v = exact(c.incident), n = exact(c.normal);
     const Real eta = c.eta;
     const Real cosI = -glm::dot(n, v);
-    // sin^2(theta_t) = (1 - cos^2)/eta^2, the difference as a product (no cancellation).
-    const Real sin2T = (1 - cosI) * (1 + cosI) / (eta * eta);
+    // sin^2(theta_t) for the inputs as they are, which are a rounding away from unit length:
+    // for eta >= 1 (1 - cos^2)/eta^2 (the difference as a product, no cancellation), where
+    // that rounding moves cos^2(theta_t) by no more than its own size; for eta < 1 the
+    // squared length of the refracted ray's tangential part (v + cos_i n)/eta, since there
+    // 1 - cos_i^2 would be off by that rounding, which near normal incidence is all of sin^2,
+    // magnified by 1/eta^2.
+    const RVec tangentialT = (v + cosI * n) / eta;
+    const Real sin2T = eta >= 1 ? (1 - cosI) * (1 + cosI) / (eta * eta) : glm::dot(tangentialT, tangentialT);
     ExactRefraction e;
     if (sin2T >= 1) {
         e.total = true;
         return e;
     }
     const Real cosT = std::sqrt((1 - std::sqrt(sin2T)) * (1 + std::sqrt(sin2T)));
-    const Real rs = (cosI - eta * cosT) / (cosI + eta * cosT);
-    const Real rp = (eta * cosI - cosT) / (eta * cosI + cosT);
-    e.kr = (rs * rs + rp * rp) / 2;
+    e.kr = fresnelReflectance(cosI, cosT, eta);
     // Transmitted power: (eta cos_t / cos_i) (ts^2 + tp^2) / 2.
     const Real ts = 2 * cosI / (cosI + eta * cosT);
     const Real tp = 2 * cosI / (eta * cosI + cosT);
     e.kt = eta * cosT / cosI * (ts * ts + tp * tp) / 2;
+    e.cosI = cosI;
     e.cosT = cosT;
     // The tangential part of v scaled by 1/eta, the normal part cos_t: Snell exactly.
-    e.t = glm::normalize((v + cosI * n) / eta - cosT * n);
+    e.t = glm::normalize(tangentialT - cosT * n);
     return e;
 }
 
@@ -551,6 +570,30 @@ Real angleBetween(const RVec &a, const RVec &b)
 {
     // atan2(|a x b|, a.b): accurate for tiny angles, unlike acos.
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// The bounds of a grazingExit case. cos^2(theta_t) = 1 - |T_t|^2 is known to 8 eps / eta:
+// each of T_t's three components v + cos_i n cancels unit-size terms to at most sin_i, so
+// carries a rounding of 1 (eps), scaled by 1/eta; squared, 2 sqrt(3) eps / eta at most, and
+// doubled for the few roundings more (cos_i's own error moves T_t along n, second order).
+// Then what such an error in cos^2(theta_t) does to kr and to the refracted direction (its
+// angle moves with cos_t, plus T_t's own direction error): the largest change over that
+// range, worked out in long double; where the range reaches 0 the ray may be reflected whole.
+struct GrazingExitBounds {
+    double kr;
+    double angle;
+};
+
+GrazingExitBounds grazingExitBounds(const ExactRefraction &e, Real eta, double eps)
+{
+    const Real cos2TError = 8 * eps / eta;
+    const Real cos2T = e.cosT * e.cosT;
+    const Real lowCosT = std::sqrt(std::max(cos2T - cos2TError, Real(0)));
+    const Real highCosT = std::sqrt(std::min(cos2T + cos2TError, Real(1)));
+    const Real lowKr = lowCosT > 0 ? fresnelReflectance(e.cosI, lowCosT, eta) : Real(1);
+    const Real highKr = fresnelReflectance(e.cosI, highCosT, eta);
+    return {double(std::max(std::abs(lowKr - e.kr), std::abs(highKr - e.kr))),
+        double(std::max(e.cosT - lowCosT, highCosT - e.cosT) + cos2TError)};
 }
 
 RefractionCase incidence(const QString &name, double thetaDegrees, float eta)
@@ -604,6 +647,36 @@ std::vector<RefractionCase> refractionCases()
         cases.push_back(incidence(QStringLiteral("eta %1, normal incidence").arg(eta), 0.0, eta));
         cases.push_back(incidence(QStringLiteral("eta %1, 60 deg").arg(eta), 60.0, eta));
         cases.push_back(incidence(QStringLiteral("eta %1, 89.9 deg").arg(eta), 89.9, eta));
+    }
+    // Leaving glass of a high index a little inside its critical angle (sin i = eta cos a),
+    // the refracted ray a above the surface: what a ray that entered a huge glass sphere at
+    // a grazing angle a does on its far side (the same angle, by the sphere's symmetry).
+    // cos i is then 1 - (eta cos a)^2 / 2, within a fraction of an ulp of 1 for eta = 1/170.
+    // Axis-aligned (T_t's sum exact), turned to an arbitrary orientation, and the very ray
+    // of tests/data/differential/grazing_glass_ground_eta_170.json (pixel (27, 11), leaving
+    // 0.85 deg above the ground): cos^2(theta_t) 2.2e-4, which 1 - cos^2(theta_i) in float
+    // had at 9.2e-4 (kr 0.73 for 0.59).
+    for (float eta : {1.0f / 170.0f, 1e-3f}) {
+        for (double exitDegrees : {0.85, 5.0}) {
+            const double theta = std::asin(double(eta) * std::cos(exitDegrees * M_PI / 180.0));
+            RefractionCase axisAligned = incidence(
+                QStringLiteral("eta %1, leaving %2 deg above").arg(eta).arg(exitDegrees), theta * 180.0 / M_PI, eta);
+            axisAligned.grazingExit = true;
+            cases.push_back(axisAligned);
+            const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, -0.5, 0.8));
+            const glm::dvec3 tangent = glm::normalize(glm::cross(n, glm::dvec3(1.0, 0.0, 0.0)));
+            RefractionCase turned {QStringLiteral("eta %1, leaving %2 deg above, turned").arg(eta).arg(exitDegrees),
+                toFloat(std::sin(theta) * tangent - std::cos(theta) * n), toFloat(n), eta};
+            turned.grazingExit = true;
+            cases.push_back(turned);
+        }
+    }
+    {
+        RefractionCase finding {QStringLiteral("eta 1/170, grazing_glass_ground exit"),
+            {0.00275730155f, -0.999996185f, -0.000201683157f}, {-0.0086178109f, 0.999962807f, -0.000296378101f},
+            1.0f / 170.0f};
+        finding.grazingExit = true;
+        cases.push_back(finding);
     }
     // An arbitrary orientation, so no component is exactly 0.
     {
@@ -718,7 +791,7 @@ double boxBound(const BoxCase &b, const ExactBoxHit &e, double eps)
 std::optional<double> referenceBoxHit(const BoxCase &b)
 {
     std::optional<double> nearest;
-    for (const Plane &face : boxFaces(Box {glm::dvec3(b.lo), glm::dvec3(b.hi), 0})) {
+    for (const Plane &face : boxFaces(Box {glm::dvec3(b.lo), glm::dvec3(b.hi), 0, {}})) {
         const std::optional<reference::PlaneHit> hit = reference::intersectPlane(
             {glm::dvec3(b.origin), glm::dvec3(b.direction)}, face.point, face.width, face.height);
         if (hit && (!nearest || hit->t < *nearest))
@@ -939,9 +1012,14 @@ private slots:
                 0.0, outcome(ref.transmitted.has_value(), doubleEps), 0.0, QString()});
             // kr: 16 ulps of 1 where the formula is well conditioned; near the critical
             // angle the sqrt(eps) of cos(theta_t) times kr's slope there.
-            const double krBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) * (c.eta + 1.0 / c.eta) : 16.0 * floatEps;
-            const double refKrBound
-                = c.nearCritical ? 8.0 * std::sqrt(doubleEps) * (c.eta + 1.0 / c.eta) : 16.0 * doubleEps;
+            double krBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) * (c.eta + 1.0 / c.eta) : 16.0 * floatEps;
+            double refKrBound = c.nearCritical ? 8.0 * std::sqrt(doubleEps) * (c.eta + 1.0 / c.eta) : 16.0 * doubleEps;
+            const GrazingExitBounds grazing = grazingExitBounds(e, c.eta, floatEps);
+            const GrazingExitBounds refGrazing = grazingExitBounds(e, c.eta, doubleEps);
+            if (c.grazingExit) {
+                krBound = grazing.kr;
+                refKrBound = refGrazing.kr;
+            }
             rows.push_back({c.name, QStringLiteral("kr"), double(e.kr), std::abs(double(r.a.w - e.kr)), krBound,
                 std::abs(double(ref.kr - e.kr)), refKrBound, QStringLiteral("abs"), 1.0});
             // kr + kt = 1: the shader's 1 - kr against the transmitted power from the
@@ -955,8 +1033,12 @@ private slots:
             // 1/eta, so its rounding is too (well conditioned for eta >= 1); near the
             // critical angle the sqrt(eps) of cos(theta_t) again.
             const double scale = std::max(1.0, 1.0 / c.eta);
-            const double angleBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) / c.eta : 16.0 * floatEps * scale;
-            const double refAngleBound = c.nearCritical ? 8.0 * std::sqrt(doubleEps) / c.eta : 16.0 * doubleEps * scale;
+            const double angleBound = c.grazingExit ? grazing.angle
+                : c.nearCritical                    ? 8.0 * std::sqrt(floatEps) / c.eta
+                                                    : 16.0 * floatEps * scale;
+            const double refAngleBound = c.grazingExit ? refGrazing.angle
+                : c.nearCritical                       ? 8.0 * std::sqrt(doubleEps) / c.eta
+                                                       : 16.0 * doubleEps * scale;
             const RVec t(r.a.x, r.a.y, r.a.z);
             rows.push_back({c.name, QStringLiteral("t angle"), 0.0, double(angleBetween(t, e.t)), angleBound,
                 double(angleBetween(RVec(*ref.transmitted), e.t)), refAngleBound, QStringLiteral("rad")});
@@ -977,7 +1059,7 @@ private slots:
         // every ray that passes through the box's inside (a chord longer than rounding, 16
         // eps of the distance); a ray that only touches an edge or a corner from outside has
         // leave = enter exactly, one rounding from a miss either way, and lets nothing through.
-        const Box box {{-1.25, -0.5, -3.0}, {0.75, 1.5, -1.0}, 0};
+        const Box box {{-1.25, -0.5, -3.0}, {0.75, 1.5, -1.0}, 0, {}};
         const std::array<Plane, 6> faces = boxFaces(box);
         const glm::dvec3 lo = box.min, hi = box.max;
         std::vector<glm::dvec3> targets;
