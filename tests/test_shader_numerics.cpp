@@ -514,7 +514,7 @@ struct RefractionCase {
     // Leaving glass of a high index (eta << 1) a little inside its critical angle, so the
     // refracted ray grazes the surface: cos^2(theta_t) = 1 - |T_t|^2 is small and T_t, the
     // tangential part v + cos(theta_i) n over eta, carries the rounding of unit vectors
-    // scaled by 1/eta. The rows are bounded by that conditioning (refractionBounds).
+    // scaled by 1/eta. The rows are bounded by that conditioning (grazingExitBounds).
     bool grazingExit = false;
 };
 
@@ -1011,14 +1011,13 @@ private slots:
             rows.push_back({c.name, QStringLiteral("refracts?"), e.total ? 0.0 : 1.0, outcome(shaderRefracts, floatEps),
                 0.0, outcome(ref.transmitted.has_value(), doubleEps), 0.0, QString()});
             // kr: 16 ulps of 1 where the formula is well conditioned; near the critical
-            // angle the sqrt(eps) of cos(theta_t) times kr's slope there.
+            // angle the sqrt(eps) of cos(theta_t) times kr's slope there; leaving a high
+            // index at a grazing angle, what cos^2(theta_t)'s 8 eps / eta does to it.
             double krBound = c.nearCritical ? 8.0 * std::sqrt(floatEps) * (c.eta + 1.0 / c.eta) : 16.0 * floatEps;
             double refKrBound = c.nearCritical ? 8.0 * std::sqrt(doubleEps) * (c.eta + 1.0 / c.eta) : 16.0 * doubleEps;
-            const GrazingExitBounds grazing = grazingExitBounds(e, c.eta, floatEps);
-            const GrazingExitBounds refGrazing = grazingExitBounds(e, c.eta, doubleEps);
             if (c.grazingExit) {
-                krBound = grazing.kr;
-                refKrBound = refGrazing.kr;
+                krBound = grazingExitBounds(e, c.eta, floatEps).kr;
+                refKrBound = grazingExitBounds(e, c.eta, doubleEps).kr;
             }
             rows.push_back({c.name, QStringLiteral("kr"), double(e.kr), std::abs(double(r.a.w - e.kr)), krBound,
                 std::abs(double(ref.kr - e.kr)), refKrBound, QStringLiteral("abs"), 1.0});
@@ -1033,10 +1032,10 @@ private slots:
             // 1/eta, so its rounding is too (well conditioned for eta >= 1); near the
             // critical angle the sqrt(eps) of cos(theta_t) again.
             const double scale = std::max(1.0, 1.0 / c.eta);
-            const double angleBound = c.grazingExit ? grazing.angle
+            const double angleBound = c.grazingExit ? grazingExitBounds(e, c.eta, floatEps).angle
                 : c.nearCritical                    ? 8.0 * std::sqrt(floatEps) / c.eta
                                                     : 16.0 * floatEps * scale;
-            const double refAngleBound = c.grazingExit ? refGrazing.angle
+            const double refAngleBound = c.grazingExit ? grazingExitBounds(e, c.eta, doubleEps).angle
                 : c.nearCritical                       ? 8.0 * std::sqrt(doubleEps) / c.eta
                                                        : 16.0 * doubleEps * scale;
             const RVec t(r.a.x, r.a.y, r.a.z);
