@@ -836,6 +836,61 @@ private slots:
         QCOMPARE(wrong, 0);
     }
 
+    void rigidlyMovedTexturedBoxLooksTheSame()
+    {
+        // A textured box on a ground plane under a light, and the same scene moved as one
+        // rigid body (rotated 25 degrees about X and -40 about Y, then shifted by (100, -50, 30)):
+        // the box by its transform, the plane, the light and the camera by the same map. What
+        // the camera sees cannot change: the faces' (u, v), normals, shading and the box's
+        // shadow all go along (the offsets are camera-relative, so the shift is no change).
+        Scene scene = skyScene();
+        scene.skybox.reset();
+        scene.camera.position = {1.5, 2, 5};
+        scene.ambient = {0.2, 0.2, 0.2};
+        Image texture(2, 2);
+        texture.set(0, 0, {1, 0, 0});
+        texture.set(1, 0, {0, 1, 0});
+        texture.set(0, 1, {0, 0, 1});
+        texture.set(1, 1, {1, 1, 1});
+        scene.textures.push_back(texture);
+        Material textured = chalk(1.0);
+        textured.texture = 0;
+        const int boxMaterial = addMaterial(scene, textured);
+        const int groundMaterial = addMaterial(scene, chalk(1.0));
+        scene.lights = {pointLight({2, 4, 3}, {1, 1, 1})};
+        Scene moved = scene;
+        scene.boxes.push_back({{-1, -0.5, -0.7}, {1, 0.5, 0.7}, boxMaterial, std::nullopt});
+        scene.planes.push_back({{-4, -0.5, 4}, {8, 0, 0}, {0, 0, -8}, groundMaterial});
+
+        Transform rigid;
+        rigid.linear = rotationY(-40) * rotationX(25);
+        rigid.translation = {100, -50, 30};
+        const auto point = [&](const glm::dvec3 &p) { return rigid.linear * p + rigid.translation; };
+        moved.boxes.push_back({{-1, -0.5, -0.7}, {1, 0.5, 0.7}, boxMaterial, rigid});
+        const Plane &ground = scene.planes[0];
+        moved.planes.push_back(
+            {point(ground.point), rigid.linear * ground.width, rigid.linear * ground.height, groundMaterial});
+        moved.lights[0].position = point(scene.lights[0].position);
+        moved.camera.position = point(scene.camera.position);
+        moved.camera.target = point(scene.camera.target);
+        moved.camera.up = rigid.linear * scene.camera.up;
+
+        const int w = 48, h = 36;
+        QVERIFY(matches("rigidly-moved-box", renderReference(moved, w, h), renderReference(scene, w, h), 1e-5));
+        const Image ids = renderReferenceView(scene, FrameView::ObjectId, w, h, 1);
+        QVERIFY(renderReferenceView(moved, FrameView::ObjectId, w, h, 1).pixels == ids.pixels);
+        // Both objects fill a good part of the picture (the comparison is not of empty images).
+        int boxPixels = 0, groundPixels = 0;
+        for (int j = 0; j < h; ++j) {
+            for (int i = 0; i < w; ++i) {
+                groundPixels += ids.at(i, j).r == 1.0f ? 1 : 0; // planes are numbered before boxes
+                boxPixels += ids.at(i, j).r == 2.0f ? 1 : 0;
+            }
+        }
+        qInfo("%d box pixels, %d ground pixels", boxPixels, groundPixels);
+        QVERIFY(boxPixels > 100 && groundPixels > 100);
+    }
+
     void mirroringTransformKeepsTheBoxFacesOutward()
     {
         // [0, 1]^3 scaled by (-2, 1, 1) and moved is the box [-1.5, 0.5] x [-0.5, 0.5]^2. Its

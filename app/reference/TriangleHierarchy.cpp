@@ -9,7 +9,8 @@ namespace rt::reference {
 
 namespace {
 
-// Leaves of up to 4 triangles: on the CPU a box test costs about what a triangle test does.
+// At most 4 triangles a leaf (the SAH may stop splitting sooner): for two meshes of 8e4
+// triangles each at 160 x 120, leaves of 2 or 8 were no faster, and the build outweighs the tracing.
 constexpr int leafSize = 4;
 
 // The boxes' slack, relative to the size of the coordinates involved. The triangle test
