@@ -149,6 +149,59 @@ private slots:
         }
     }
 
+    void farFromTheOriginAnswersAsBruteForce()
+    {
+        // A small icosphere 3.7e5 from the origin, rays from within 3 of it: the boxes' slack
+        // scales with the coordinates, the comparison stays exact.
+        const glm::dvec3 center(3e5, -2e5, 1e5);
+        const std::vector<Triangle> sphere = test::icosphere(center, 0.5, 3, test::MeshNormals::Flat);
+        std::mt19937_64 random(31);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const Agreement agreement = compare(sphere, 3000, random,
+            [&](std::mt19937_64 &r) { return center + (0.6 + 2.4 * unit(r)) * randomDirection(r); });
+        QVERIFY(agreement.hits > 100);
+        QCOMPARE(agreement.closestDisagree + agreement.anyDisagree, 0);
+    }
+
+    void raysInTheBoundingPlanesAnswerAsBruteForce()
+    {
+        // A cube [0, 1]^3 of 12 triangles, whose faces lie on the hierarchy's box faces, and
+        // rays that start on those planes and run in them (a direction component 0: the slab
+        // test's 0 * inf) or cross them: the tree must not lose the faces the ray does meet.
+        const glm::dvec3 corners[8]
+            = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+        const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+        std::vector<Triangle> cube;
+        for (const auto &q : quads) {
+            Triangle a, b;
+            a.vertices = {corners[q[0]], corners[q[1]], corners[q[2]]};
+            b.vertices = {corners[q[0]], corners[q[2]], corners[q[3]]};
+            cube.push_back(a);
+            cube.push_back(b);
+        }
+        const TriangleHierarchy hierarchy(cube);
+        std::mt19937_64 random(37);
+        std::uniform_real_distribution<double> unit(-0.5, 1.5);
+        int rays = 0, hits = 0, disagree = 0;
+        for (int n = 0; n < 20000; ++n) {
+            glm::dvec3 origin(unit(random), unit(random), unit(random));
+            glm::dvec3 direction = randomDirection(random);
+            const int axis = n % 3;
+            origin[axis] = (n / 3) % 2 ? 1.0 : 0.0; // on a face's plane
+            if (n % 2)
+                direction[axis] = 0.0; // and running in it
+            const Ray ray {origin, glm::normalize(direction)};
+            const std::optional<IndexedTriangleHit> expected = bruteForceClosest(ray, cube, unlimited);
+            ++rays;
+            hits += expected ? 1 : 0;
+            disagree += sameHit(hierarchy.closestHit(ray, unlimited), expected) ? 0 : 1;
+            disagree += hierarchy.anyHit(ray, unlimited) == bruteForceAny(ray, cube, unlimited) ? 0 : 1;
+        }
+        qInfo("%d rays on the cube's planes, %d hits, %d answers differ from brute force", rays, hits, disagree);
+        QVERIFY(hits > rays / 4);
+        QCOMPARE(disagree, 0);
+    }
+
     void tiesGoToTheLowestIndex()
     {
         // The same triangle three times: brute force keeps the first, and so must the tree.
