@@ -166,8 +166,9 @@ private slots:
     void raysInTheBoundingPlanesAnswerAsBruteForce()
     {
         // A cube [0, 1]^3 of 12 triangles, whose faces lie on the hierarchy's box faces, and
-        // rays that start on those planes and run in them (a direction component 0: the slab
-        // test's 0 * inf) or cross them: the tree must not lose the faces the ray does meet.
+        // rays that start on those planes and run in them (a direction component 0, where a
+        // slab test without the boxes' slack meets 0 * inf) or cross them: the tree must not
+        // lose the faces the ray does meet.
         const glm::dvec3 corners[8]
             = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
         const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};

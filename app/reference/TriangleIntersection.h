@@ -10,9 +10,11 @@
 // (e_i faces vertex i) are all >= 0 or all <= 0. Each e_i is the determinant
 // det(a_j, a_k, D), whose sign is computed exactly (a floating-point filter, then exact
 // expansion arithmetic where the filter cannot tell): the edge a_j a_k that two triangles
-// share gives them exactly opposite signs, so a ray through the edge (e = 0) hits both, a
-// ray beside it exactly one, and a ray through a shared vertex every triangle around it
-// that it does not see edge-on. The barycentric coordinates are b_i = e_i / (e_0 + e_1 + e_2);
+// share gives them exactly opposite signs, so a ray through the edge (e = 0) hits both and
+// one beside it lies on the inner side of exactly one (no gap, no double count), and a ray
+// through a shared vertex hits every triangle around it that it does not see edge-on. In
+// effect the test is exact for the vertices as rounded relative to O, which all triangles
+// share: a closed mesh stays closed. The barycentric coordinates are b_i = e_i / (e_0 + e_1 + e_2);
 // the distance is the plane's, t = N.(v_0 - O) / N.D with N = (v_1 - v_0) x (v_2 - v_0).
 #pragma once
 
