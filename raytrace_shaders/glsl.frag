@@ -73,6 +73,19 @@ vec3 leaving_side(in vec3 n_g, in vec3 d, in vec3 expected)
 #endif
 }
 
+// cos(theta_i) = -D . n_s for Fresnel and Snell. A bent shading normal seen nearly edge-on
+// can face away from the ray even turned with N_g (D . N_s > 0): the conventions doc clamps
+// the cosine to 0 there, so kr = 1 and a dielectric reflects all of it. Without triangles
+// n_s is N_g facing the ray, and the clamp is not compiled in.
+float incidence_cosine(in vec3 d, in vec3 n_s)
+{
+#ifdef FEATURE_TRIANGLES
+    return max(-dot(n_s, d), 0.0);
+#else
+    return -dot(n_s, d);
+#endif
+}
+
 #ifndef SHADING_PHONG
 // One ray taken from the queue (section 5.7): the sky on a miss; at a hit the local
 // term and, for a mirror or dielectric, the reflected and refracted rays it spawns.
@@ -114,7 +127,7 @@ vec3 shade_ray(in ray r)
             if (mat.eta > 0.0) {
                 float eta = arrives_from_outside ? mat.eta : 1.0 / mat.eta;
                 vec3 t;
-                float kr = refraction(r.direction, n_s, -dot(n_s, r.direction), t, eta);
+                float kr = refraction(r.direction, n_s, incidence_cosine(r.direction, n_s), t, eta);
                 reflected.power = q * kr;
                 has_refracted = kr < 1.0; // no refracted ray under total internal reflection
                 refracted = ray(q * (1.0 - kr), offset_from_surface(hit, leaving_side(n_g, t, -n_g), min_offset), t,
