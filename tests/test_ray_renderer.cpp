@@ -636,6 +636,45 @@ private slots:
         QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
+    // Meshes against the CPU reference's triangles (app/reference: exact-sign edge tests,
+    // its own hierarchy), the same scene on both: a closed icosphere in glass and in mirror
+    // over the textured floor, a flat and a smooth torus, a textured mesh.
+    void meshScenesMatchTheReference_data()
+    {
+        QTest::addColumn<int>("mesh");
+        QTest::addColumn<int>("material");
+        QTest::addColumn<int>("normals");
+        QTest::newRow("glass icosphere") << 0 << 3 << int(test::Normals::Smooth);
+        QTest::newRow("mirror icosphere") << 0 << 2 << int(test::Normals::Smooth);
+        QTest::newRow("flat torus") << 1 << 1 << int(test::Normals::Flat);
+        QTest::newRow("smooth torus") << 1 << 1 << int(test::Normals::Smooth);
+        QTest::newRow("glass torus") << 1 << 3 << int(test::Normals::Smooth);
+        QTest::newRow("textured icosphere") << 0 << 4 << int(test::Normals::Flat);
+    }
+    void meshScenesMatchTheReference()
+    {
+        QFETCH(int, mesh);
+        QFETCH(int, material);
+        QFETCH(int, normals);
+        constexpr int w = 128, h = 96;
+        constexpr int rings = 48, sides = 24;
+        Scene scene = triangleStage();
+        scene.spheres.push_back({{-1.7, 0.45, -1.2}, 0.45, 1}); // seen in the mirror and through the glass
+        if (mesh == 0)
+            test::addMesh(scene, test::icosphere(3), {0.0, 0.8, 0.0}, 0.8, material, test::Normals(normals));
+        else
+            test::addMesh(scene, test::torus(0.8, 0.3, rings, sides), {0.0, 0.5, 0.0}, 1.0, material,
+                test::Normals(normals) == test::Normals::Smooth ? test::torusNormals(rings, sides)
+                                                                : std::vector<glm::dvec3> {});
+        m_renderer->setScene(scene);
+        QVERIFY(m_renderer->features().triangles);
+        const Image image = m_renderer->renderImage(w, h);
+        const Image reference = renderReference(scene, w, h);
+        const QString why = test::imagesDisagree(QStringLiteral("mesh_%1_%2_%3").arg(mesh).arg(material).arg(normals),
+            image, reference, edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
     void cameraFrameFollowsTheContract()
     {
         Camera camera;
