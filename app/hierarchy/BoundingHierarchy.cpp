@@ -106,42 +106,55 @@ private:
     {
         Split best;
         const double parentArea = std::max(bounds.halfArea(), 1e-300);
+        // The three axes' bins filled in one pass over the primitives (each primitive's
+        // bounds and centroid read once, not once per axis), then swept axis by axis.
+        std::array<bool, 3> usable {};
+        std::array<double, 3> scale {};
         for (int axis = 0; axis < 3; ++axis) {
             const double extent = centroidBounds.hi[axis] - centroidBounds.lo[axis];
-            if (!(extent > 0.0))
-                continue;
-            std::array<Bounds, binCount> binBounds;
-            std::array<int, binCount> binCounts {};
-            const double scale = binCount / extent;
-            for (int i = begin; i < end; ++i) {
-                const int bin = binOf(centroid(i)[axis], centroidBounds.lo[axis], scale);
-                binBounds[static_cast<std::size_t>(bin)].grow(m_primitives[static_cast<std::size_t>(order(i))]);
-                ++binCounts[static_cast<std::size_t>(bin)];
+            usable[static_cast<std::size_t>(axis)] = extent > 0.0;
+            scale[static_cast<std::size_t>(axis)] = extent > 0.0 ? binCount / extent : 0.0;
+        }
+        std::array<std::array<Bounds, binCount>, 3> binBounds;
+        std::array<std::array<int, binCount>, 3> binCounts {};
+        for (int i = begin; i < end; ++i) {
+            const Bounds &primitive = m_primitives[static_cast<std::size_t>(order(i))];
+            const glm::dvec3 &c = centroid(i);
+            for (std::size_t axis = 0; axis < 3; ++axis) {
+                if (!usable[axis])
+                    continue;
+                const auto bin = static_cast<std::size_t>(
+                    binOf(c[static_cast<int>(axis)], centroidBounds.lo[static_cast<int>(axis)], scale[axis]));
+                binBounds[axis][bin].grow(primitive);
+                ++binCounts[axis][bin];
             }
+        }
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+            if (!usable[axis])
+                continue;
             // Areas and counts right of each plane, swept from the right.
             std::array<double, binCount> rightArea {};
             std::array<int, binCount> rightCount {};
             Bounds right;
             int rightTotal = 0;
-            for (int bin = binCount - 1; bin > 0; --bin) {
-                right.grow(binBounds[static_cast<std::size_t>(bin)]);
-                rightTotal += binCounts[static_cast<std::size_t>(bin)];
-                rightArea[static_cast<std::size_t>(bin)] = right.halfArea();
-                rightCount[static_cast<std::size_t>(bin)] = rightTotal;
+            for (std::size_t bin = binCount - 1; bin > 0; --bin) {
+                right.grow(binBounds[axis][bin]);
+                rightTotal += binCounts[axis][bin];
+                rightArea[bin] = right.halfArea();
+                rightCount[bin] = rightTotal;
             }
             Bounds left;
             int leftTotal = 0;
-            for (int bin = 0; bin < binCount - 1; ++bin) {
-                left.grow(binBounds[static_cast<std::size_t>(bin)]);
-                leftTotal += binCounts[static_cast<std::size_t>(bin)];
-                const std::size_t next = static_cast<std::size_t>(bin) + 1;
-                const int rightOf = rightCount[next];
+            for (std::size_t bin = 0; bin < binCount - 1; ++bin) {
+                left.grow(binBounds[axis][bin]);
+                leftTotal += binCounts[axis][bin];
+                const int rightOf = rightCount[bin + 1];
                 if (leftTotal == 0 || rightOf == 0)
                     continue;
                 const double cost = traversalCost
-                    + intersectionCost * (left.halfArea() * leftTotal + rightArea[next] * rightOf) / parentArea;
+                    + intersectionCost * (left.halfArea() * leftTotal + rightArea[bin + 1] * rightOf) / parentArea;
                 if (best.axis < 0 || cost < best.cost)
-                    best = {axis, bin, cost};
+                    best = {static_cast<int>(axis), static_cast<int>(bin), cost};
             }
         }
         return best;
