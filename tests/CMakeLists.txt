@@ -3,7 +3,7 @@
 #   build/test-output/<test>/  (rendered, expected and difference images)
 add_library(rt_test_support STATIC support/TestSupport.cpp support/TestMeshes.cpp)
 target_include_directories(rt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rt_test_support PUBLIC rt_image rt_scene Qt5::Core Qt5::Test PRIVATE rt_warnings)
+target_link_libraries(rt_test_support PUBLIC rt_image rt_scene Qt5::Core Qt5::Test PRIVATE rt_meshgen rt_warnings)
 target_compile_definitions(rt_test_support PRIVATE
   RT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RT_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 

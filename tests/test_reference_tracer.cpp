@@ -5,7 +5,7 @@
 #include "reference/ReferenceTracer.h"
 #include "reference/SkyboxLookup.h"
 #include "reference/TextureLookup.h"
-#include "support/PolyhedronMeshes.h"
+#include "support/TestMeshes.h"
 #include "support/TestSupport.h"
 
 #include <QtTest>
@@ -167,21 +167,6 @@ QString describe(const glm::dvec3 &v)
 }
 
 // ---- meshes and transforms ------------------------------------------------------------
-
-// Appends a mesh of the given triangles (their mesh index set to it) in one material.
-void addMesh(Scene &scene, std::vector<Triangle> triangles, int material)
-{
-    Mesh mesh;
-    mesh.file = "test.obj";
-    mesh.material = material;
-    mesh.firstTriangle = static_cast<int>(scene.triangles.size());
-    mesh.triangleCount = static_cast<int>(triangles.size());
-    for (Triangle &triangle : triangles) {
-        triangle.mesh = static_cast<int>(scene.meshes.size());
-        scene.triangles.push_back(triangle);
-    }
-    scene.meshes.push_back(mesh);
-}
 
 Triangle triangleOf(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c)
 {
@@ -700,7 +685,7 @@ private slots:
         m.ambient = glm::dvec3(0.0);
         const int material = addMaterial(scene, m);
         const glm::dvec3 v0(-3, -3, 0), v1(3, -3, 0), v2(0, 3, 0);
-        addMesh(scene, {triangleOf(v0, v1, v2)}, material);
+        test::addMesh(scene, {triangleOf(v0, v1, v2)}, material);
         scene.lights = {pointLight(scene.camera.position, {1, 1, 1})};
         const int w = 33, h = 33;
         const Image flat = renderReference(scene, w, h);
@@ -742,7 +727,7 @@ private slots:
         const std::array<glm::dvec3, 3> normals {
             glm::dvec3(-0.6, 0, 0.8), glm::dvec3(0.6, 0, 0.8), glm::dvec3(0, 0.6, 0.8)};
         triangle.normals = normals;
-        addMesh(scene, {triangle}, addMaterial(scene, transport(0.0)));
+        test::addMesh(scene, {triangle}, addMaterial(scene, transport(0.0)));
         const int w = 40, h = 30;
         const Image rendered = renderReference(scene, w, h);
         const Image expected = expectedImage(w, h, [&](int i, int j) {
@@ -769,7 +754,7 @@ private slots:
         Triangle triangle = triangleOf({-10, -10, 0}, {10, -10, 0}, {0, 10, 0});
         const glm::dvec3 n = glm::normalize(glm::dvec3(1, 0, 0.1));
         triangle.normals = {n, n, n};
-        addMesh(scene, {triangle}, addMaterial(scene, transport(1.5)));
+        test::addMesh(scene, {triangle}, addMaterial(scene, transport(1.5)));
         const Image rendered = renderReference(scene, 33, 33);
         const glm::dvec3 d = glm::normalize(glm::dvec3(5, 0, -1));
         const glm::dvec3 reflected = d - 2.0 * glm::dot(d, n) * n;
@@ -921,7 +906,8 @@ private slots:
         // (where the tracer's offset origins may pick the neighbouring face) are left out.
         Scene scene = skyScene();
         const glm::dvec3 c(0.3, 0.2, 0.0);
-        addMesh(scene, test::octahedron(c, 1.0, test::MeshNormals::Flat), addMaterial(scene, transport(1.5)));
+        test::addMesh(scene, test::placedTriangles(test::octahedron(), c, 1.0, test::Normals::Flat),
+            addMaterial(scene, transport(1.5)));
         scene.render.queueSize = 1;
         const int w = 33, h = 33;
         const Image rendered = renderReference(scene, w, h);
@@ -998,8 +984,8 @@ private slots:
         scene.spheres.push_back({{-1.5, 0, 0}, 0.4, material});
         scene.planes.push_back({{1.1, -0.4, 0}, {0.8, 0, 0}, {0, 0.8, 0}, material});
         scene.boxes.push_back({{-0.4, 1.0, -0.4}, {0.4, 1.6, 0.4}, material, std::nullopt});
-        addMesh(scene, {triangleOf({-0.5, -1.7, 0}, {0.5, -1.7, 0}, {0, -1.0, 0})}, material);
-        addMesh(scene,
+        test::addMesh(scene, {triangleOf({-0.5, -1.7, 0}, {0.5, -1.7, 0}, {0, -1.0, 0})}, material);
+        test::addMesh(scene,
             {triangleOf({-0.4, -0.4, 0}, {0.4, -0.4, 0}, {0.4, 0.4, 0}),
                 triangleOf({-0.4, -0.4, 0}, {0.4, 0.4, 0}, {-0.4, 0.4, 0})},
             material);

@@ -3,7 +3,7 @@
 // nearer, so the lowest index keeps a tie), on random rays over random triangle soups
 // and over closed meshes, from outside and from inside, with limited and unlimited distances.
 #include "reference/TriangleHierarchy.h"
-#include "support/PolyhedronMeshes.h"
+#include "support/TestMeshes.h"
 
 #include <QtTest>
 
@@ -131,7 +131,8 @@ private slots:
         // An icosphere of 5120 triangles: rays from outside it and from inside it (every
         // ray from inside hits: a check that the hierarchy drops no triangle on the way out).
         const glm::dvec3 center(1.3, -0.4, 2.2);
-        const std::vector<Triangle> sphere = test::icosphere(center, 2.5, 4, test::MeshNormals::Smooth);
+        const std::vector<Triangle> sphere
+            = test::placedTriangles(test::icosphere(4), center, 2.5, test::Normals::Smooth);
         std::mt19937_64 random(29);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const Agreement outside = compare(sphere, 1500, random,
@@ -154,7 +155,8 @@ private slots:
         // A small icosphere 3.7e5 from the origin, rays from within 3 of it: the boxes' slack
         // scales with the coordinates, the comparison stays exact.
         const glm::dvec3 center(3e5, -2e5, 1e5);
-        const std::vector<Triangle> sphere = test::icosphere(center, 0.5, 3, test::MeshNormals::Flat);
+        const std::vector<Triangle> sphere
+            = test::placedTriangles(test::icosphere(3), center, 0.5, test::Normals::Flat);
         std::mt19937_64 random(31);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const Agreement agreement = compare(sphere, 3000, random,

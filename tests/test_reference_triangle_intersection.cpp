@@ -3,7 +3,7 @@
 // counts, never neither), grazing and edge-on rays, degenerate triangles, huge and tiny
 // triangles far from the origin, and closed meshes that no ray aimed at them slips through.
 #include "reference/TriangleIntersection.h"
-#include "support/PolyhedronMeshes.h"
+#include "support/TestMeshes.h"
 
 #include <QtTest>
 
@@ -349,8 +349,8 @@ private slots:
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         const glm::dvec3 octahedronCenter(0.3, -1.7, 2.9), icosphereCenter(-4.1, 0.7, 1.3);
         const std::vector<std::pair<glm::dvec3, std::vector<Triangle>>> meshes {
-            {octahedronCenter, test::octahedron(octahedronCenter, 1.3, test::MeshNormals::Flat)},
-            {icosphereCenter, test::icosphere(icosphereCenter, 2.1, 2, test::MeshNormals::Flat)},
+            {octahedronCenter, test::placedTriangles(test::octahedron(), octahedronCenter, 1.3, test::Normals::Flat)},
+            {icosphereCenter, test::placedTriangles(test::icosphere(2), icosphereCenter, 2.1, test::Normals::Flat)},
         };
         int rays = 0;
         for (const auto &[center, mesh] : meshes) {

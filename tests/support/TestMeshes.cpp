@@ -1,12 +1,62 @@
 #include "support/TestMeshes.h"
 
+#include "meshgen/Icosphere.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
-#include <map>
 #include <utility>
 
 namespace rt::test {
+
+namespace {
+
+// Scaling about the origin, then moving to center: the Mesh's transform, as a scene file
+// would give it.
+Transform placement(const glm::dvec3 &center, double scale)
+{
+    Transform transform;
+    transform.linear = glm::dmat3(scale);
+    transform.translation = center;
+    return transform;
+}
+
+std::vector<glm::dvec3> vertexNormalsOf(const IndexedMesh &mesh, Normals normals)
+{
+    std::vector<glm::dvec3> vertexNormals; // empty: flat
+    if (normals == Normals::Smooth) {
+        for (const glm::dvec3 &v : mesh.vertices)
+            vertexNormals.push_back(glm::normalize(v));
+    }
+    return vertexNormals;
+}
+
+std::vector<Triangle> transformedTriangles(
+    const IndexedMesh &mesh, const Transform &transform, const std::vector<glm::dvec3> &vertexNormals, int meshIndex)
+{
+    // Each vertex carried to the world once, so that the triangles around it share its
+    // doubles exactly (the watertightness tests depend on it).
+    std::vector<glm::dvec3> world;
+    world.reserve(mesh.vertices.size());
+    for (const glm::dvec3 &v : mesh.vertices)
+        world.push_back(transformPoint(transform, v));
+    std::vector<Triangle> triangles;
+    triangles.reserve(mesh.triangles.size());
+    for (const std::array<int, 3> &corners : mesh.triangles) {
+        Triangle t;
+        for (std::size_t k = 0; k < 3; ++k)
+            t.vertices[k] = world[static_cast<std::size_t>(corners[k])];
+        const glm::dvec3 geometric
+            = glm::normalize(glm::cross(t.vertices[1] - t.vertices[0], t.vertices[2] - t.vertices[0]));
+        for (std::size_t k = 0; k < 3; ++k)
+            t.normals[k] = vertexNormals.empty() ? geometric : vertexNormals[static_cast<std::size_t>(corners[k])];
+        t.mesh = meshIndex;
+        triangles.push_back(t);
+    }
+    return triangles;
+}
+
+} // namespace
 
 IndexedMesh octahedron()
 {
@@ -18,37 +68,14 @@ IndexedMesh octahedron()
 
 IndexedMesh icosphere(int levels)
 {
-    const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+    // The generator's corners name a position and a normal of the same index (on the unit
+    // sphere the normal is the point); the tests make their own normals from the positions.
+    const GeneratedMesh generated = rt::icosphere(levels);
     IndexedMesh m;
-    m.vertices = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
-        {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-    for (glm::dvec3 &v : m.vertices)
-        v = glm::normalize(v);
-    m.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2},
-        {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10},
-        {8, 6, 7}, {9, 8, 1}};
-    for (int level = 0; level < levels; ++level) {
-        // Each edge's midpoint made once, so the finer mesh shares its vertices (closed).
-        std::map<std::pair<int, int>, int> middles;
-        const auto middle = [&](int a, int b) {
-            const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-            if (const auto found = middles.find(key); found != middles.end())
-                return found->second;
-            m.vertices.push_back(
-                glm::normalize(m.vertices[static_cast<std::size_t>(a)] + m.vertices[static_cast<std::size_t>(b)]));
-            return middles[key] = static_cast<int>(m.vertices.size()) - 1;
-        };
-        std::vector<std::array<int, 3>> finer;
-        finer.reserve(4 * m.triangles.size());
-        for (const auto &[a, b, c] : m.triangles) {
-            const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
-            finer.push_back({a, ab, ca});
-            finer.push_back({b, bc, ab});
-            finer.push_back({c, ca, bc});
-            finer.push_back({ab, bc, ca});
-        }
-        m.triangles = std::move(finer);
-    }
+    m.vertices = generated.positions;
+    m.triangles.reserve(generated.faces.size());
+    for (const std::array<MeshCorner, 3> &face : generated.faces)
+        m.triangles.push_back({face[0].position, face[1].position, face[2].position});
     return m;
 }
 
@@ -90,42 +117,38 @@ std::vector<glm::dvec3> torusNormals(int rings, int sides)
     return normals;
 }
 
-void addMesh(Scene &scene, const IndexedMesh &mesh, const glm::dvec3 &center, double scale, int material,
-    const std::vector<glm::dvec3> &vertexNormals)
+std::vector<Triangle> placedTriangles(
+    const IndexedMesh &mesh, const glm::dvec3 &center, double scale, Normals normals, int meshIndex)
+{
+    return transformedTriangles(mesh, placement(center, scale), vertexNormalsOf(mesh, normals), meshIndex);
+}
+
+void addMesh(Scene &scene, std::vector<Triangle> triangles, int material, const Transform &transform)
 {
     Mesh added;
     added.file = "made in code";
     added.material = material;
-    added.transform.linear = glm::dmat3(scale);
-    added.transform.translation = center;
+    added.transform = transform;
     added.firstTriangle = static_cast<int>(scene.triangles.size());
-    added.triangleCount = static_cast<int>(mesh.triangles.size());
-    const int index = static_cast<int>(scene.meshes.size());
-    scene.meshes.push_back(added);
-    for (const auto &corners : mesh.triangles) {
-        Triangle t;
-        for (std::size_t k = 0; k < 3; ++k) {
-            const std::size_t vertex = static_cast<std::size_t>(corners[k]);
-            t.vertices[k] = transformPoint(added.transform, mesh.vertices[vertex]);
-        }
-        const glm::dvec3 geometric
-            = glm::normalize(glm::cross(t.vertices[1] - t.vertices[0], t.vertices[2] - t.vertices[0]));
-        for (std::size_t k = 0; k < 3; ++k)
-            t.normals[k] = vertexNormals.empty() ? geometric : vertexNormals[static_cast<std::size_t>(corners[k])];
-        t.mesh = index;
-        scene.triangles.push_back(t);
+    added.triangleCount = static_cast<int>(triangles.size());
+    for (Triangle &triangle : triangles) {
+        triangle.mesh = static_cast<int>(scene.meshes.size());
+        scene.triangles.push_back(triangle);
     }
+    scene.meshes.push_back(added);
+}
+
+void addMesh(Scene &scene, const IndexedMesh &mesh, const glm::dvec3 &center, double scale, int material,
+    const std::vector<glm::dvec3> &vertexNormals)
+{
+    const Transform transform = placement(center, scale);
+    addMesh(scene, transformedTriangles(mesh, transform, vertexNormals, 0), material, transform);
 }
 
 void addMesh(
     Scene &scene, const IndexedMesh &mesh, const glm::dvec3 &center, double scale, int material, Normals normals)
 {
-    std::vector<glm::dvec3> vertexNormals;
-    if (normals == Normals::Smooth) {
-        for (const glm::dvec3 &v : mesh.vertices)
-            vertexNormals.push_back(glm::normalize(v));
-    }
-    addMesh(scene, mesh, center, scale, material, vertexNormals);
+    addMesh(scene, mesh, center, scale, material, vertexNormalsOf(mesh, normals));
 }
 
 } // namespace rt::test
