@@ -70,6 +70,18 @@ Material chalk(double phongFactor)
     return m;
 }
 
+// 2 x 2 texels of four colours (red, green in row 0; blue, white in row 1), so that a u
+// or v read the wrong way round, or the two swapped, shows as another colour.
+Image fourColourTexture()
+{
+    Image texture(2, 2);
+    texture.set(0, 0, {1, 0, 0});
+    texture.set(1, 0, {0, 1, 0});
+    texture.set(0, 1, {0, 0, 1});
+    texture.set(1, 1, {1, 1, 1});
+    return texture;
+}
+
 Light pointLight(const glm::dvec3 &position, const glm::dvec3 &color)
 {
     Light light;
@@ -256,11 +268,7 @@ private slots:
         // texture's bilinear colour at (u, v); ambient and specular stay the material's.
         Scene scene = skyScene();
         scene.ambient = {0.3, 0.3, 0.3};
-        Image texture(2, 2);
-        texture.set(0, 0, {1, 0, 0});
-        texture.set(1, 0, {0, 1, 0});
-        texture.set(0, 1, {0, 0, 1});
-        texture.set(1, 1, {1, 1, 1});
+        const Image texture = fourColourTexture();
         scene.textures.push_back(texture);
         Material m = chalk(1.0);
         m.texture = 0;
@@ -832,12 +840,7 @@ private slots:
         scene.skybox.reset();
         scene.camera.position = {1.5, 2, 5};
         scene.ambient = {0.2, 0.2, 0.2};
-        Image texture(2, 2);
-        texture.set(0, 0, {1, 0, 0});
-        texture.set(1, 0, {0, 1, 0});
-        texture.set(0, 1, {0, 0, 1});
-        texture.set(1, 1, {1, 1, 1});
-        scene.textures.push_back(texture);
+        scene.textures.push_back(fourColourTexture());
         Material textured = chalk(1.0);
         textured.texture = 0;
         const int boxMaterial = addMaterial(scene, textured);
