@@ -5,7 +5,6 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
-#include <utility>
 
 namespace rt::test {
 
