@@ -11,19 +11,19 @@ namespace rt {
 
 namespace {
 
-std::string format(const char *pattern, double value)
+std::string psnrText(double psnr, const char *pattern)
+{
+    return std::isfinite(psnr) ? formatted(pattern, psnr) : "inf";
+}
+
+} // namespace
+
+std::string formatted(const char *pattern, double value)
 {
     char text[64];
     std::snprintf(text, sizeof text, pattern, value);
     return text;
 }
-
-std::string psnrText(double psnr, const char *pattern)
-{
-    return std::isfinite(psnr) ? format(pattern, psnr) : "inf";
-}
-
-} // namespace
 
 std::string csvField(const std::string &text)
 {
@@ -68,8 +68,8 @@ std::string benchCsv(const std::vector<SceneResult> &results)
     for (const SceneResult &result : results) {
         for (const PointResult &point : result.points) {
             csv += csvField(result.name) + "," + knobName(point.point.knob) + "," + csvField(point.point.value) + ","
-                + format("%.3f", point.msMedian) + "," + format("%.6g", point.error.rmse) + ","
-                + psnrText(point.error.psnr, "%.3f") + "," + format("%.6f", point.error.fractionOver) + ","
+                + formatted("%.3f", point.msMedian) + "," + formatted("%.6g", point.error.rmse) + ","
+                + psnrText(point.error.psnr, "%.3f") + "," + formatted("%.6f", point.error.fractionOver) + ","
                 + (point.pareto ? "1" : "0") + "\n";
         }
     }
@@ -92,7 +92,7 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
            << result.rounds << " rounds)\n\n"
            << "- Scene settings: " << describeSettings(result.sceneSettings, result.areaLights) << ".\n"
            << "- Converged reference (CPU, double precision): " << describeSettings(result.converged, result.areaLights)
-           << "; rendered in " << format("%.1f", result.referenceMs / 1000.0) << " s.\n";
+           << "; rendered in " << formatted("%.1f", result.referenceMs / 1000.0) << " s.\n";
         std::vector<double> baselineMs;
         for (const PointResult &point : result.points) {
             const BenchPoint &p = point.point;
@@ -102,12 +102,12 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
         }
         if (baselineMs.size() > 1) {
             const auto [fastest, slowest] = std::minmax_element(baselineMs.begin(), baselineMs.end());
-            md << "- The scene's own settings, timed once in each knob's sweep: " << format("%.1f", *fastest) << " to "
-               << format("%.1f", *slowest) << " ms per frame (their spread is this run's timing noise).\n";
+            md << "- The scene's own settings, timed once in each knob's sweep: " << formatted("%.1f", *fastest)
+               << " to " << formatted("%.1f", *slowest) << " ms per frame (their spread is this run's timing noise).\n";
         }
         if (const auto speedup = specializationSpeedup(result)) {
-            md << "- **Specialised vs full shader:** full " << format("%.1f", speedup->fullMs) << " ms, specialised "
-               << format("%.1f", speedup->specializedMs) << " ms per frame: " << format("%.2f", speedup->ratio())
+            md << "- **Specialised vs full shader:** full " << formatted("%.1f", speedup->fullMs) << " ms, specialised "
+               << formatted("%.1f", speedup->specializedMs) << " ms per frame: " << formatted("%.2f", speedup->ratio())
                << "x (interleaved, the same image).\n";
         }
         if (result.floatVsDouble) {
@@ -118,11 +118,11 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
             }
             md << "- **Float vs double at the scene's settings** (GLSL against the CPU reference, the error of "
                   "float precision alone): RMSE "
-               << format("%.3g", result.floatVsDouble->rmse) << ", PSNR "
+               << formatted("%.3g", result.floatVsDouble->rmse) << ", PSNR "
                << psnrText(result.floatVsDouble->psnr, "%.1f") << " dB, "
-               << format("%.2f", 100.0 * result.floatVsDouble->fractionOver)
-               << "% of pixels off by more than 1/255; GLSL " << format("%.1f", glslMs) << " ms vs CPU "
-               << format("%.0f", cpuMs) << " ms per frame (the CPU takes " << format("%.2f", cpuMs / glslMs)
+               << formatted("%.2f", 100.0 * result.floatVsDouble->fractionOver)
+               << "% of pixels off by more than 1/255; GLSL " << formatted("%.1f", glslMs) << " ms vs CPU "
+               << formatted("%.0f", cpuMs) << " ms per frame (the CPU takes " << formatted("%.2f", cpuMs / glslMs)
                << "x the GLSL time).\n";
         }
         for (const SkippedKnob &skipped : result.skipped)
@@ -132,8 +132,8 @@ std::string benchMarkdown(const std::vector<SceneResult> &results, const std::st
         for (const PointResult &point : result.points) {
             md << "| " << knobName(point.point.knob) << " | "
                << (point.point.isSceneSetting ? "**" + point.point.value + "** (scene)" : point.point.value) << " | "
-               << format("%.1f", point.msMedian) << " | " << format("%.3g", point.error.rmse) << " | "
-               << psnrText(point.error.psnr, "%.1f") << " | " << format("%.1f", 100.0 * point.error.fractionOver)
+               << formatted("%.1f", point.msMedian) << " | " << formatted("%.3g", point.error.rmse) << " | "
+               << psnrText(point.error.psnr, "%.1f") << " | " << formatted("%.1f", 100.0 * point.error.fractionOver)
                << "% | " << (point.pareto ? "yes" : "") << " |\n";
         }
     }

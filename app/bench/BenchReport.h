@@ -30,6 +30,9 @@ std::string benchCsv(const std::vector<SceneResult> &results);
 // speedup and the float-vs-double error. machine names the computer and GL renderer.
 std::string benchMarkdown(const std::vector<SceneResult> &results, const std::string &machine);
 
+// value printed with a printf pattern for one double ("%.1f"): the reports' numbers.
+std::string formatted(const char *pattern, double value);
+
 // A CSV field (RFC 4180): one with a comma, quote or line break is quoted, its quotes doubled.
 std::string csvField(const std::string &text);
 

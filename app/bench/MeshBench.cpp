@@ -16,17 +16,6 @@
 
 namespace rt {
 
-namespace {
-
-std::string format(const char *pattern, double value)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, pattern, value);
-    return text;
-}
-
-} // namespace
-
 TorusKnotShape meshBenchKnot(int triangles)
 {
     TorusKnotShape knot;
@@ -94,10 +83,10 @@ MeshBenchResult runMeshBench(const QJsonObject &showcase, const std::string &sce
     if (!result.timing.lastFrame.empty())
         writeImage(imagePath(name + "-raytrace.png"), result.timing.lastFrame);
 
-    std::string line = name + ": raytrace " + format("%.1f", result.timing.msMedian) + " ms/frame (first "
-        + format("%.0f", result.timing.msFirstFrame) + " ms)";
+    std::string line = name + ": raytrace " + formatted("%.1f", result.timing.msMedian) + " ms/frame (first "
+        + formatted("%.0f", result.timing.msFirstFrame) + " ms)";
     if (result.timing.povRayMs)
-        line += ", POV-Ray " + format("%.1f", *result.timing.povRayMs) + " ms trace time";
+        line += ", POV-Ray " + formatted("%.1f", *result.timing.povRayMs) + " ms trace time";
     if (!result.timing.povRayError.empty())
         line += ", POV-Ray failed: " + result.timing.povRayError;
     progress(line);
@@ -112,9 +101,9 @@ std::string meshBenchCsv(const MeshBenchResult &result)
     const InterleavedTiming &t = result.timing;
     return "triangles,segments,sides,raytrace_first_ms,raytrace_ms,povray_ms,ratio,note\n"
         + std::to_string(result.triangles) + "," + std::to_string(result.knot.segments) + ","
-        + std::to_string(result.knot.sides) + "," + format("%.1f", t.msFirstFrame) + "," + format("%.2f", t.msMedian)
-        + "," + (t.povRayMs ? format("%.2f", *t.povRayMs) : "") + ","
-        + (t.povRayMs ? format("%.3f", t.msMedian / *t.povRayMs) : "") + "," + csvField(t.povRayError) + "\n";
+        + std::to_string(result.knot.sides) + "," + formatted("%.1f", t.msFirstFrame) + ","
+        + formatted("%.2f", t.msMedian) + "," + (t.povRayMs ? formatted("%.2f", *t.povRayMs) : "") + ","
+        + (t.povRayMs ? formatted("%.3f", t.msMedian / *t.povRayMs) : "") + "," + csvField(t.povRayError) + "\n";
 }
 
 std::string meshBenchMarkdown(const MeshBenchResult &result, const std::string &machine)
@@ -134,11 +123,11 @@ std::string meshBenchMarkdown(const MeshBenchResult &result, const std::string &
     md += "Machine: " + machine + "\n\n";
     md += "| triangles | raytrace | POV-Ray | raytrace / POV-Ray | raytrace first frame |\n";
     md += "| ---: | ---: | ---: | ---: | ---: |\n";
-    md += "| " + std::to_string(result.triangles) + " | " + format("%.0f", t.msMedian) + " ms | "
-        + (t.povRayMs ? format("%.0f", *t.povRayMs) + " ms"
+    md += "| " + std::to_string(result.triangles) + " | " + formatted("%.0f", t.msMedian) + " ms | "
+        + (t.povRayMs ? formatted("%.0f", *t.povRayMs) + " ms"
                       : std::string(o.timing.povRay.empty() ? "not run" : "failed"))
-        + " | " + (t.povRayMs ? format("%.2f", t.msMedian / *t.povRayMs) : std::string("–")) + " | "
-        + format("%.2f", t.msFirstFrame / 1000.0) + " s |\n";
+        + " | " + (t.povRayMs ? formatted("%.2f", t.msMedian / *t.povRayMs) : std::string("–")) + " | "
+        + formatted("%.2f", t.msFirstFrame / 1000.0) + " s |\n";
     if (!t.povRayError.empty())
         md += "\n- POV-Ray failed: " + t.povRayError + "\n";
     return md;

@@ -17,13 +17,6 @@ namespace rt {
 
 namespace {
 
-std::string format(const char *pattern, double value)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, pattern, value);
-    return text;
-}
-
 std::string sceneName(int spheres)
 {
     return "scaling-" + std::to_string(spheres);
@@ -89,10 +82,11 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
         row.povRayError = timing.povRayError;
 
         std::string line = name + ": raytrace "
-            + (scene ? format("%.1f", row.msMedian) + " ms/frame (first " + format("%.0f", row.msFirstFrame) + " ms)"
+            + (scene ? formatted("%.1f", row.msMedian) + " ms/frame (first " + formatted("%.0f", row.msFirstFrame)
+                        + " ms)"
                      : std::string("refused"));
         if (row.povRayMs)
-            line += ", POV-Ray " + format("%.1f", *row.povRayMs) + " ms trace time";
+            line += ", POV-Ray " + formatted("%.1f", *row.povRayMs) + " ms trace time";
         if (!row.povRayError.empty())
             line += ", POV-Ray failed: " + row.povRayError;
         progress(line);
@@ -109,9 +103,10 @@ std::string scalingCsv(const ScalingResult &result)
     std::string csv = "spheres,raytrace_first_ms,raytrace_ms,povray_ms,ratio,note\n";
     for (const ScalingRow &row : result.rows) {
         const bool traced = !row.refusal;
-        csv += std::to_string(row.spheres) + "," + (traced ? format("%.1f", row.msFirstFrame) : "") + ","
-            + (traced ? format("%.2f", row.msMedian) : "") + "," + (row.povRayMs ? format("%.2f", *row.povRayMs) : "")
-            + "," + (traced && row.povRayMs ? format("%.3f", row.msMedian / *row.povRayMs) : "") + ","
+        csv += std::to_string(row.spheres) + "," + (traced ? formatted("%.1f", row.msFirstFrame) : "") + ","
+            + (traced ? formatted("%.2f", row.msMedian) : "") + ","
+            + (row.povRayMs ? formatted("%.2f", *row.povRayMs) : "") + ","
+            + (traced && row.povRayMs ? formatted("%.3f", row.msMedian / *row.povRayMs) : "") + ","
             + csvField(row.refusal ? "refused: " + *row.refusal : row.povRayError) + "\n";
     }
     return csv;
@@ -139,17 +134,17 @@ std::string scalingMarkdown(const ScalingResult &result, const std::string &mach
     }
     md += "\n" + rule + "\n| raytrace |";
     for (const ScalingRow &row : result.rows)
-        md += row.refusal ? " refused |" : " " + format("%.0f", row.msMedian) + " ms |";
+        md += row.refusal ? " refused |" : " " + formatted("%.0f", row.msMedian) + " ms |";
     md += "\n| POV-Ray |";
     for (const ScalingRow &row : result.rows)
-        md += row.povRayMs ? " " + format("%.0f", *row.povRayMs) + " ms |"
+        md += row.povRayMs ? " " + formatted("%.0f", *row.povRayMs) + " ms |"
                            : (result.povRay.empty() ? " not run |" : " failed |");
     md += "\n| raytrace / POV-Ray |";
     for (const ScalingRow &row : result.rows)
-        md += (!row.refusal && row.povRayMs) ? " " + format("%.2f", row.msMedian / *row.povRayMs) + " |" : " – |";
+        md += (!row.refusal && row.povRayMs) ? " " + formatted("%.2f", row.msMedian / *row.povRayMs) + " |" : " – |";
     md += "\n| raytrace first frame |";
     for (const ScalingRow &row : result.rows)
-        md += row.refusal ? " – |" : " " + format("%.2f", row.msFirstFrame / 1000.0) + " s |";
+        md += row.refusal ? " – |" : " " + formatted("%.2f", row.msFirstFrame / 1000.0) + " s |";
     md += "\n\n";
 
     for (const ScalingRow &row : result.rows) {
