@@ -135,7 +135,7 @@ bool TriangleHierarchy::anyHit(const Ray &ray, double maxDistance) const
             continue;
         }
         stack.push_back(index + 1);
-        stack.push_back(m_tree.nodes[static_cast<std::size_t>(index + 1)].skip);
+        stack.push_back(m_tree.nodes[static_cast<std::size_t>(index) + 1].skip);
     }
     return false;
 }

@@ -54,7 +54,7 @@ int exactDeterminantSign(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dv
         {-a.y, b.x, d.z},
     };
     std::array<double, 24> terms {};
-    for (int k = 0; k < 6; ++k) {
+    for (std::size_t k = 0; k < 6; ++k) {
         const Split pq = twoProduct(products[k][0], products[k][1]);
         const Split high = twoProduct(pq.value, products[k][2]);
         const Split low = twoProduct(pq.error, products[k][2]);
