@@ -142,7 +142,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             }
 #endif
         }
-        node = entered && count == 0 ? node + 1 : n.skip;
+        node = n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
 }
 
@@ -197,7 +197,7 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
 #endif
             blocked = blocked || (hit && dist < light_distance);
         }
-        node = blocked ? -1 : (entered && count == 0 ? node + 1 : n.skip);
+        node = blocked || n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
     return blocked;
 }

@@ -345,10 +345,11 @@ private slots:
 
     void sampleScenesLoadTheirMeshesAsTheSameOutwardSolids()
     {
-        // scenes/mirror_rounded_cube.json scales its cube by 0.8 and its icosphere by 0.65:
-        // the world volume is scale³ times the generator's, positive (outward) after the
-        // loader's transform and its OBJ reading.
+        // scenes/glass_torus_knot.json scales its knot by 0.42, mirror_rounded_cube.json its
+        // cube by 0.8 and its icosphere by 0.65: the world volume is scale³ times the
+        // generator's, positive (outward) after the loader's transform and its OBJ reading.
         const std::vector<std::tuple<const char *, double, GeneratedMesh>> samples = {
+            {"glass_torus_knot.json", 0.42, torusKnot({2, 3, 0.35, 256, 24})},
             {"mirror_rounded_cube.json", 0.8, roundedCube({6.0, 16})},
             {"mirror_rounded_cube.json", 0.65, icosphere(4)},
         };
