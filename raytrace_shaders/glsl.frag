@@ -31,6 +31,7 @@
 // VIEW_NORMALS, VIEW_DEPTH, VIEW_OBJECT_ID (app/shader/ViewDefines).
 
 // One module a job, in the order each needs the last:
+#include "loop_budget.glsl"
 #include "geometry.glsl"
 #include "optics.glsl"
 #include "texels.glsl"
@@ -179,6 +180,7 @@ vec3 trace(in vec3 primary)
         --queue_count;
         color += shade_ray(r);
     }
+    loop_cut = loop_cut || queue_count > 0;
     return color;
 #else
     return shade_ray(ray(1.0, vec3(0.0), primary, 0));
@@ -213,17 +215,22 @@ void main()
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
     queue_overflowed = false;
 #endif
+    loop_cut = false;
     // Pixel (i, j) with j = 0 the top row; GL's rows count from the bottom.
     vec2 pixel = vec2(floor(gl_FragCoord.x), image_size.y - 1.0 - floor(gl_FragCoord.y));
 #if defined(VIEW_OF_PRIMARY_HIT)
     frag_color = vec4(primary_hit_view(pixel), 1.0);
 #elif defined(FEATURE_SUPERSAMPLING)
     // Rank-1 lattice with the golden ratio (conventions doc): evenly spread for any n.
+    // This draw traces samples sample_first .. sample_first + sample_count - 1 of the
+    // pixel's samples_per_pixel, and the host sums the draws (loop_budget.glsl).
     vec3 sum = vec3(0.0);
-    for (int k = 0; k < samples_per_pixel; ++k) {
+    int k = sample_first;
+    for (; k < sample_first + sample_count; ++k) {
         vec2 o = vec2((float(k) + 0.5) / float(samples_per_pixel), fract(0.5 + float(k) * 0.6180339887498949));
         sum += trace(primary_direction(pixel, fract(o + pass_shift())));
     }
+    loop_cut = loop_cut || k < sample_first + sample_count;
     frag_color = vec4(sum / float(samples_per_pixel), 1.0);
 #else
     frag_color = vec4(trace(primary_direction(pixel, fract(vec2(0.5) + pass_shift()))), 1.0);
@@ -235,4 +242,6 @@ void main()
     if (queue_overflowed)
         atomicCounterIncrement(queue_overflows);
 #endif
+    if (loop_cut)
+        atomicCounterIncrement(loop_cuts);
 }

@@ -144,6 +144,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
         }
         node = n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
+    loop_cut = loop_cut || node >= 0;
 }
 
 // The design document's light_intersection through the hierarchy: any object between
@@ -199,6 +200,7 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
         }
         node = blocked || n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
+    loop_cut = loop_cut || node >= 0;
     return blocked;
 }
 #endif // FEATURE_HIERARCHY

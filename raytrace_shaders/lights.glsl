@@ -62,7 +62,8 @@ float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shad
         vec2 shift = pass_shift();
         vec3 back_origin = offset_from_surface(hit, -n, min_offset);
         int unblocked = 0;
-        for (int k = 0; k < samples; ++k) {
+        int k = 0;
+        for (; k < samples; ++k) {
             float r = radius * sqrt(fract((float(k) + 0.5) / float(samples) + shift.x));
             float phi = float(k) * GOLDEN_ANGLE + 6.283185307179586 * shift.y;
             vec3 target = center + r * (cos(phi) * s + sin(phi) * t);
@@ -72,6 +73,7 @@ float light_visibility(in vec3 hit, in vec3 n, in float min_offset, in vec3 shad
             if (!light_intersection(origin, to_target / distance, distance))
                 ++unblocked;
         }
+        loop_cut = loop_cut || k < samples;
         return float(unblocked) / float(samples);
     }
 #endif

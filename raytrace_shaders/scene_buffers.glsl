@@ -69,6 +69,8 @@ uniform vec3 scene_ambient;
 uniform int max_depth;
 uniform float min_power;
 uniform int samples_per_pixel;
+uniform int sample_first;      // this draw's samples of the pixel (loop_budget.glsl)
+uniform int sample_count;
 uniform int pass_index;        // progressive passes (the window): 0 is the plain image
 
 // Pass k > 0 shifts every sample pattern by the k-th point of the R2 sequence

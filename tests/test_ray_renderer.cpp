@@ -476,6 +476,31 @@ private slots:
         }
     }
 
+    // llvmpipe gives all loops of an invocation 65 535 trips together (raytrace_shaders/
+    // loop_budget.glsl). The differential tester's two crossing octahedra at 140 samples
+    // per pixel, each of 15 hierarchy walks, run out of them in their costliest pixels
+    // (0.109 off before the split); the renderer must notice, split the samples over
+    // draws and give the reference's picture. On a GPU there is no budget and no split.
+    void samplesThatRunOutOfTheLoopBudgetAreSplitOverDraws()
+    {
+        constexpr int w = 32, h = 24;
+        const Scene scene = loadSceneFile(
+            (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json"))
+                .toStdString());
+        QCOMPARE(scene.render.samplesPerPixel, 140);
+        m_renderer->setScene(scene);
+        const Image image = m_renderer->renderImage(w, h);
+        QCOMPARE(m_renderer->loopCutPixels(), 0u);
+        if (m_renderer->glRenderer().find("llvmpipe") != std::string::npos)
+            QVERIFY(m_renderer->samplesPerDraw() < scene.render.samplesPerPixel);
+        const Image reference = renderReference(scene, w, h);
+        const ImageDifference d = compareImages(image, reference, 1e-3);
+        qInfo("140 samples per pixel, %d a draw: max |diff| %.2e", m_renderer->samplesPerDraw(), d.maxAbs);
+        if (d.maxAbs > 1e-3)
+            test::saveFailedComparison(QStringLiteral("loop_budget_octahedra"), image, reference);
+        QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
+    }
+
     // Past the loops' uniform blocks (256 spheres) only the hierarchy can trace a scene.
     void thousandsOfSpheresAgreeWithTheReference()
     {

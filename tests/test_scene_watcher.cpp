@@ -115,6 +115,27 @@ private slots:
         QCOMPARE(changed.first().first().toString(), QFileInfo(other).absoluteFilePath());
     }
 
+    // A scene's meshes are read from their own files: saving one reloads the scene (one
+    // signal, with the scene's path), even in another folder; saving the scene again
+    // still works after it.
+    void anEditOfAFileTheSceneReadsIsSeenOnce()
+    {
+        QVERIFY(QDir(m_dir.path()).mkpath(QStringLiteral("meshes")));
+        const QString mesh = m_dir.filePath(QStringLiteral("meshes/ball.obj"));
+        writeFile(mesh, "v 0 0 0\n");
+        SceneWatcher watcher;
+        watcher.watch(m_path, {mesh});
+        QSignalSpy changed(&watcher, &SceneWatcher::sceneChanged);
+        writeFile(mesh, "v 0 0 0\nv 1 0 0\n");
+        QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 1, arrivalMs);
+        QCOMPARE(changed.first().first().toString(), QFileInfo(m_path).absoluteFilePath());
+        QTest::qWait(quietMs);
+        QCOMPARE(changed.count(), 1);
+        writeFile(m_path, "second");
+        QTRY_COMPARE_WITH_TIMEOUT(changed.count(), 2, arrivalMs);
+        QDir(m_dir.filePath(QStringLiteral("meshes"))).removeRecursively();
+    }
+
     void anEmptyPathWatchesNothing()
     {
         SceneWatcher watcher;

@@ -28,8 +28,8 @@ GeneratedScene meshBenchScene(const QJsonObject &showcase, const std::string &ob
 {
     GeneratedScene generated;
     generated.document = showcaseFloorDocument(showcase);
-    // Its strands upright, facing the camera, just above the floor (as the torus-knot
-    // scene of tests/data/differential/open/ stands it).
+    // Its strands upright, facing the camera, just above the floor (as
+    // scenes/glass_torus_knot.json stands it).
     const QJsonObject transform {{QStringLiteral("scale"), 0.42}, {QStringLiteral("rotate"), QJsonArray {0, 0, -90}},
         {QStringLiteral("translate"), QJsonArray {0, 1.45, 0}}};
     generated.document.insert(QStringLiteral("meshes"),

@@ -2,7 +2,7 @@
 // beside POV-Ray on the same scene.
 //
 // The mesh is the torus knot of app/meshgen (the (2, 3) knot, tube radius 0.35, stood
-// upright as the torus-knot scene of tests/data/differential/open/ stands it) with about N triangles, in glass, on the
+// upright as scenes/glass_torus_knot.json stands it) with about N triangles, in glass, on the
 // showcase's floor under its skybox with its light, camera and render settings (depth 8).
 // It goes end to end: the OBJ file and a scene file naming it are written to
 // DIR/images/, and the scene file is loaded through the scene loader, as a user's would

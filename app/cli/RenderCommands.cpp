@@ -164,6 +164,11 @@ int runRender(const CliOptions &options)
         const TracedFrames traced
             = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
         writeImage(options.outputPath, colourView(options.view, traced.image));
+        if (renderer.loopCutPixels() > 0)
+            std::cerr << "raytrace: warning: " << renderer.loopCutPixels()
+                      << " pixels ran out of llvmpipe's loop budget even at one sample a draw; their rays were cut"
+                         " short (fewer light samples or a lower max_depth would fit it)"
+                      << std::endl;
         if (!options.stats)
             return;
         QJsonObject stats = commonStats(options, traced, renderer.features());
@@ -174,6 +179,8 @@ int runRender(const CliOptions &options)
         stats.insert(QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion()));
         stats.insert(QStringLiteral("specialized"), options.specialize);
         stats.insert(QStringLiteral("queue_entries"), renderer.features().queueSize);
+        stats.insert(QStringLiteral("samples_per_draw"), renderer.samplesPerDraw());
+        stats.insert(QStringLiteral("loop_cut_pixels"), static_cast<double>(renderer.loopCutPixels()));
         printStats(stats);
     });
 }

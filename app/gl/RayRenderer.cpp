@@ -129,6 +129,8 @@ struct RayRenderer::TracerProgram {
     GLint minPower = program.uniformLocation("min_power");
     GLint samplesPerPixel = program.uniformLocation("samples_per_pixel");
     GLint passIndex = program.uniformLocation("pass_index");
+    GLint sampleFirst = program.uniformLocation("sample_first");
+    GLint sampleCount = program.uniformLocation("sample_count");
     GLint queueSize = program.uniformLocation("queue_size");
     GLint skyFaces = program.uniformLocation("sky_faces");
     GLint texels = program.uniformLocation("texels");
@@ -149,7 +151,7 @@ struct RayRenderer::GlState {
         GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by HierarchyBinding
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
-    GlBuffer queueOverflows {gl}; // glsl.frag's atomic counter queue_overflows
+    GlBuffer counters {gl}; // glsl.frag's atomic counters queue_overflows, loop_cuts
     std::map<std::string, TracerProgram> programs; // by the feature defines they were built with
     std::optional<Framebuffer> target; // renderImage's
     std::optional<Framebuffer> accumulation; // drawProgressive's running mean
@@ -236,6 +238,7 @@ void RayRenderer::setSceneAndProgram(const Scene &scene, bool specialize)
     const bool previousSpecialize = m_specialize;
     m_scene = scene;
     m_specialize = specialize;
+    m_samplesPerDraw = 0; // another scene's rays may need another split
     try {
         selectProgram();
     } catch (...) {
@@ -366,8 +369,30 @@ void RayRenderer::uploadImages()
 
 void RayRenderer::draw(unsigned framebuffer, int width, int height)
 {
-    while (drawPass(framebuffer, width, height, 0))
-        growQueue();
+    const GlFunctions &gl = m_gl->gl;
+    const int samples = m_scene.render.samplesPerPixel;
+    for (;;) {
+        const int perDraw = samplesPerDraw();
+        DrawCounts counts;
+        for (int first = 0; first < samples && counts.queueOverflows == 0; first += perDraw) {
+            if (first > 0) { // each draw's samples are already weighted: sum them
+                gl.glEnable(GL_BLEND);
+                gl.glBlendFunc(GL_ONE, GL_ONE);
+            }
+            const DrawCounts drawn = drawPass(framebuffer, width, height, 0, first, std::min(perDraw, samples - first));
+            counts.queueOverflows += drawn.queueOverflows;
+            counts.loopCuts += drawn.loopCuts;
+        }
+        gl.glDisable(GL_BLEND);
+        if (counts.queueOverflows > 0) {
+            growQueue();
+        } else if (counts.loopCuts > 0 && perDraw > 1) {
+            m_samplesPerDraw = (perDraw + 1) / 2;
+        } else {
+            m_loopCutPixels = counts.loopCuts;
+            return;
+        }
+    }
 }
 
 bool RayRenderer::queueCanGrow() const
@@ -384,7 +409,8 @@ void RayRenderer::growQueue()
     m_grownQueueEntries[m_startingDefines] = grown.queueSize;
 }
 
-bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass)
+RayRenderer::DrawCounts RayRenderer::drawPass(
+    unsigned framebuffer, int width, int height, int pass, int firstSample, int sampleCount)
 {
     const GlFunctions &gl = m_gl->gl;
     const TracerProgram &program = *m_program;
@@ -406,11 +432,13 @@ bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.glUniform1f(program.minPower, static_cast<float>(m_scene.render.minPower));
     gl.glUniform1i(program.samplesPerPixel, m_scene.render.samplesPerPixel);
     gl.glUniform1i(program.passIndex, pass);
+    gl.glUniform1i(program.sampleFirst, firstSample);
+    gl.glUniform1i(program.sampleCount, sampleCount);
     gl.glUniform1i(program.queueSize, m_scene.render.queueSize);
-    const GLuint noOverflows = 0;
-    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->queueOverflows.name());
-    gl.glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noOverflows, &noOverflows, GL_DYNAMIC_READ);
-    gl.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_gl->queueOverflows.name());
+    const std::array<GLuint, 2> noCounts {0, 0};
+    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
+    gl.glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noCounts, noCounts.data(), GL_DYNAMIC_READ);
+    gl.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_gl->counters.name());
     gl.glUniform2i(program.skyFaces, m_skyFaces.x, m_skyFaces.y);
     for (GLuint binding = 0; binding < BlockCount; ++binding)
         gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, m_gl->blocks[binding].name());
@@ -426,14 +454,14 @@ bool RayRenderer::drawPass(unsigned framebuffer, int width, int height, int pass
     gl.glBindVertexArray(m_gl->vertexArray.name());
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");
-    if (!queueCanGrow())
-        return false; // the queue has all the scene's entries: nothing can overflow
-    GLuint overflows = 0;
+    std::array<GLuint, 2> counts {0, 0};
     gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->queueOverflows.name());
-    gl.glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof overflows, &overflows);
-    gl.check("reading the queue's overflow count");
-    return overflows > 0;
+    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
+    gl.glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof counts, counts.data());
+    gl.check("reading the queue's overflow and loop-cut counts");
+    // With the queue at the scene's queue_size an overflow is the contract's own (the
+    // ray is dropped, as the reference drops it), not a reason to trace again.
+    return {queueCanGrow() ? counts[0] : 0, counts[1]};
 }
 
 Image RayRenderer::renderImage(int width, int height)
@@ -456,13 +484,16 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     gl.glEnable(GL_BLEND);
     gl.glBlendColor(0.0f, 0.0f, 0.0f, weight);
     gl.glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    while (drawPass(accumulation, renderWidth, renderHeight, m_passes)) {
+    const int samples = m_scene.render.samplesPerPixel;
+    DrawCounts counts;
+    while ((counts = drawPass(accumulation, renderWidth, renderHeight, m_passes, 0, samples)).queueOverflows > 0) {
         // The pass is already blended in: start the mean again with the larger queue.
         growQueue();
         m_passes = 0;
         gl.glBlendColor(0.0f, 0.0f, 0.0f, 1.0f);
     }
     gl.glDisable(GL_BLEND);
+    m_loopCutPixels = counts.loopCuts;
     ++m_passes;
     showAccumulation(framebuffer, width, height);
 }

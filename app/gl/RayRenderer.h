@@ -66,6 +66,9 @@ public:
     void updateSpheres(const std::vector<int> &moved, const std::vector<Sphere> &spheres);
 
     // Traces the scene into framebuffer (0 or a window's FBO) at width x height pixels.
+    // Where llvmpipe's loop budget cut some pixel's rays short (raytrace_shaders/
+    // loop_budget.glsl), the frame is traced again with each pixel's samples split over
+    // more draws, summed by blending; loopCutPixels() counts the pixels still cut.
     void draw(unsigned framebuffer, int width, int height);
 
     // Traces into the renderer's own float framebuffer and reads it back, top row first.
@@ -89,6 +92,16 @@ public:
     Image accumulatedImage();
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
+    // Pixels of the last frame whose rays llvmpipe's loop budget cut short even with one
+    // sample a draw (a progressive pass is not split): 0 unless the picture is incomplete.
+    unsigned loopCutPixels() const { return m_loopCutPixels; }
+    // The samples of a pixel that one draw traces: samples_per_pixel unless the loop
+    // budget made draw split them.
+    int samplesPerDraw() const
+    {
+        return m_samplesPerDraw > 0 ? std::min(m_samplesPerDraw, m_scene.render.samplesPerPixel)
+                                    : m_scene.render.samplesPerPixel;
+    }
 
     const ShaderFeatures &features() const { return m_features; }
     std::string glRenderer() const;
@@ -108,9 +121,16 @@ private:
     void selectProgram();
     void uploadGeometry();
     void uploadImages();
-    // One full-screen pass; true when some pixel wanted more queue entries than the
-    // program has (the pass is then not the contract's image and must be traced again).
-    bool drawPass(unsigned framebuffer, int width, int height, int pass);
+    // What glsl.frag's counters say of a draw: pixels that wanted more queue entries than
+    // the program has (the draw is then not the contract's image and must be traced
+    // again), and pixels whose loops llvmpipe's budget cut short.
+    struct DrawCounts {
+        unsigned queueOverflows = 0;
+        unsigned loopCuts = 0;
+    };
+    // One full-screen draw of samples firstSample .. firstSample + sampleCount - 1 of
+    // each pixel (each weighted 1 / samples_per_pixel).
+    DrawCounts drawPass(unsigned framebuffer, int width, int height, int pass, int firstSample, int sampleCount);
     bool queueCanGrow() const;
     // Doubles the compiled queue entries, up to the scene's queue_size (glsl.frag's QMAX).
     void growQueue();
@@ -131,6 +151,8 @@ private:
     bool m_specialize = true;
     std::optional<ShaderFeatures> m_forcedFeatures; // setScene's given effects, before the effect mask
     int m_passes = 0;
+    int m_samplesPerDraw = 0; // draw's split of samples_per_pixel; 0: all in one draw
+    unsigned m_loopCutPixels = 0;
 };
 
 } // namespace rt

@@ -48,6 +48,20 @@ QString absolutePath(const QString &path)
     return path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
 }
 
+// The files a scene read besides itself, for live reload: its meshes' OBJ files, named
+// relative to the scene file's folder (docs/scene-format.md, "Meshes").
+QStringList meshFiles(const Scene &scene, const QString &scenePath)
+{
+    QStringList files;
+    if (scenePath.isEmpty())
+        return files;
+    const QDir folder = QFileInfo(scenePath).absoluteDir();
+    for (const Mesh &mesh : scene.meshes)
+        files.append(absolutePath(folder.absoluteFilePath(QString::fromStdString(mesh.file))));
+    files.removeDuplicates();
+    return files;
+}
+
 } // namespace
 
 RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
@@ -64,7 +78,7 @@ RayWindow::RayWindow(const Scene &scene, const QString &scenePath)
     // PartialUpdateBlit: the frame lives in an FBO that outlasts the swap, so
     // grabFramebuffer() returns what was drawn, not an undefined back buffer.
     setFormat(requiredFormat());
-    m_watcher.watch(m_scenePath);
+    m_watcher.watch(m_scenePath, meshFiles(scene, m_scenePath));
     connect(&m_watcher, &SceneWatcher::sceneChanged, this, &RayWindow::reloadScene);
     connect(&m_loader, &BackgroundSceneLoader::loaded, this,
         [this](const QString &path, const Scene &scene, const QString &context) { showScene(scene, path, context); });
@@ -317,8 +331,9 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
         m_error.clear();
     m_governor.reset();
     m_timeNextFrame = false;
-    if (m_watcher.path() != path)
-        m_watcher.watch(path);
+    // The same file again (a reload) keeps its watch, unless it now reads other meshes.
+    if (const QStringList meshes = meshFiles(scene, path); m_watcher.path() != path || m_watcher.readFiles() != meshes)
+        m_watcher.watch(path, meshes);
     updateTitle();
     renderLater();
     emit sceneShown(sceneName());

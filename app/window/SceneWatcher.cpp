@@ -1,5 +1,6 @@
 #include "window/SceneWatcher.h"
 
+#include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
 
@@ -18,6 +19,15 @@ QByteArray readContent(const QString &path)
     return content.isNull() ? QByteArray("") : content;
 }
 
+// A file that does not exist stamps as null, like an unreadable scene file.
+QByteArray stamp(const QString &path)
+{
+    const QFileInfo info(path);
+    if (!info.exists())
+        return QByteArray();
+    return QByteArray::number(info.size()) + ' ' + QByteArray::number(info.lastModified().toMSecsSinceEpoch());
+}
+
 } // namespace
 
 SceneWatcher::SceneWatcher(QObject *parent)
@@ -30,7 +40,7 @@ SceneWatcher::SceneWatcher(QObject *parent)
     connect(&m_watcher, &QFileSystemWatcher::directoryChanged, this, &SceneWatcher::scheduleCheck);
 }
 
-void SceneWatcher::watch(const QString &path)
+void SceneWatcher::watch(const QString &path, const QStringList &readFiles)
 {
     m_settle.stop();
     const QStringList watched = m_watcher.files() + m_watcher.directories();
@@ -38,6 +48,14 @@ void SceneWatcher::watch(const QString &path)
         m_watcher.removePaths(watched);
     m_path = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
     m_lastContent = m_path.isEmpty() ? QByteArray() : readContent(m_path);
+    m_readFiles.clear();
+    m_lastStamps.clear();
+    if (!m_path.isEmpty()) {
+        for (const QString &file : readFiles) {
+            m_readFiles.append(QFileInfo(file).absoluteFilePath());
+            m_lastStamps.append(stamp(m_readFiles.back()));
+        }
+    }
     addPaths();
 }
 
@@ -50,11 +68,13 @@ void SceneWatcher::addPaths()
 {
     if (m_path.isEmpty())
         return;
-    const QString folder = QFileInfo(m_path).absolutePath();
-    if (!m_watcher.directories().contains(folder))
-        m_watcher.addPath(folder);
-    if (!m_watcher.files().contains(m_path) && QFileInfo::exists(m_path))
-        m_watcher.addPath(m_path);
+    for (const QString &file : QStringList {m_path} + m_readFiles) {
+        const QString folder = QFileInfo(file).absolutePath();
+        if (!m_watcher.directories().contains(folder))
+            m_watcher.addPath(folder);
+        if (!m_watcher.files().contains(file) && QFileInfo::exists(file))
+            m_watcher.addPath(file);
+    }
 }
 
 void SceneWatcher::scheduleCheck()
@@ -69,7 +89,17 @@ void SceneWatcher::check()
 {
     addPaths();
     const QByteArray content = readContent(m_path);
-    if (content.isNull() || content == m_lastContent)
+    if (content.isNull())
+        return; // mid-rename: the save is not finished
+    bool changed = content != m_lastContent;
+    for (int i = 0; i < m_readFiles.size(); ++i) {
+        const QByteArray now = stamp(m_readFiles[i]);
+        if (!now.isNull() && now != m_lastStamps[i]) {
+            m_lastStamps[i] = now;
+            changed = true;
+        }
+    }
+    if (!changed)
         return;
     m_lastContent = content;
     emit sceneChanged(m_path);

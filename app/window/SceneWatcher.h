@@ -1,4 +1,5 @@
-// Watches the scene file the window shows, for live reload on save.
+// Watches the scene file the window shows, and the files it reads (its meshes' OBJ
+// files), for live reload on save.
 //
 // Editors save in different ways: in place, or by writing a temporary file and
 // renaming it over the old one (vim, most IDEs). A rename replaces the watched inode,
@@ -6,13 +7,16 @@
 // watched too, and the file is re-added whenever it appears again. Notifications are
 // settled for a moment (a save is several file-system events) and the content
 // compared, so one save gives one sceneChanged and touching other files in the
-// folder gives none.
+// folder gives none. The scene file is compared by content; the files it reads by size
+// and modification time, since an OBJ file may be hundreds of megabytes.
 #pragma once
 
 #include <QByteArray>
 #include <QFileSystemWatcher>
+#include <QList>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
 namespace rt {
@@ -25,14 +29,17 @@ public:
 
     explicit SceneWatcher(QObject *parent = nullptr);
 
-    // Watches path from now on (its current content counts as seen); empty stops.
-    void watch(const QString &path);
+    // Watches path and the files it reads from now on (what they hold now counts as
+    // seen); an empty path stops.
+    void watch(const QString &path, const QStringList &readFiles = {});
     QString path() const { return m_path; }
+    QStringList readFiles() const { return m_readFiles; }
     // Whether the file itself is being watched right now (false while it is deleted).
     bool isWatchingFile() const;
 
 signals:
-    // The file exists again with content other than the last seen.
+    // The scene file exists with content other than the last seen, or one of the files
+    // it reads exists and has changed (emitted with the scene file's path).
     void sceneChanged(const QString &path);
 
 private:
@@ -44,6 +51,8 @@ private:
     QTimer m_settle;
     QString m_path;
     QByteArray m_lastContent;
+    QStringList m_readFiles; // absolute
+    QList<QByteArray> m_lastStamps; // size and modification time, by m_readFiles
 };
 
 } // namespace rt
