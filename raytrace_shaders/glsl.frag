@@ -212,6 +212,14 @@ vec3 primary_hit_view(in vec2 pixel)
 
 void main()
 {
+    // llvmpipe also runs this shader for lanes that no pixel shows, helper invocations in
+    // GLSL's words: their buffer loads read zeros, but their loops run as long as a real
+    // pixel's would, and with the lanes of real pixels (docs/performance.md, "Triangles").
+    // They trace nothing. (A full-screen triangle has no helper lanes on a GPU.)
+    if (gl_HelperInvocation) {
+        frag_color = vec4(0.0);
+        return;
+    }
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
     queue_overflowed = false;
 #endif

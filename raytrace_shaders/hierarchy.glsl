@@ -25,18 +25,48 @@
 // barycentric weights, and next_intersection reads its shading record once, after it.
 
 #ifdef FEATURE_HIERARCHY
-// std430 packs each int into its vec3's fourth word: 32 bytes a node.
+// The buffers are read as integer buffer textures (texelFetch, 16 bytes a texel), not as
+// storage buffers: on llvmpipe a storage-buffer load at a per-lane index is a loop over
+// the lanes, a texel fetch a gather, and a walk reading its nodes by texelFetch ran 23
+// times faster (docs/performance.md, "The bounding hierarchy"). The bytes are those
+// app/gl/SceneBuffers.h pins for std430; floats come back through intBitsToFloat, exact.
+uniform isamplerBuffer hierarchy_nodes;            // 2 texels a node
+uniform isamplerBuffer hierarchy_spheres;          // 2 a sphere
+uniform isamplerBuffer hierarchy_planes;           // 4 a plane
+uniform isamplerBuffer hierarchy_boxes;            // 2 a box
+uniform isamplerBuffer hierarchy_triangles;        // 3 a triangle
+uniform isamplerBuffer hierarchy_triangle_shading; // 4 a shading record
+
 struct GpuNode {
     vec3 lo;        // lower corner, rounded outward
     int skip;       // the next node once this one is missed or done; -1: the end
     vec3 hi;        // upper corner, rounded outward
     int leaf;       // first << 6 | count << 2 | kind; count 0: an inner node
 };
-layout(std430, binding = 0) readonly restrict buffer HierarchyNodes { GpuNode nodes[]; };
-layout(std430, binding = 1) readonly restrict buffer HierarchySpheres { GpuSphere leaf_spheres[]; };
-layout(std430, binding = 2) readonly restrict buffer HierarchyPlanes { GpuPlane leaf_planes[]; };
-layout(std430, binding = 3) readonly restrict buffer HierarchyBoxes { GpuBox leaf_boxes[]; };
-// std430 as app/gl/SceneBuffers.h pins it: 48 bytes a triangle, 64 a shading record.
+GpuNode node_at(in int index)
+{
+    ivec4 a = texelFetch(hierarchy_nodes, 2 * index);
+    ivec4 b = texelFetch(hierarchy_nodes, 2 * index + 1);
+    return GpuNode(intBitsToFloat(a.xyz), a.w, intBitsToFloat(b.xyz), b.w);
+}
+GpuSphere leaf_sphere_at(in int index)
+{
+    return GpuSphere(intBitsToFloat(texelFetch(hierarchy_spheres, 2 * index)),
+                     texelFetch(hierarchy_spheres, 2 * index + 1));
+}
+GpuPlane leaf_plane_at(in int index)
+{
+    return GpuPlane(intBitsToFloat(texelFetch(hierarchy_planes, 4 * index)),
+                    intBitsToFloat(texelFetch(hierarchy_planes, 4 * index + 1)),
+                    intBitsToFloat(texelFetch(hierarchy_planes, 4 * index + 2)),
+                    intBitsToFloat(texelFetch(hierarchy_planes, 4 * index + 3)));
+}
+GpuBox leaf_box_at(in int index)
+{
+    return GpuBox(intBitsToFloat(texelFetch(hierarchy_boxes, 2 * index)),
+                  intBitsToFloat(texelFetch(hierarchy_boxes, 2 * index + 1)));
+}
+// 48 bytes a triangle, 64 a shading record (app/gl/SceneBuffers.h).
 struct GpuTriangle {
     vec3 a;         // vertices relative to the camera, counter-clockwise around the outside
     int object;     // its number in the scene (docs/views.md)
@@ -49,8 +79,20 @@ struct GpuTriangleShading {
     vec4 normal_u[3]; // xyz the unit vertex normal, w the vertex's u
     vec4 v;           // the three vertices' v
 };
-layout(std430, binding = 4) readonly restrict buffer HierarchyTriangles { GpuTriangle leaf_triangles[]; };
-layout(std430, binding = 5) readonly restrict buffer TriangleShading { GpuTriangleShading triangle_shading[]; };
+GpuTriangle leaf_triangle_at(in int index)
+{
+    ivec4 a = texelFetch(hierarchy_triangles, 3 * index);
+    ivec4 b = texelFetch(hierarchy_triangles, 3 * index + 1);
+    ivec4 c = texelFetch(hierarchy_triangles, 3 * index + 2);
+    return GpuTriangle(intBitsToFloat(a.xyz), a.w, intBitsToFloat(b.xyz), b.w, intBitsToFloat(c.xyz), c.w);
+}
+GpuTriangleShading triangle_shading_at(in int index)
+{
+    vec4 normal_u[3] = vec4[3](intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index)),
+                               intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index + 1)),
+                               intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index + 2)));
+    return GpuTriangleShading(normal_u, intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index + 3)));
+}
 // The nodes come in 8 layouts, one per octant of ray directions (bit k: component k < 0),
 // each with the nearer child first at every node (app/hierarchy: orderedForOctant), so
 // the walk meets near objects first and the nearest hit so far prunes what lies behind.
@@ -81,7 +123,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
     int base = octant_base(direction);
     int node = hierarchy_node_count > 0 ? 0 : -1;
     for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
-        GpuNode n = nodes[base + node];
+        GpuNode n = node_at(base + node);
         int leaf = n.leaf;
         int count = (leaf >> 2) & 15;
         bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, nearest);
@@ -92,7 +134,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             float dist;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                GpuSphere g = leaf_spheres[first + k];
+                GpuSphere g = leaf_sphere_at(first + k);
                 sphere s = sphere(g.center_radius.xyz, g.center_radius.w, g.material_index.x);
                 if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
                     nearest = dist;
@@ -104,7 +146,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
 #endif
 #ifdef HIERARCHY_PLANES
             if (kind == LEAF_PLANES) {
-                GpuPlane g = leaf_planes[first + k];
+                GpuPlane g = leaf_plane_at(first + k);
                 plane p = plane(g.point_material.xyz, g.normal.xyz, g.width.xyz, g.height.xyz, int(g.point_material.w));
                 if (line_plane_intersection(origin, direction, p, dist) && dist < nearest) {
                     nearest = dist;
@@ -116,7 +158,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
 #endif
 #ifdef HIERARCHY_BOXES
             if (kind == LEAF_BOXES) {
-                GpuBox b = leaf_boxes[first + k];
+                GpuBox b = leaf_box_at(first + k);
                 int face;
                 if (line_box_intersection(origin, inv_direction, b.min_material.xyz, b.max.xyz, dist, face)
                     && dist < nearest) {
@@ -130,7 +172,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
 #endif
 #ifdef HIERARCHY_TRIANGLES
             if (kind == LEAF_TRIANGLES) {
-                GpuTriangle g = leaf_triangles[first + k];
+                GpuTriangle g = leaf_triangle_at(first + k);
                 vec3 barycentric;
                 if (line_triangle_intersection(origin, tr, g.a, g.b, g.c, dist, barycentric) && dist < nearest) {
                     nearest = dist;
@@ -159,7 +201,7 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
     bool blocked = false;
     int node = hierarchy_node_count > 0 ? 0 : -1;
     for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
-        GpuNode n = nodes[base + node];
+        GpuNode n = node_at(base + node);
         int leaf = n.leaf;
         int count = (leaf >> 2) & 15;
         bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, light_distance);
@@ -171,27 +213,27 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
             bool hit = false;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                GpuSphere g = leaf_spheres[first + k];
+                GpuSphere g = leaf_sphere_at(first + k);
                 hit = line_sphere_intersection(origin, direction, sphere(g.center_radius.xyz, g.center_radius.w, 0), dist);
             }
 #endif
 #ifdef HIERARCHY_PLANES
             if (kind == LEAF_PLANES) {
-                GpuPlane g = leaf_planes[first + k];
+                GpuPlane g = leaf_plane_at(first + k);
                 hit = line_plane_intersection(origin, direction,
                                               plane(g.point_material.xyz, g.normal.xyz, g.width.xyz, g.height.xyz, 0), dist);
             }
 #endif
 #ifdef HIERARCHY_BOXES
             if (kind == LEAF_BOXES) {
-                GpuBox b = leaf_boxes[first + k];
+                GpuBox b = leaf_box_at(first + k);
                 int face;
                 hit = line_box_intersection(origin, inv_direction, b.min_material.xyz, b.max.xyz, dist, face);
             }
 #endif
 #ifdef HIERARCHY_TRIANGLES
             if (kind == LEAF_TRIANGLES) {
-                GpuTriangle g = leaf_triangles[first + k];
+                GpuTriangle g = leaf_triangle_at(first + k);
                 vec3 barycentric;
                 hit = line_triangle_intersection(origin, tr, g.a, g.b, g.c, dist, barycentric);
             }

@@ -99,7 +99,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     shading_normal = normal;
 #ifdef FEATURE_TRIANGLES
     // The shading record is read for the nearest triangle only, here (a gather), not per test.
-    GpuTriangleShading shading = triangle_shading[max(hit_triangle.shading, 0)];
+    GpuTriangleShading shading = triangle_shading_at(max(hit_triangle.shading, 0));
     if (hit_kind == 4) {
         normal = normalize(cross(hit_triangle.b - hit_triangle.a, hit_triangle.c - hit_triangle.a));
         material_index = hit_triangle.material;

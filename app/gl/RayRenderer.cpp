@@ -24,7 +24,8 @@ namespace {
 
 // The binding = N of each of glsl.frag's uniform blocks.
 enum BlockBinding : GLuint { Materials, Spheres, Planes, Boxes, Lights, Textures, BlockCount };
-// The binding = N of each of hierarchy.glsl's storage buffers.
+// hierarchy.glsl's buffers, each an integer buffer texture on texture unit
+// firstHierarchyUnit + its number (unit 1 holds the texels).
 enum HierarchyBinding : GLuint {
     HierarchyNodes,
     HierarchySpheres,
@@ -34,6 +35,9 @@ enum HierarchyBinding : GLuint {
     HierarchyTriangleShading,
     HierarchyBufferCount
 };
+constexpr GLuint firstHierarchyUnit = 2;
+constexpr std::array<const char *, HierarchyBufferCount> hierarchySamplerNames {"hierarchy_nodes",
+    "hierarchy_spheres", "hierarchy_planes", "hierarchy_boxes", "hierarchy_triangles", "hierarchy_triangle_shading"};
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
@@ -49,15 +53,24 @@ void uploadBlock(
     gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, buffer.name());
 }
 
-// A storage buffer of exactly `data` (one zero element for none: a bound buffer needs
-// some storage).
-template<typename T> void uploadStorage(const GlFunctions &gl, const GlBuffer &buffer, const std::vector<T> &data)
+// One of the hierarchy's buffers: exactly `data` (one zero element for none: a buffer
+// texture needs some storage), seen by hierarchy.glsl as an RGBA32I buffer texture. Past
+// the GL's buffer-texture limit the fetches would read zeros, a silently missing object.
+template<typename T>
+void uploadHierarchyBuffer(const GlFunctions &gl, const GlBuffer &buffer, const GlTexture &texture,
+    const std::vector<T> &data, std::size_t maxTexels)
 {
+    static_assert(sizeof(T) % 16 == 0, "a whole number of RGBA32I texels");
+    if (const std::size_t texels = data.size() * (sizeof(T) / 16); texels > maxTexels)
+        throw GlError("the scene's bounding hierarchy needs a buffer of " + std::to_string(texels)
+            + " texels; this GL's buffer textures hold at most " + std::to_string(maxTexels));
     const T none {};
-    gl.glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer.name());
-    gl.glBufferData(GL_SHADER_STORAGE_BUFFER,
+    gl.glBindBuffer(GL_TEXTURE_BUFFER, buffer.name());
+    gl.glBufferData(GL_TEXTURE_BUFFER,
         static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)), data.empty() ? &none : data.data(),
         GL_STATIC_DRAW);
+    gl.glBindTexture(GL_TEXTURE_BUFFER, texture.name());
+    gl.glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32I, buffer.name());
 }
 
 // All textures' texels as one RGBA32F buffer texture (glsl.frag filters them itself).
@@ -135,6 +148,16 @@ struct RayRenderer::TracerProgram {
     GLint skyFaces = program.uniformLocation("sky_faces");
     GLint texels = program.uniformLocation("texels");
     GLint hierarchyNodeCount = program.uniformLocation("hierarchy_node_count");
+    std::array<GLint, HierarchyBufferCount> hierarchySamplers = samplerLocations();
+
+private:
+    std::array<GLint, HierarchyBufferCount> samplerLocations() const
+    {
+        std::array<GLint, HierarchyBufferCount> locations {};
+        for (std::size_t i = 0; i < locations.size(); ++i)
+            locations[i] = program.uniformLocation(hierarchySamplerNames[i]);
+        return locations;
+    }
 };
 
 struct RayRenderer::GlState {
@@ -149,6 +172,8 @@ struct RayRenderer::GlState {
         GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by BlockBinding
     std::array<GlBuffer, HierarchyBufferCount> hierarchy {
         GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl), GlBuffer(gl)}; // by HierarchyBinding
+    std::array<GlTexture, HierarchyBufferCount> hierarchyTextures {GlTexture(gl), GlTexture(gl), GlTexture(gl),
+        GlTexture(gl), GlTexture(gl), GlTexture(gl)}; // the buffer textures over them
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
     GlBuffer counters {gl}; // glsl.frag's atomic counters queue_overflows, loop_cuts
@@ -313,8 +338,10 @@ void RayRenderer::updateSpheres(const std::vector<int> &moved, const std::vector
         // bounds) and upload its nodes and spheres again (docs/performance.md).
         refitSceneHierarchy(m_hierarchy, m_scene);
         const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
-        uploadStorage(gl, m_gl->hierarchy[HierarchyNodes], hierarchy.nodes);
-        uploadStorage(gl, m_gl->hierarchy[HierarchySpheres], hierarchy.spheres);
+        uploadHierarchyBuffer(gl, m_gl->hierarchy[HierarchyNodes], m_gl->hierarchyTextures[HierarchyNodes],
+            hierarchy.nodes, m_maxTexels);
+        uploadHierarchyBuffer(gl, m_gl->hierarchy[HierarchySpheres], m_gl->hierarchyTextures[HierarchySpheres],
+            hierarchy.spheres, m_maxTexels);
     } else {
         gl.glBindBuffer(GL_UNIFORM_BUFFER, m_gl->blocks[Spheres].name());
         for (const int index : moved) {
@@ -337,13 +364,15 @@ void RayRenderer::uploadGeometry()
     const auto &blocks = m_gl->blocks;
     if (m_features.hierarchy) {
         const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
-        const auto &buffers = m_gl->hierarchy;
-        uploadStorage(gl, buffers[HierarchyNodes], hierarchy.nodes);
-        uploadStorage(gl, buffers[HierarchySpheres], hierarchy.spheres);
-        uploadStorage(gl, buffers[HierarchyPlanes], hierarchy.planes);
-        uploadStorage(gl, buffers[HierarchyBoxes], hierarchy.boxes);
-        uploadStorage(gl, buffers[HierarchyTriangles], hierarchy.triangles);
-        uploadStorage(gl, buffers[HierarchyTriangleShading], hierarchy.triangleShading);
+        const auto upload = [&](HierarchyBinding binding, const auto &data) {
+            uploadHierarchyBuffer(gl, m_gl->hierarchy[binding], m_gl->hierarchyTextures[binding], data, m_maxTexels);
+        };
+        upload(HierarchyNodes, hierarchy.nodes);
+        upload(HierarchySpheres, hierarchy.spheres);
+        upload(HierarchyPlanes, hierarchy.planes);
+        upload(HierarchyBoxes, hierarchy.boxes);
+        upload(HierarchyTriangles, hierarchy.triangles);
+        upload(HierarchyTriangleShading, hierarchy.triangleShading);
     }
     uploadBlock(gl, blocks[Materials], Materials, packed.materials, gpuCapacity::materials);
     uploadBlock(gl, blocks[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
@@ -443,8 +472,11 @@ RayRenderer::DrawCounts RayRenderer::drawPass(
     for (GLuint binding = 0; binding < BlockCount; ++binding)
         gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, m_gl->blocks[binding].name());
     if (m_features.hierarchy) {
-        for (GLuint binding = 0; binding < HierarchyBufferCount; ++binding)
-            gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, m_gl->hierarchy[binding].name());
+        for (GLuint binding = 0; binding < HierarchyBufferCount; ++binding) {
+            gl.glActiveTexture(GL_TEXTURE0 + firstHierarchyUnit + binding);
+            gl.glBindTexture(GL_TEXTURE_BUFFER, m_gl->hierarchyTextures[binding].name());
+            gl.glUniform1i(program.hierarchySamplers[binding], static_cast<GLint>(firstHierarchyUnit + binding));
+        }
         gl.glUniform1i(program.hierarchyNodeCount, static_cast<int>(m_hierarchy.nodes.size()));
     }
     gl.glActiveTexture(GL_TEXTURE1);

@@ -59,8 +59,12 @@ static_assert(sizeof(GpuBox) == 32 && offsetof(GpuBox, max) == 16, "GpuBox std14
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, colorSamples) == 16, "GpuLight std140");
 static_assert(sizeof(GpuTexture) == 16, "GpuTexture std140");
 
-// A node of the bounding hierarchy as hierarchy.glsl reads it (std430: each int fills
-// its vec3's fourth word): bounds relative to the camera, rounded outward (packHierarchy).
+// The hierarchy's records are read by hierarchy.glsl as RGBA32I buffer-texture texels, 16
+// bytes each, in the order std430 would lay them out (each int fills its vec3's fourth
+// word); the asserts pin that order, which the shader's *_at functions unpack.
+
+// A node of the bounding hierarchy, two texels: bounds relative to the camera, rounded
+// outward (packHierarchy).
 struct GpuNode {
     glm::vec3 lo;
     int skip; // the next node once this one is missed or done; -1: the end
@@ -71,9 +75,9 @@ static_assert(sizeof(GpuNode) == 32 && offsetof(GpuNode, skip) == 12 && offsetof
         && offsetof(GpuNode, leaf) == 28,
     "GpuNode std430");
 
-// A triangle as hierarchy.glsl's walk tests it (std430: each int fills its vec3's fourth
-// word): vertices relative to the camera, its object number (docs/views.md), material and
-// the index of its GpuTriangleShading, read once for the nearest hit after the walk.
+// A triangle as hierarchy.glsl's walk tests it, three texels: vertices relative to the
+// camera, its object number (docs/views.md), material and the index of its
+// GpuTriangleShading, read once for the nearest hit after the walk.
 struct GpuTriangle {
     glm::vec3 a;
     int object;
