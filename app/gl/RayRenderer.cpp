@@ -36,8 +36,8 @@ enum HierarchyBinding : GLuint {
     HierarchyBufferCount
 };
 constexpr GLuint firstHierarchyUnit = 2;
-constexpr std::array<const char *, HierarchyBufferCount> hierarchySamplerNames {"hierarchy_nodes",
-    "hierarchy_spheres", "hierarchy_planes", "hierarchy_boxes", "hierarchy_triangles", "hierarchy_triangle_shading"};
+constexpr std::array<const char *, HierarchyBufferCount> hierarchySamplerNames {"hierarchy_nodes", "hierarchy_spheres",
+    "hierarchy_planes", "hierarchy_boxes", "hierarchy_triangles", "hierarchy_triangle_shading"};
 
 // A uniform block holds exactly the capacity glsl.frag declares (the loader's limit),
 // zero-padded: a bound range smaller than the block would be read past its end.
@@ -66,9 +66,8 @@ void uploadHierarchyBuffer(const GlFunctions &gl, const GlBuffer &buffer, const 
             + " texels; this GL's buffer textures hold at most " + std::to_string(maxTexels));
     const T none {};
     gl.glBindBuffer(GL_TEXTURE_BUFFER, buffer.name());
-    gl.glBufferData(GL_TEXTURE_BUFFER,
-        static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)), data.empty() ? &none : data.data(),
-        GL_STATIC_DRAW);
+    gl.glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(std::max<std::size_t>(data.size(), 1) * sizeof(T)),
+        data.empty() ? &none : data.data(), GL_STATIC_DRAW);
     gl.glBindTexture(GL_TEXTURE_BUFFER, texture.name());
     gl.glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32I, buffer.name());
 }
@@ -338,8 +337,8 @@ void RayRenderer::updateSpheres(const std::vector<int> &moved, const std::vector
         // bounds) and upload its nodes and spheres again (docs/performance.md).
         refitSceneHierarchy(m_hierarchy, m_scene);
         const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
-        uploadHierarchyBuffer(gl, m_gl->hierarchy[HierarchyNodes], m_gl->hierarchyTextures[HierarchyNodes],
-            hierarchy.nodes, m_maxTexels);
+        uploadHierarchyBuffer(
+            gl, m_gl->hierarchy[HierarchyNodes], m_gl->hierarchyTextures[HierarchyNodes], hierarchy.nodes, m_maxTexels);
         uploadHierarchyBuffer(gl, m_gl->hierarchy[HierarchySpheres], m_gl->hierarchyTextures[HierarchySpheres],
             hierarchy.spheres, m_maxTexels);
     } else {
