@@ -49,10 +49,15 @@ GpuNode node_at(in int index)
     ivec4 b = texelFetch(hierarchy_nodes, 2 * index + 1);
     return GpuNode(intBitsToFloat(a.xyz), a.w, intBitsToFloat(b.xyz), b.w);
 }
-GpuSphere leaf_sphere_at(in int index)
+// A sphere's centre and radius, all its test needs: its material and number (the second
+// texel) are read once, for the nearest hit, after the walk.
+vec4 leaf_sphere_center_radius(in int index)
 {
-    return GpuSphere(intBitsToFloat(texelFetch(hierarchy_spheres, 2 * index)),
-                     texelFetch(hierarchy_spheres, 2 * index + 1));
+    return intBitsToFloat(texelFetch(hierarchy_spheres, 2 * index));
+}
+ivec4 leaf_sphere_material_index(in int index)
+{
+    return texelFetch(hierarchy_spheres, 2 * index + 1);
 }
 GpuPlane leaf_plane_at(in int index)
 {
@@ -121,6 +126,9 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
     triangle_ray tr = triangle_ray_setup(direction);
 #endif
     int base = octant_base(direction);
+#ifdef HIERARCHY_SPHERES
+    int nearest_sphere = -1; // in leaf order
+#endif
     int node = hierarchy_node_count > 0 ? 0 : -1;
     for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
         GpuNode n = node_at(base + node);
@@ -134,13 +142,13 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             float dist;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                GpuSphere g = leaf_sphere_at(first + k);
-                sphere s = sphere(g.center_radius.xyz, g.center_radius.w, g.material_index.x);
+                vec4 center_radius = leaf_sphere_center_radius(first + k);
+                sphere s = sphere(center_radius.xyz, center_radius.w, 0);
                 if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
                     nearest = dist;
                     hit_kind = 1;
                     hit_sphere = s;
-                    VIEW_RECORD_OBJECT(g.material_index.y);
+                    nearest_sphere = first + k;
                 }
             }
 #endif
@@ -187,6 +195,13 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
         node = n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
     loop_cut = loop_cut || node >= 0;
+#ifdef HIERARCHY_SPHERES
+    if (hit_kind == 1 && nearest_sphere >= 0) {
+        ivec4 material_index = leaf_sphere_material_index(nearest_sphere);
+        hit_sphere.mat = material_index.x;
+        VIEW_RECORD_OBJECT(material_index.y);
+    }
+#endif
 }
 
 // The design document's light_intersection through the hierarchy: any object between
@@ -213,8 +228,8 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
             bool hit = false;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                GpuSphere g = leaf_sphere_at(first + k);
-                hit = line_sphere_intersection(origin, direction, sphere(g.center_radius.xyz, g.center_radius.w, 0), dist);
+                vec4 center_radius = leaf_sphere_center_radius(first + k);
+                hit = line_sphere_intersection(origin, direction, sphere(center_radius.xyz, center_radius.w, 0), dist);
             }
 #endif
 #ifdef HIERARCHY_PLANES
