@@ -215,7 +215,7 @@ void main()
     // llvmpipe also runs this shader for lanes that no pixel shows, helper invocations in
     // GLSL's words: their buffer loads read zeros, but their loops run as long as a real
     // pixel's would, and with the lanes of real pixels (docs/performance.md, "Triangles").
-    // They trace nothing. (A full-screen triangle has no helper lanes on a GPU.)
+    // They trace nothing: no pixel shows their colour.
     if (gl_HelperInvocation) {
         frag_color = vec4(0.0);
         return;
