@@ -951,6 +951,27 @@ private slots:
         QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
     }
 
+    // A scene's meshes live in their own OBJ files (here in a subfolder): saving one
+    // reloads the scene, as saving the scene file does.
+    void savingAMeshFileReloadsTheScene()
+    {
+        QTemporaryDir folder;
+        QVERIFY(QDir(folder.path()).mkpath(QStringLiteral("meshes")));
+        const QString mesh = folder.filePath(QStringLiteral("meshes/sheet.obj"));
+        writeFile(mesh, "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nf 1 2 3\n");
+        const QString path = folder.filePath(QStringLiteral("scene.json"));
+        writeFile(path,
+            QByteArray(reloadJson())
+                .replace("\"planes\":",
+                    "\"meshes\": [ { \"file\": \"meshes/sheet.obj\", \"material\": \"red\" } ],\n  \"planes\":"));
+        const Scene first = loadSceneFile(path.toStdString());
+        QCOMPARE(first.triangles.size(), std::size_t {1});
+        openWindow(first, path, m_testSize);
+        writeFile(mesh, "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3 4\n");
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->scene().triangles.size(), std::size_t {2}, 5000);
+        QVERIFY(m_window->errorText().isEmpty());
+    }
+
     void movingLowersTheTracedResolutionAt640x480()
     {
         // The report of the issue: frame times of the default scene at 640x480, moving
