@@ -3,6 +3,8 @@
 #include "context/HeadlessContext.h"
 #include "gl/RayRenderer.h"
 #include "gl/SceneBuffers.h"
+#include "glcore/Framebuffer.h"
+#include "glcore/GlFunctions.h"
 #include "image/ImageCompare.h"
 #include "reference/CameraRays.h"
 #include "reference/ReferenceTracer.h"
@@ -498,6 +500,29 @@ private slots:
         qInfo("140 samples per pixel, %d a draw: max |diff| %.2e", m_renderer->samplesPerDraw(), d.maxAbs);
         if (d.maxAbs > 1e-3)
             test::saveFailedComparison(QStringLiteral("loop_budget_octahedra"), image, reference);
+        QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
+    }
+
+    // The window's progressive passes run into the same budget and are split the same
+    // way: the first pass of the octahedra is the reference's picture too.
+    void progressivePassesSplitTheirSamplesToo()
+    {
+        constexpr int w = 32, h = 24;
+        const Scene scene = loadSceneFile(
+            (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json"))
+                .toStdString());
+        m_renderer->setScene(scene);
+        const GlFunctions gl(m_context->resolver());
+        const Framebuffer shown(gl, w, h, GL_RGBA8);
+        m_renderer->drawProgressive(shown.name(), w, h, w, h);
+        QCOMPARE(m_renderer->accumulatedPasses(), 1);
+        QCOMPARE(m_renderer->loopCutPixels(), 0u);
+        const Image image = m_renderer->accumulatedImage();
+        const Image reference = renderReference(scene, w, h);
+        const ImageDifference d = compareImages(image, reference, 1e-3);
+        qInfo("progressive pass 0, %d samples a draw: max |diff| %.2e", m_renderer->samplesPerDraw(), d.maxAbs);
+        if (d.maxAbs > 1e-3)
+            test::saveFailedComparison(QStringLiteral("loop_budget_octahedra_progressive"), image, reference);
         QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
     }
 

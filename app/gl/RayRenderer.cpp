@@ -397,17 +397,29 @@ void RayRenderer::uploadImages()
 
 void RayRenderer::draw(unsigned framebuffer, int width, int height)
 {
+    tracePass(framebuffer, width, height, 0, 1.0f);
+}
+
+bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pass, float weight)
+{
     const GlFunctions &gl = m_gl->gl;
     const int samples = m_scene.render.samplesPerPixel;
+    bool startedOver = false;
     for (;;) {
         const int perDraw = samplesPerDraw();
         DrawCounts counts;
+        gl.glBlendColor(0.0f, 0.0f, 0.0f, weight);
         for (int first = 0; first < samples && counts.queueOverflows == 0; first += perDraw) {
-            if (first > 0) { // each draw's samples are already weighted: sum them
+            // The first draw mixes the pass into what is there; each later one adds its
+            // samples (every draw's are already weighted 1 / samples_per_pixel).
+            if (first == 0 && weight == 1.0f) {
+                gl.glDisable(GL_BLEND);
+            } else {
                 gl.glEnable(GL_BLEND);
-                gl.glBlendFunc(GL_ONE, GL_ONE);
+                gl.glBlendFunc(GL_CONSTANT_ALPHA, first == 0 ? GL_ONE_MINUS_CONSTANT_ALPHA : GL_ONE);
             }
-            const DrawCounts drawn = drawPass(framebuffer, width, height, 0, first, std::min(perDraw, samples - first));
+            const DrawCounts drawn
+                = drawPass(framebuffer, width, height, pass, first, std::min(perDraw, samples - first));
             counts.queueOverflows += drawn.queueOverflows;
             counts.loopCuts += drawn.loopCuts;
         }
@@ -418,8 +430,12 @@ void RayRenderer::draw(unsigned framebuffer, int width, int height)
             m_samplesPerDraw = (perDraw + 1) / 2;
         } else {
             m_loopCutPixels = counts.loopCuts;
-            return;
+            return startedOver;
         }
+        // What was blended in is not the contract's image: overwrite it, as pass 0.
+        startedOver = true;
+        weight = 1.0f;
+        pass = 0;
     }
 }
 
@@ -511,20 +527,8 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     const GLuint accumulation = floatTarget(gl, m_gl->accumulation, renderWidth, renderHeight).name();
     // Running mean by blending: mean_k = mean_(k-1) (1 - w) + pass_k w with w = 1/(k+1);
     // pass 0 (w = 1) overwrites whatever was there.
-    const float weight = 1.0f / static_cast<float>(m_passes + 1);
-    gl.glEnable(GL_BLEND);
-    gl.glBlendColor(0.0f, 0.0f, 0.0f, weight);
-    gl.glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
-    const int samples = m_scene.render.samplesPerPixel;
-    DrawCounts counts;
-    while ((counts = drawPass(accumulation, renderWidth, renderHeight, m_passes, 0, samples)).queueOverflows > 0) {
-        // The pass is already blended in: start the mean again with the larger queue.
-        growQueue();
-        m_passes = 0;
-        gl.glBlendColor(0.0f, 0.0f, 0.0f, 1.0f);
-    }
-    gl.glDisable(GL_BLEND);
-    m_loopCutPixels = counts.loopCuts;
+    if (tracePass(accumulation, renderWidth, renderHeight, m_passes, 1.0f / static_cast<float>(m_passes + 1)))
+        m_passes = 0; // traced again with a larger queue or split samples: the mean starts over
     ++m_passes;
     showAccumulation(framebuffer, width, height);
 }

@@ -92,11 +92,11 @@ public:
     Image accumulatedImage();
     void restartAccumulation() { m_passes = 0; }
     int accumulatedPasses() const { return m_passes; }
-    // Pixels of the last frame whose rays llvmpipe's loop budget cut short even with one
-    // sample a draw (a progressive pass is not split): 0 unless the picture is incomplete.
+    // Pixels of the last frame or pass whose rays llvmpipe's loop budget cut short even
+    // with one sample a draw: 0 unless the picture is incomplete.
     unsigned loopCutPixels() const { return m_loopCutPixels; }
     // The samples of a pixel that one draw traces: samples_per_pixel unless the loop
-    // budget made draw split them.
+    // budget made tracePass split them.
     int samplesPerDraw() const
     {
         return m_samplesPerDraw > 0 ? std::min(m_samplesPerDraw, m_scene.render.samplesPerPixel)
@@ -128,6 +128,12 @@ private:
         unsigned queueOverflows = 0;
         unsigned loopCuts = 0;
     };
+    // One pass of all of each pixel's samples, in draws of samplesPerDraw() samples,
+    // blended into framebuffer with weight w: (1 - w) what is there + w the pass (w = 1:
+    // the pass alone). Traced again while a draw wants more queue entries or the loop
+    // budget cut a pixel short and the samples can be split further, then as pass 0 with
+    // w = 1; returns whether that happened (what was accumulated before is gone).
+    bool tracePass(unsigned framebuffer, int width, int height, int pass, float weight);
     // One full-screen draw of samples firstSample .. firstSample + sampleCount - 1 of
     // each pixel (each weighted 1 / samples_per_pixel).
     DrawCounts drawPass(unsigned framebuffer, int width, int height, int pass, int firstSample, int sampleCount);
