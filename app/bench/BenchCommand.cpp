@@ -20,6 +20,7 @@
 #include <QJsonObject>
 
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -108,32 +109,27 @@ std::string povRayIfAsked(const CliOptions &options)
     return povRay;
 }
 
-int runScalingBench(const CliOptions &options)
+// The command line's side of the interleaved timing both generated-scene benches share.
+InterleavedSettings interleavedSettings(const CliOptions &options)
+{
+    InterleavedSettings timing;
+    timing.width = options.width;
+    timing.height = options.height;
+    timing.rounds = options.benchRounds;
+    timing.povRay = povRayIfAsked(options);
+    return timing;
+}
+
+// What the generated-scene benches share around their work: the output folder made, and
+// one message for a missing GL context, a generated scene the loader refused, or any
+// other error. bench writes into the folder and returns the exit status.
+int runGeneratedSceneBench(const CliOptions &options, const std::function<int(const QString &outDir)> &bench)
 {
     try {
-        const std::unique_ptr<QGuiApplication> application = ensureGuiApplication();
         const QString outDir = QString::fromStdString(options.benchOutDir);
         if (!QDir().mkpath(outDir))
             return fail(1, "cannot create the folder " + options.benchOutDir);
-        ScalingOptions scaling;
-        scaling.counts = options.scalingCounts;
-        scaling.width = options.width;
-        scaling.height = options.height;
-        scaling.rounds = options.benchRounds;
-        scaling.backend = options.backend;
-        scaling.outDir = options.benchOutDir;
-        scaling.povRay = povRayIfAsked(options);
-        const std::string loadAtStart = loadAverage();
-        const ScalingResult result = runScalingSweep(showcaseDocument(), sampleSceneDir(), scaling,
-            [](const std::string &line) { std::cerr << line << std::endl; });
-        const std::string machine = machineText(result.glRenderer, loadAtStart);
-        const std::string base = QDir(outDir).filePath(QStringLiteral("scaling")).toStdString();
-        writeTextFile(base + ".csv", scalingCsv(result));
-        const std::string markdown = scalingMarkdown(result, machine);
-        writeTextFile(base + ".md", markdown);
-        writeImage(base + ".png", imageFromQImage(plotScaling(result, machine)));
-        std::cout << markdown << "raytrace: wrote " << base << ".csv, .md and .png" << std::endl;
-        return 0;
+        return bench(outDir);
     } catch (const GlContextError &e) {
         return fail(1, std::string("no GL context: ") + e.what());
     } catch (const SceneError &e) {
@@ -143,23 +139,43 @@ int runScalingBench(const CliOptions &options)
     }
 }
 
+void printProgress(const std::string &line)
+{
+    std::cerr << line << std::endl;
+}
+
+int runScalingBench(const CliOptions &options)
+{
+    return runGeneratedSceneBench(options, [&](const QString &outDir) {
+        const std::unique_ptr<QGuiApplication> application = ensureGuiApplication(); // the plot's QPainter
+        ScalingOptions scaling;
+        scaling.counts = options.scalingCounts;
+        scaling.timing = interleavedSettings(options);
+        scaling.backend = options.backend;
+        scaling.outDir = options.benchOutDir;
+        const std::string loadAtStart = loadAverage();
+        const ScalingResult result = runScalingSweep(showcaseDocument(), sampleSceneDir(), scaling, printProgress);
+        const std::string machine = machineText(result.glRenderer, loadAtStart);
+        const std::string base = QDir(outDir).filePath(QStringLiteral("scaling")).toStdString();
+        writeTextFile(base + ".csv", scalingCsv(result));
+        const std::string markdown = scalingMarkdown(result, machine);
+        writeTextFile(base + ".md", markdown);
+        writeImage(base + ".png", imageFromQImage(plotScaling(result, machine)));
+        std::cout << markdown << "raytrace: wrote " << base << ".csv, .md and .png" << std::endl;
+        return 0;
+    });
+}
+
 int runMeshBenchCommand(const CliOptions &options)
 {
-    try {
-        const QString outDir = QString::fromStdString(options.benchOutDir);
-        if (!QDir().mkpath(outDir))
-            return fail(1, "cannot create the folder " + options.benchOutDir);
+    return runGeneratedSceneBench(options, [&](const QString &outDir) {
         MeshBenchOptions mesh;
         mesh.triangles = options.meshTriangles;
-        mesh.timing.width = options.width;
-        mesh.timing.height = options.height;
-        mesh.timing.rounds = options.benchRounds;
-        mesh.timing.povRay = povRayIfAsked(options);
+        mesh.timing = interleavedSettings(options);
         mesh.backend = options.backend;
         mesh.outDir = options.benchOutDir;
         const std::string loadAtStart = loadAverage();
-        const MeshBenchResult result = runMeshBench(showcaseDocument(), sampleSceneDir(), mesh,
-            [](const std::string &line) { std::cerr << line << std::endl; });
+        const MeshBenchResult result = runMeshBench(showcaseDocument(), sampleSceneDir(), mesh, printProgress);
         const std::string machine = machineText(result.glRenderer, loadAtStart);
         const std::string base = QDir(outDir).filePath(QStringLiteral("mesh")).toStdString();
         writeTextFile(base + ".csv", meshBenchCsv(result));
@@ -167,13 +183,7 @@ int runMeshBenchCommand(const CliOptions &options)
         writeTextFile(base + ".md", markdown);
         std::cout << markdown << "raytrace: wrote " << base << ".csv and .md" << std::endl;
         return 0;
-    } catch (const GlContextError &e) {
-        return fail(1, std::string("no GL context: ") + e.what());
-    } catch (const SceneError &e) {
-        return fail(1, std::string("the generated scene was refused: ") + e.what());
-    } catch (const std::exception &e) {
-        return fail(1, e.what());
-    }
+    });
 }
 
 } // namespace

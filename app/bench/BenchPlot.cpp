@@ -320,8 +320,8 @@ void drawScalingPanel(QPainter &painter, const QRect &area, const ScalingResult 
     painter.setFont(font(17, true));
     painter.drawText(QRect(area.left(), area.top() + 8, area.width(), 24), Qt::AlignHCenter,
         QStringLiteral("Time per frame against the number of spheres, %1x%2, depth 8")
-            .arg(result.options.width)
-            .arg(result.options.height));
+            .arg(result.options.timing.width)
+            .arg(result.options.timing.height));
     painter.setFont(font(12));
     painter.drawText(
         QRect(area.left(), area.top() + 34, area.width(), 20), Qt::AlignHCenter, QString::fromStdString(machine));

@@ -29,7 +29,7 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
 {
     ScalingResult result;
     result.options = options;
-    result.povRay = options.povRay;
+    result.povRay = options.timing.povRay;
     const QDir imageDir(QDir(QString::fromStdString(options.outDir)).filePath(QStringLiteral("images")));
     if (!QDir().mkpath(imageDir.path()))
         throw std::runtime_error("cannot create the folder " + imageDir.path().toStdString());
@@ -55,25 +55,19 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
         }
 
         std::string povFile, povImage;
-        if (!options.povRay.empty()) {
+        if (!options.timing.povRay.empty()) {
             // POV-Ray has no sphere limit: it gets the scene the loader refused too.
             const Scene povScene = scene ? *scene : sceneBeyondLimits(generated, name + ".json", sceneDir);
-            povFile = writePovRayScene(
-                povRayScene(povScene, options.width, options.height), imageDir.path().toStdString(), name);
+            povFile = writePovRayScene(povRayScene(povScene, options.timing.width, options.timing.height),
+                imageDir.path().toStdString(), name);
             povImage = imagePath(name + "-povray.png");
         }
 
         if (scene)
-            progress(name + ": first frame (compile, upload, first draw), then " + std::to_string(options.rounds)
+            progress(name + ": first frame (compile, upload, first draw), then " + std::to_string(options.timing.rounds)
                 + " rounds ...");
-        InterleavedSettings settings;
-        settings.width = options.width;
-        settings.height = options.height;
-        settings.rounds = options.rounds;
-        settings.povRay = options.povRay;
-        settings.povRayThreads = options.povRayThreads;
         const InterleavedTiming timing
-            = timeInterleaved(*renderer, scene ? &*scene : nullptr, povFile, povImage, settings);
+            = timeInterleaved(*renderer, scene ? &*scene : nullptr, povFile, povImage, options.timing);
         if (!timing.lastFrame.empty())
             writeImage(imagePath(name + "-raytrace.png"), timing.lastFrame);
         row.msFirstFrame = timing.msFirstFrame;
@@ -114,10 +108,10 @@ std::string scalingCsv(const ScalingResult &result)
 
 std::string scalingMarkdown(const ScalingResult &result, const std::string &machine)
 {
-    const ScalingOptions &o = result.options;
+    const InterleavedSettings &o = result.options.timing;
     std::string md = "# Time per frame against the number of spheres\n\n";
     md += "`raytrace --bench --scaling`: N spheres on a jittered grid (70 % Phong, 15 % mirror, 15 % glass, seed "
-        + std::to_string(o.seed) + ") on the showcase's floor under its skybox, one point light, depth 8, "
+        + std::to_string(result.options.seed) + ") on the showcase's floor under its skybox, one point light, depth 8, "
         + std::to_string(o.width) + "x" + std::to_string(o.height) + ", " + std::to_string(o.rounds)
         + " rounds, each a warm frame of the tracer and then a POV-Ray render of the same scene. raytrace: the "
           "median warm frame (draw to the end of the readback); first frame: loading the program, uploading the "

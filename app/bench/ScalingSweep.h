@@ -18,18 +18,16 @@
 #include <string>
 #include <vector>
 
+#include "bench/InterleavedTiming.h"
 #include "context/HeadlessContext.h"
 
 namespace rt {
 
 struct ScalingOptions {
     std::vector<int> counts {8, 64, 256, 1024, 4096, 16384};
-    int width = 640, height = 480;
-    int rounds = 5;
+    InterleavedSettings timing; // 640x480, 5 rounds, POV-Ray on 2 threads where named
     std::uint32_t seed = 12;
     Backend backend = Backend::Egl;
-    std::string povRay; // the povray program; empty: POV-Ray is not timed
-    int povRayThreads = 2;
     // outDir/images/ gets each N's last frame (scaling-N-raytrace.png), its .pov file with
     // the images it reads, and POV-Ray's render of it (scaling-N-povray.png).
     std::string outDir;
