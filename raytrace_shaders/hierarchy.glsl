@@ -192,7 +192,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             }
 #endif
         }
-        node = n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
+        node = entered && count == 0 ? node + 1 : n.skip;
     }
     loop_cut = loop_cut || node >= 0;
 #ifdef HIERARCHY_SPHERES
@@ -255,7 +255,7 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
 #endif
             blocked = blocked || (hit && dist < light_distance);
         }
-        node = blocked || n.skip == 0 ? -1 : (entered && count == 0 ? node + 1 : n.skip);
+        node = blocked ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
     loop_cut = loop_cut || node >= 0;
     return blocked;
