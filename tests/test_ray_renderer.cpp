@@ -253,6 +253,14 @@ Transform turnedBoxTransform(bool mirrored, const glm::dvec3 &translation)
     return t;
 }
 
+// The differential tester's two crossing octahedra at 140 samples per pixel, whose
+// costliest pixels run out of llvmpipe's loop budget in one draw (loop_budget.glsl).
+Scene loopBudgetScene()
+{
+    return loadSceneFile(
+        (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json")).toStdString());
+}
+
 } // namespace
 
 class RayRendererTest : public QObject {
@@ -486,9 +494,7 @@ private slots:
     void samplesThatRunOutOfTheLoopBudgetAreSplitOverDraws()
     {
         constexpr int w = 32, h = 24;
-        const Scene scene = loadSceneFile(
-            (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json"))
-                .toStdString());
+        const Scene scene = loopBudgetScene();
         QCOMPARE(scene.render.samplesPerPixel, 140);
         m_renderer->setScene(scene);
         const Image image = m_renderer->renderImage(w, h);
@@ -508,9 +514,7 @@ private slots:
     void progressivePassesSplitTheirSamplesToo()
     {
         constexpr int w = 32, h = 24;
-        const Scene scene = loadSceneFile(
-            (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json"))
-                .toStdString());
+        const Scene scene = loopBudgetScene();
         m_renderer->setScene(scene);
         const GlFunctions gl(m_context->resolver());
         const Framebuffer shown(gl, w, h, GL_RGBA8);
