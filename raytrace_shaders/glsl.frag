@@ -222,6 +222,7 @@ void main()
     }
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
     queue_overflowed = false;
+    queue_peak = 0;
 #endif
     loop_cut = false;
     // Pixel (i, j) with j = 0 the top row; GL's rows count from the bottom.
@@ -249,6 +250,7 @@ void main()
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG) && !defined(VIEW_OF_PRIMARY_HIT)
     if (queue_overflowed)
         atomicCounterIncrement(queue_overflows);
+    count_queue_peak();
 #endif
     if (loop_cut)
         atomicCounterIncrement(loop_cuts);

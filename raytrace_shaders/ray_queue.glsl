@@ -2,16 +2,21 @@
 
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
 // The queue holds QMAX rays, the entries compiled in, which may be fewer than the
-// scene's queue_size (the contract's capacity): the specialised shader starts small and
-// the host grows QMAX whenever some pixel wanted more (app/gl/RayRenderer), because the
-// queue's cost grows with its entries. A pixel whose queue never held more than QMAX rays
-// is traced exactly as with queue_size entries; any other pixel counts in
-// queue_overflows, and the frame is traced again with more entries.
+// scene's queue_size (the contract's capacity), because the queue's cost grows with its
+// entries. The host (app/gl/RayRenderer) traces a feature set's first frame with all
+// queue_size entries, reads from queue_peak_over how many the pixels held, and compiles
+// the entries that suffice for the frames after; where a later view wants more, it grows
+// them. A pixel whose queue never held more than QMAX rays is traced exactly as with
+// queue_size entries; any other pixel counts in queue_overflows, and the frame is traced
+// again with more entries.
 uniform int queue_size;
 layout(binding = 0, offset = 0) uniform atomic_uint queue_overflows;
+// queue_peak_over[k]: pixels whose queue held more than 2^k rays at once (k = 0 .. 5).
+layout(binding = 0, offset = 8) uniform atomic_uint queue_peak_over[6];
 ray queue[QMAX];
 int queue_head;
 int queue_count;
+int queue_peak; // the most rays the queue held at once
 bool queue_overflowed;
 
 // Queue slots are read and written through loops over constant indices: unrolled, each
@@ -48,6 +53,16 @@ void enqueue_pair(in ray first, in bool has_second, in ray second)
             queue[k] = second;
     }
     queue_count = count_after_first + (keep_second ? 1 : 0);
+    queue_peak = max(queue_peak, queue_count);
     queue_overflowed = queue_overflowed || (wants_first && !keep_first) || (wants_second && !keep_second);
+}
+
+// Counts the pixel in queue_peak_over; once, at the end of main.
+void count_queue_peak()
+{
+    for (int k = 0; k < 6; ++k) {
+        if (queue_peak > (1 << k))
+            atomicCounterIncrement(queue_peak_over[k]);
+    }
 }
 #endif

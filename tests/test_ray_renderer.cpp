@@ -426,30 +426,73 @@ private slots:
         QCOMPARE(m_renderer->cachedProgramCount(), before + 1);
     }
 
-    // The specialised shader starts with a few queue entries and grows them while some
-    // pixel wants more; the image must then be that of the scene's whole queue. The
-    // lenses scene fills all 16 entries of its queue_size.
-    void queueEntriesGrowUntilNoPixelWantsMore()
+    // The specialised shader traces a scene's first frame with its whole queue, then
+    // compiles the entries that frame filled; the image must stay that of the whole queue.
+    // Frames smaller than 320x240 (RayRenderer.cpp's queueLearningPixels) keep it.
+    void queueEntriesShrinkToWhatTheFirstFrameFilled()
+    {
+        constexpr int w = 320, h = 240;
+        const Scene scene = loadSceneFile((test::scenesDir() + QStringLiteral("/default.json")).toStdString());
+        QCOMPARE(scene.render.queueSize, 16);
+        m_renderer->setScene(scene, false);
+        const Image wholeQueue = m_renderer->renderImage(w, h);
+
+        m_renderer->setScene(scene);
+        QCOMPARE(m_renderer->features().queueSize, 16);
+        m_renderer->renderImage(w / 2, h / 2);
+        m_renderer->renderImage(w / 2, h / 2);
+        QCOMPARE(m_renderer->features().queueSize, 16); // too small a frame to learn from
+        const Image first = m_renderer->renderImage(w, h);
+        QCOMPARE(m_renderer->features().queueSize, 16); // the smaller program waits for the next frame
+        const std::size_t programsBefore = m_renderer->cachedProgramCount();
+        const Image second = m_renderer->renderImage(w, h);
+        const int learned = m_renderer->features().queueSize;
+        qInfo("queue entries after the first frame: %d", learned);
+        QVERIFY(learned >= minimumQueueEntries && learned < 16);
+        // One program more: the learned entries held every pixel, none had to grow.
+        QCOMPARE(m_renderer->cachedProgramCount(), programsBefore + 1);
+        for (const Image *frame : {&first, &second}) {
+            const ImageDifference d = compareImages(*frame, wholeQueue, 1e-5);
+            QVERIFY2(d.maxAbs <= 1e-5, d.summary().c_str());
+        }
+        // And they are the fewest (a power of two) that do: the contract's queue of half
+        // as many drops rays the whole queue traces.
+        Scene half = scene;
+        half.render.queueSize = learned / 2;
+        m_renderer->setScene(half);
+        QVERIFY(compareImages(m_renderer->renderImage(w, h), wholeQueue, 1e-3).maxAbs > 1e-3);
+        // A scene set again starts with what it learned: no whole-queue compile again.
+        m_renderer->setScene(scene);
+        QCOMPARE(m_renderer->features().queueSize, learned);
+    }
+
+    // Where a later view wants more entries than the first frame filled, they grow until
+    // no pixel wants more, and the image is again that of the whole queue. The lenses
+    // fill all 16 entries of their queue_size; the first frame looks away, at the sky.
+    void queueEntriesGrowWhereALaterViewWantsMore()
     {
         const Scene scene = loadSceneFile((test::scenesDir() + QStringLiteral("/lenses.json")).toStdString());
         QCOMPARE(scene.render.queueSize, 16);
         m_renderer->setScene(scene, false);
         const Image wholeQueue = m_renderer->renderImage(160, 120);
-        QCOMPARE(m_renderer->features().queueSize, 16);
 
-        m_renderer->setScene(scene);
-        QCOMPARE(m_renderer->features().queueSize, initialQueueEntries);
+        Scene away = scene;
+        away.camera.target = away.camera.position + glm::dvec3(0.0, 0.0, 1.0);
+        m_renderer->setScene(away);
+        m_renderer->renderImage(320, 240); // large enough to learn from
+        m_renderer->setScene(scene); // the same features: the camera is not compiled in
+        QCOMPARE(m_renderer->features().queueSize, minimumQueueEntries);
         const Image grown = m_renderer->renderImage(160, 120);
         QCOMPARE(m_renderer->features().queueSize, 16);
         const ImageDifference d = compareImages(grown, wholeQueue, 1e-5);
         QVERIFY2(d.maxAbs <= 1e-5, d.summary().c_str());
 
-        // And the growth was needed: a queue of initialQueueEntries drops rays here.
+        // And the growth was needed: a queue of minimumQueueEntries drops rays here.
         Scene small = scene;
-        small.render.queueSize = initialQueueEntries;
+        small.render.queueSize = minimumQueueEntries;
         m_renderer->setScene(small);
         const Image dropped = m_renderer->renderImage(160, 120);
-        QCOMPARE(m_renderer->features().queueSize, initialQueueEntries);
+        QCOMPARE(m_renderer->features().queueSize, minimumQueueEntries);
         QVERIFY(compareImages(dropped, wholeQueue, 1e-3).fractionOver > 0.001);
     }
 

@@ -63,17 +63,19 @@ private slots:
         QCOMPARE(f.queueSize, 1);
     }
 
-    void glassStartsWithAFewQueueEntriesUpToTheScenesQueue()
+    void glassStartsWithTheScenesQueueUpToWhatViewsFill()
     {
         Scene scene;
         scene.materials = {dielectric(1.5)};
         scene.render.queueSize = 12;
         const ShaderFeatures f = featuresFor(scene);
         QVERIFY(f.transport && f.refraction);
-        QCOMPARE(f.queueSize, initialQueueEntries); // the renderer grows it on overflow
+        QCOMPARE(f.queueSize, 12); // the renderer compiles fewer after the first frame
         QVERIFY(!f.local && !f.shadows);
         scene.render.queueSize = 3;
         QCOMPARE(featuresFor(scene).queueSize, 3);
+        scene.render.queueSize = 64; // the renderer grows it where a view fills more
+        QCOMPARE(featuresFor(scene).queueSize, firstFrameQueueEntries);
     }
 
     void softShadowsForEveryAreaLightEvenWithOneSample()

@@ -22,6 +22,13 @@ namespace rt {
 
 namespace {
 
+// The fewest pixels a frame needs for the renderer to learn from it the queue entries the
+// view fills, and so compile a second, smaller program. A smaller queue saves 10-25 % of
+// a frame (docs/performance.md) and its compilation costs 1-2 s on llvmpipe: at 320x240
+// and more (the window's, the bench's frames) that is paid back within a few hundred
+// frames; a smaller frame (the tests' 24x18 to 160x120) keeps the whole queue.
+constexpr int queueLearningPixels = 320 * 240;
+
 // The binding = N of each of glsl.frag's uniform blocks.
 enum BlockBinding : GLuint { Materials, Spheres, Planes, Boxes, Lights, Textures, BlockCount };
 // hierarchy.glsl's buffers, each an integer buffer texture on texture unit
@@ -175,7 +182,7 @@ struct RayRenderer::GlState {
         GlTexture(gl), GlTexture(gl), GlTexture(gl)}; // the buffer textures over them
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
-    GlBuffer counters {gl}; // glsl.frag's atomic counters queue_overflows, loop_cuts
+    GlBuffer counters {gl}; // glsl.frag's atomic counters queue_overflows, loop_cuts, queue_peak_over[6]
     std::map<std::string, TracerProgram> programs; // by the feature defines they were built with
     std::optional<Framebuffer> target; // renderImage's
     std::optional<Framebuffer> accumulation; // drawProgressive's running mean
@@ -225,12 +232,12 @@ void RayRenderer::selectProgram()
     const ShaderFeatures chosen
         = m_forcedFeatures ? *m_forcedFeatures : (m_specialize ? featuresFor(m_scene) : allFeatures(m_scene));
     ShaderFeatures features = withEffects(chosen, m_effects);
-    // A feature set whose queue grew before starts where it grew to (the bench and a
-    // reloaded scene set the same scene again and again); still no more than this
-    // scene's queue_size.
+    // A feature set traced before starts with the entries its frames have needed (the
+    // bench and a reloaded scene set the same scene again and again); still no more than
+    // this scene's queue_size.
     const std::string startingDefines = features.defines() + viewDefines(m_view);
-    if (const auto grown = m_grownQueueEntries.find(startingDefines); grown != m_grownQueueEntries.end())
-        features.queueSize = std::max(features.queueSize, std::min(grown->second, m_scene.render.queueSize));
+    if (const auto learned = m_queueEntries.find(startingDefines); learned != m_queueEntries.end())
+        features.queueSize = std::min(features.queueSize, learned->second);
     m_program = &programFor(features);
     m_features = features;
     m_startingDefines = startingDefines;
@@ -404,6 +411,7 @@ bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pas
 {
     const GlFunctions &gl = m_gl->gl;
     const int samples = m_scene.render.samplesPerPixel;
+    adoptLearnedQueueEntries();
     bool startedOver = false;
     for (;;) {
         const int perDraw = samplesPerDraw();
@@ -422,6 +430,7 @@ bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pas
                 = drawPass(framebuffer, width, height, pass, first, std::min(perDraw, samples - first));
             counts.queueOverflows += drawn.queueOverflows;
             counts.loopCuts += drawn.loopCuts;
+            counts.queueEntriesFilled = std::max(counts.queueEntriesFilled, drawn.queueEntriesFilled);
         }
         gl.glDisable(GL_BLEND);
         if (counts.queueOverflows > 0) {
@@ -430,6 +439,8 @@ bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pas
             m_samplesPerDraw = (perDraw + 1) / 2;
         } else {
             m_loopCutPixels = counts.loopCuts;
+            if (width * height >= queueLearningPixels)
+                learnQueueEntries(counts.queueEntriesFilled);
             return startedOver;
         }
         // What was blended in is not the contract's image: overwrite it, as pass 0.
@@ -446,11 +457,36 @@ bool RayRenderer::queueCanGrow() const
 
 void RayRenderer::growQueue()
 {
-    ShaderFeatures grown = m_features;
-    grown.queueSize = std::min(2 * m_features.queueSize, m_scene.render.queueSize);
-    m_program = &programFor(grown);
-    m_features = grown;
-    m_grownQueueEntries[m_startingDefines] = grown.queueSize;
+    useQueueEntries(std::min(2 * m_features.queueSize, m_scene.render.queueSize));
+}
+
+void RayRenderer::useQueueEntries(int entries)
+{
+    ShaderFeatures resized = m_features;
+    resized.queueSize = entries;
+    m_program = &programFor(resized);
+    m_features = resized;
+    m_queueEntries[m_startingDefines] = entries;
+}
+
+void RayRenderer::learnQueueEntries(int filled)
+{
+    // Only the first frame of a feature set is traced with the whole queue, so only its
+    // count is what the view fills; after it the entries only grow. The normals, depth
+    // and id views trace no queue (their counts are 0): a smaller queue there would be
+    // a second program for the same picture.
+    const bool tracesTheQueue = m_features.transport && !m_features.phongShading
+        && (m_view == FrameView::Shaded || m_view == FrameView::Heatmap);
+    if (!tracesTheQueue || m_features.queueSize <= 1 || m_queueEntries.count(m_startingDefines) > 0)
+        return;
+    m_queueEntries[m_startingDefines] = std::min(m_features.queueSize, std::max(filled, minimumQueueEntries));
+}
+
+void RayRenderer::adoptLearnedQueueEntries()
+{
+    const auto learned = m_queueEntries.find(m_startingDefines);
+    if (learned != m_queueEntries.end() && learned->second < m_features.queueSize)
+        useQueueEntries(learned->second);
 }
 
 RayRenderer::DrawCounts RayRenderer::drawPass(
@@ -479,7 +515,7 @@ RayRenderer::DrawCounts RayRenderer::drawPass(
     gl.glUniform1i(program.sampleFirst, firstSample);
     gl.glUniform1i(program.sampleCount, sampleCount);
     gl.glUniform1i(program.queueSize, m_scene.render.queueSize);
-    const std::array<GLuint, 2> noCounts {0, 0};
+    const std::array<GLuint, counterCount> noCounts {};
     gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
     gl.glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noCounts, noCounts.data(), GL_DYNAMIC_READ);
     gl.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_gl->counters.name());
@@ -501,14 +537,20 @@ RayRenderer::DrawCounts RayRenderer::drawPass(
     gl.glBindVertexArray(m_gl->vertexArray.name());
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");
-    std::array<GLuint, 2> counts {0, 0};
+    std::array<GLuint, counterCount> counts {};
     gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
     gl.glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof counts, counts.data());
-    gl.check("reading the queue's overflow and loop-cut counts");
+    gl.check("reading the queue's overflow, loop-cut and peak counts");
+    // The fewest entries, a power of two, that held every pixel's queue: 2^k where no
+    // pixel held more than 2^k rays (queue_peak_over[k] is 0); 64, the most a scene has,
+    // where some pixel held more than 32.
+    int filled = 64;
+    for (int k = 5; k >= 0 && counts[2 + k] == 0; --k)
+        filled = 1 << k;
     // With the queue at the scene's queue_size an overflow is the contract's own (the
     // ray is dropped, as the reference drops it), not a reason to trace again.
-    return {queueCanGrow() ? counts[0] : 0, counts[1]};
+    return {queueCanGrow() ? counts[0] : 0, counts[1], filled};
 }
 
 Image RayRenderer::renderImage(int width, int height)

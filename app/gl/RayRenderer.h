@@ -123,11 +123,15 @@ private:
     void uploadImages();
     // What glsl.frag's counters say of a draw: pixels that wanted more queue entries than
     // the program has (the draw is then not the contract's image and must be traced
-    // again), and pixels whose loops llvmpipe's budget cut short.
+    // again), pixels whose loops llvmpipe's budget cut short, and the fewest queue
+    // entries (a power of two) that held every pixel's queue.
     struct DrawCounts {
         unsigned queueOverflows = 0;
         unsigned loopCuts = 0;
+        int queueEntriesFilled = 1;
     };
+    // glsl.frag's atomic counters: queue_overflows, loop_cuts, queue_peak_over[6].
+    static constexpr std::size_t counterCount = 8;
     // One pass of all of each pixel's samples, in draws of samplesPerDraw() samples,
     // blended into framebuffer with weight w: (1 - w) what is there + w the pass (w = 1:
     // the pass alone). Traced again while a draw wants more queue entries or the loop
@@ -140,10 +144,22 @@ private:
     bool queueCanGrow() const;
     // Doubles the compiled queue entries, up to the scene's queue_size (glsl.frag's QMAX).
     void growQueue();
+    // Compiles (or takes from the cache) the program of these queue entries and keeps
+    // them as what this feature set needs.
+    void useQueueEntries(int entries);
+    // After a feature set's first frame of queueLearningPixels or more (RayRenderer.cpp),
+    // traced with the whole queue: keeps the entries that frame filled (at least
+    // minimumQueueEntries) for the frames after it.
+    void learnQueueEntries(int filled);
+    // Before a pass: takes the program of the learned entries where they are fewer than
+    // the program's. So the first frame costs one compilation, and the smaller program's
+    // is paid by the frame after it.
+    void adoptLearnedQueueEntries();
 
     std::unique_ptr<GlState> m_gl;
-    // Queue entries a feature set grew to, by the defines setScene started it with.
-    std::map<std::string, int> m_grownQueueEntries;
+    // Queue entries a feature set needs, learned from its first frame and grown since, by
+    // the defines setScene started it with.
+    std::map<std::string, int> m_queueEntries;
     std::string m_startingDefines;
     const TracerProgram *m_program = nullptr;
     glm::ivec2 m_skyFaces {0, 0}; // PackedTextures::skyFaces

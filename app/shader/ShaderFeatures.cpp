@@ -198,9 +198,10 @@ ShaderFeatures featuresFor(const Scene &scene)
     for (const FeatureRow &row : featureTable)
         f.*row.flag = row.calledFor(scene, f);
     // Without refraction every hit spawns at most one ray, which is taken before the
-    // next is spawned: one entry is all the queue can ever hold. With refraction, start
-    // small: the renderer grows the entries when a pixel wants more.
-    f.queueSize = f.refraction ? std::min(scene.render.queueSize, initialQueueEntries) : 1;
+    // next is spawned: one entry is all the queue can ever hold. With refraction, as many
+    // as a view fills (firstFrameQueueEntries): the first frame then needs one program,
+    // and the renderer compiles the entries that frame filled for the frames after it.
+    f.queueSize = f.refraction ? std::min(scene.render.queueSize, firstFrameQueueEntries) : 1;
     // A kind in the hierarchy has no count compiled in: one program serves every size.
     f.sphereCount = f.sphereHierarchy ? -1 : static_cast<int>(scene.spheres.size());
     f.planeCount = f.planeHierarchy ? -1 : static_cast<int>(scene.planes.size());

@@ -12,9 +12,17 @@
 
 namespace rt {
 
-// Queue entries a specialised shader starts with (see ShaderFeatures::queueSize): the
-// sample scenes' views fill 4 to 16 (docs/shader-features.md).
-constexpr int initialQueueEntries = 4;
+// The queue entries a specialised shader with refraction traces a scene's first frame
+// with (at most the scene's queue_size): the sample scenes' views fill 4 to 16, so one
+// compilation gives the first picture (docs/shader-features.md). Compiling all 64 a
+// scene may ask for costs 1.4x as long as 16 on llvmpipe; a view that fills more grows.
+constexpr int firstFrameQueueEntries = 16;
+
+// The fewest queue entries the renderer compiles for a scene with refraction once its
+// first frame has shown how many the view fills (see ShaderFeatures::queueSize): the
+// sample scenes' views fill 4 to 16 (docs/shader-features.md), and each entry fewer would
+// save little against a recompile when the camera turns to a view that wants more.
+constexpr int minimumQueueEntries = 4;
 
 // Objects of a kind from which the bounding hierarchy finds them faster than the
 // brute-force loops on llvmpipe (measured: docs/performance.md, "The bounding
@@ -43,9 +51,11 @@ struct ShaderFeatures {
     bool hierarchy = false;
     bool sphereHierarchy = false, planeHierarchy = false, boxHierarchy = false, triangleHierarchy = false;
     // QMAX, the queue entries compiled in. The scene's queue_size is the contract's
-    // capacity; the specialised shader starts with at most initialQueueEntries, and the
-    // renderer doubles them while some pixel wants more (the queue's cost grows with its
-    // entries, and most views fill far fewer than queue_size).
+    // capacity; featuresFor compiles at most firstFrameQueueEntries of them first; after
+    // the first frame the renderer
+    // compiles the entries that frame filled (at least minimumQueueEntries) and doubles
+    // them while some later pixel wants more (the queue's cost grows with its entries, and
+    // most views fill far fewer than queue_size).
     int queueSize = 1;
     // Object counts compiled in as constants (loops unroll, scene reads become scalar);
     // -1: read from a uniform at run time (the full shader), or not used (the hierarchy).
