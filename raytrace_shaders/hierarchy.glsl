@@ -109,6 +109,32 @@ int octant_base(in vec3 direction)
     return octant * hierarchy_node_count;
 }
 
+// Goes on from `node` to the next leaf the ray enters closer than `limit`: true with the
+// leaf's `leaf` word in `leaf` and `node` at the node after it, or false at the end of the
+// walk (`node` -1). `step` counts the nodes visited, at most the node count: a walk visits
+// each node once at most.
+//
+// Both walks descend here, in a loop of their own, before they test a leaf's objects
+// (Aila and Laine's "while-while"): the lanes of a SIMD group that reach a leaf wait
+// until the others reach one too (or the end), then all test their leaves together. Where
+// each node's step also tested a leaf, every step of the group ran the leaf loop as soon
+// as one lane was at a leaf (docs/performance.md, "The bounding hierarchy").
+bool advance_to_leaf(in vec3 origin, in vec3 inv_direction, in int base, in float limit, inout int node,
+                     inout int step, out int leaf)
+{
+    bool found = false;
+    leaf = 0;
+    for (; step < hierarchy_node_count && node >= 0 && !found; ++step) {
+        GpuNode n = node_at(base + node);
+        bool inner = ((n.leaf >> 2) & 15) == 0;
+        bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, limit);
+        found = entered && !inner;
+        leaf = n.leaf;
+        node = entered && inner ? node + 1 : n.skip;
+    }
+    return found;
+}
+
 const int LEAF_SPHERES = 0;
 const int LEAF_PLANES = 1;
 const int LEAF_BOXES = 2;
@@ -130,15 +156,13 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
     int nearest_sphere = -1; // in leaf order
 #endif
     int node = hierarchy_node_count > 0 ? 0 : -1;
-    for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
-        GpuNode n = node_at(base + node);
-        int leaf = n.leaf;
+    int step = 0;
+    int leaf;
+    while (advance_to_leaf(origin, inv_direction, base, nearest, node, step, leaf)) {
         int count = (leaf >> 2) & 15;
-        bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, nearest);
         int first = leaf >> 6;
         int kind = leaf & 3;
-        int tests = entered ? count : 0;
-        for (int k = 0; k < tests; ++k) {
+        for (int k = 0; k < count; ++k) {
             float dist;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
@@ -192,7 +216,6 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             }
 #endif
         }
-        node = entered && count == 0 ? node + 1 : n.skip;
     }
     loop_cut = loop_cut || node >= 0;
 #ifdef HIERARCHY_SPHERES
@@ -215,15 +238,13 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
     int base = octant_base(direction);
     bool blocked = false;
     int node = hierarchy_node_count > 0 ? 0 : -1;
-    for (int step = 0; step < hierarchy_node_count && node >= 0; ++step) {
-        GpuNode n = node_at(base + node);
-        int leaf = n.leaf;
+    int step = 0;
+    int leaf;
+    while (!blocked && advance_to_leaf(origin, inv_direction, base, light_distance, node, step, leaf)) {
         int count = (leaf >> 2) & 15;
-        bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, light_distance);
         int first = leaf >> 6;
         int kind = leaf & 3;
-        int tests = entered ? count : 0;
-        for (int k = 0; k < tests; ++k) {
+        for (int k = 0; k < count; ++k) {
             float dist;
             bool hit = false;
 #ifdef HIERARCHY_SPHERES
@@ -255,9 +276,8 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
 #endif
             blocked = blocked || (hit && dist < light_distance);
         }
-        node = blocked ? -1 : (entered && count == 0 ? node + 1 : n.skip);
     }
-    loop_cut = loop_cut || node >= 0;
+    loop_cut = loop_cut || (!blocked && node >= 0);
     return blocked;
 }
 #endif // FEATURE_HIERARCHY
