@@ -21,10 +21,14 @@ struct material {
 // The document's sphere and plane hold their material; the scene format names
 // materials and shares them between objects, so here `mat` is the index into the
 // material table.
+// `anchor` is the point of the surface nearest the camera, found in double on the host
+// (app/gl/SceneBuffers: sphereAnchor) and rounded to float: line_sphere_intersection
+// measures an origin from it, where float still has the digits (see there).
 struct sphere {
     vec3 center;
     float radius;
     int mat;
+    vec3 anchor;
 };
 
 // A bounded parallelogram from `point` spanned by `width` and `height`;
@@ -59,10 +63,16 @@ bool line_sphere_intersection(in vec3 origin, in vec3 direction, in sphere s, ou
     dist = 0.0;
     if (discriminant < 0.0)
         return false;
-    // c = |f|^2 - R^2 as a product: exact where |f| is (an axis-aligned view of a ground
-    // sphere of radius 1e4 straight down is 4x off its bound as dot(f, f) - R^2).
-    float center_distance = length(f);
-    float c = (center_distance - s.radius) * (center_distance + s.radius);
+    // c = |f|^2 - R^2 measured from the anchor S: with g = O - S, c = g.(g + 2 (S - C)),
+    // exact for the sphere through S about S - (S - C), whose surface near S is the
+    // sphere's. |f| itself is ~R for an origin near a huge sphere and float keeps it to
+    // half an ulp of R: (|f| - R)(|f| + R) made c 0 for a ray that a glass plane sent on
+    // from 4.6e-4 above a ground of radius 1e4 (half an ulp: 4.9e-4), so its near root was
+    // dropped and it was traced inside the ground (tests/data/differential/
+    // glass_plane_over_glass_ground_*). The terms of g.(g + 2 (S - C)) are as small as O is
+    // near the camera, where rays start from surfaces within float's reach of a big sphere.
+    vec3 g = origin - s.anchor;
+    float c = dot(g, g + 2.0 * (s.anchor - s.center));
     // q = -(b/2 + sign(b) sqrt(disc)); the roots are q and c/q (a = 1): no cancellation.
     float q = -(half_b + (half_b >= 0.0 ? 1.0 : -1.0) * sqrt(discriminant));
     if (q == 0.0)

@@ -31,7 +31,7 @@
 // times faster (docs/performance.md, "The bounding hierarchy"). The bytes are those
 // app/gl/SceneBuffers.h pins for std430; floats come back through intBitsToFloat, exact.
 uniform isamplerBuffer hierarchy_nodes;            // 2 texels a node
-uniform isamplerBuffer hierarchy_spheres;          // 2 a sphere
+uniform isamplerBuffer hierarchy_spheres;          // 3 a sphere
 uniform isamplerBuffer hierarchy_planes;           // 4 a plane
 uniform isamplerBuffer hierarchy_boxes;            // 2 a box
 uniform isamplerBuffer hierarchy_triangles;        // 3 a triangle
@@ -49,15 +49,17 @@ GpuNode node_at(in int index)
     ivec4 b = texelFetch(hierarchy_nodes, 2 * index + 1);
     return GpuNode(intBitsToFloat(a.xyz), a.w, intBitsToFloat(b.xyz), b.w);
 }
-// A sphere's centre and radius, all its test needs: its material and number (the second
-// texel) are read once, for the nearest hit, after the walk.
-vec4 leaf_sphere_center_radius(in int index)
+// A sphere's centre, radius and anchor, all its test needs: its material and number (the
+// third texel) are read once, for the nearest hit, after the walk.
+sphere leaf_sphere_shape(in int index)
 {
-    return intBitsToFloat(texelFetch(hierarchy_spheres, 2 * index));
+    vec4 center_radius = intBitsToFloat(texelFetch(hierarchy_spheres, 3 * index));
+    vec3 anchor = intBitsToFloat(texelFetch(hierarchy_spheres, 3 * index + 1).xyz);
+    return sphere(center_radius.xyz, center_radius.w, 0, anchor);
 }
 ivec4 leaf_sphere_material_index(in int index)
 {
-    return texelFetch(hierarchy_spheres, 2 * index + 1);
+    return texelFetch(hierarchy_spheres, 3 * index + 2);
 }
 GpuPlane leaf_plane_at(in int index)
 {
@@ -166,8 +168,7 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
             float dist;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                vec4 center_radius = leaf_sphere_center_radius(first + k);
-                sphere s = sphere(center_radius.xyz, center_radius.w, 0);
+                sphere s = leaf_sphere_shape(first + k);
                 if (line_sphere_intersection(origin, direction, s, dist) && dist < nearest) {
                     nearest = dist;
                     hit_kind = 1;
@@ -249,8 +250,7 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
             bool hit = false;
 #ifdef HIERARCHY_SPHERES
             if (kind == LEAF_SPHERES) {
-                vec4 center_radius = leaf_sphere_center_radius(first + k);
-                hit = line_sphere_intersection(origin, direction, sphere(center_radius.xyz, center_radius.w, 0), dist);
+                hit = line_sphere_intersection(origin, direction, leaf_sphere_shape(first + k), dist);
             }
 #endif
 #ifdef HIERARCHY_PLANES

@@ -21,7 +21,7 @@ bool next_intersection(inout vec3 origin, in vec3 direction, out vec3 normal, ou
     float dist;
     uv = vec2(0.0);
     min_offset = 0.0;
-    sphere hit_sphere = sphere(vec3(0.0), 1.0, 0);
+    sphere hit_sphere = sphere(vec3(0.0), 1.0, 0, vec3(0.0, 1.0, 0.0));
     plane hit_plane = plane(vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), 0);
     GpuBox hit_box = GpuBox(vec4(0.0), vec4(1.0));
     int hit_face = 0;

@@ -13,6 +13,7 @@ struct GpuMaterial {
 };
 struct GpuSphere {
     vec4 center_radius;
+    vec4 anchor;               // xyz: the surface point nearest the camera (struct sphere)
     ivec4 material_index;
 };
 struct GpuPlane {
@@ -92,7 +93,7 @@ material material_at(int index)
 sphere sphere_at(int index)
 {
     GpuSphere s = spheres[index];
-    return sphere(s.center_radius.xyz, s.center_radius.w, s.material_index.x);
+    return sphere(s.center_radius.xyz, s.center_radius.w, s.material_index.x, s.anchor.xyz);
 }
 
 plane plane_at(int index)

@@ -162,7 +162,7 @@ set_tests_properties(test_ray_window_animation PROPERTIES TIMEOUT 300
 
 # --- numerical stability: the shader's own functions against exact arithmetic, scene
 # invariants rendered by both tracers, replay of every fuzzer finding (docs/numerical-stability.md)
-rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_glcore rt_context rt_reference rt_shader)
+rt_add_test(test_shader_numerics SOURCES test_shader_numerics.cpp LIBS rt_glcore rt_context rt_reference rt_shader rt_gl)
 rt_add_test(test_scene_invariants SOURCES test_scene_invariants.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
 rt_add_test(test_fuzz_regressions SOURCES fuzz/test_fuzz_regressions.cpp fuzz/FuzzInputs.cpp LIBS rt_scene)
 

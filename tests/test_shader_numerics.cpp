@@ -13,6 +13,7 @@
 // Every table is printed: case, quantity, exact value, shader error, reference error,
 // bound. docs/numerical-stability.md lists the hard cases and summarises the errors.
 #include "context/HeadlessContext.h"
+#include "gl/SceneBuffers.h"
 #include "glcore/GlObjects.h"
 #include "glcore/GlProgram.h"
 #include "reference/Optics.h"
@@ -119,8 +120,8 @@ void main()
     NumericsCase k = cases[i];
     vec4 a = vec4(0.0), b = vec4(0.0);
     float dist;
-    if (k.kernel.x == 0) {        // sphere: origin, direction, centre + radius
-        bool hit = line_sphere_intersection(k.v[0].xyz, k.v[1].xyz, sphere(k.v[2].xyz, k.v[2].w, 0), dist);
+    if (k.kernel.x == 0) {        // sphere: origin, direction, centre + radius, anchor
+        bool hit = line_sphere_intersection(k.v[0].xyz, k.v[1].xyz, sphere(k.v[2].xyz, k.v[2].w, 0, k.v[3].xyz), dist);
         a = vec4(hit ? 1.0 : 0.0, dist, 0.0, 0.0);
     } else if (k.kernel.x == 1) { // plane: origin, direction, point, width, height, normal
         plane p = plane(k.v[2].xyz, k.v[5].xyz, k.v[3].xyz, k.v[4].xyz, 0);
@@ -403,6 +404,22 @@ std::vector<SphereCase> sphereCases()
             unit({std::cos(a), -std::sin(a), 0.3 * std::cos(a)}), groundCenter, 10000.0f});
     }
     cases.push_back({"ground r 1e4, looking up (miss)", origin0, unit({0.2, 1, 0}), groundCenter, 10000.0f});
+    // An origin 4.6e-4 above the ground, 3.6 from the point below the viewer, heading in
+    // at 85 deg from the normal: under half an ulp of |O - C| ~ 1e4 (4.9e-4), so c as
+    // (|f| - R)(|f| + R) was 0, the near root (~5e-3) was dropped and the far one taken
+    // (tests/data/differential/glass_plane_over_glass_ground_*). Measured from the anchor,
+    // the surface point nearest the viewer, c keeps its digits.
+    {
+        const glm::dvec3 center(groundCenter);
+        const double r = 3.6, radius = 10000.0;
+        const glm::dvec3 onSurface(r * 0.96, center.y + std::sqrt(radius * radius - r * r), r * 0.28);
+        const glm::dvec3 normal = glm::normalize(onSurface - center);
+        const glm::dvec3 tangent = glm::normalize(glm::cross(normal, glm::dvec3(0, 0, 1)));
+        const double a = 85.0 * M_PI / 180.0;
+        cases.push_back(
+            {"ground r 1e4, origin 4.6e-4 above it heading in at 85 deg", toFloat(onSurface + 4.6e-4 * normal),
+                toFloat(glm::normalize(std::sin(a) * tangent - std::cos(a) * normal)), groundCenter, 10000.0f});
+    }
     cases.push_back({"ground r 1e4, horizon ray (miss)", origin0, unit({1, 0, 0}), groundCenter, 10000.0f});
     // Origins on, just inside and just outside a surface (1e-3 of the radius, and a float
     // step). Exactly on: c = 0, the roots are 0 and the far side; t = 0 is no hit.
@@ -705,6 +722,13 @@ GpuCase gpuCase(Kernel kernel, std::initializer_list<glm::vec4> values)
     for (const glm::vec4 &v : values)
         c.v[i++] = v;
     return c;
+}
+
+// A sphere's anchor as the renderer packs it (the camera at the origin): from the float
+// centre and radius the kernel is given, in double, then rounded.
+glm::vec4 anchorOf(const glm::vec3 &center, float radius)
+{
+    return glm::vec4(glm::vec3(sphereAnchor(glm::dvec3(center), radius)), 0.0f);
 }
 
 glm::vec4 v4(const glm::vec3 &v, float w = 0.0f)
@@ -1045,7 +1069,8 @@ private slots:
         std::vector<GpuCase> gpu;
         gpu.reserve(cases.size());
         for (const SphereCase &c : cases)
-            gpu.push_back(gpuCase(SphereKernel, {v4(c.origin), v4(c.direction), v4(c.center, c.radius)}));
+            gpu.push_back(gpuCase(
+                SphereKernel, {v4(c.origin), v4(c.direction), v4(c.center, c.radius), anchorOf(c.center, c.radius)}));
         const std::vector<GpuResult> results = m_harness->run(gpu);
         std::vector<Row> rows;
         for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -1728,7 +1753,8 @@ private slots:
             const Spawn &s = spawns[i];
             const glm::vec3 origin(moved[i].a);
             if (s.sphere.w > 0.0f)
-                rays.push_back(gpuCase(SphereKernel, {v4(origin), v4(s.direction), s.sphere}));
+                rays.push_back(gpuCase(
+                    SphereKernel, {v4(origin), v4(s.direction), s.sphere, anchorOf(glm::vec3(s.sphere), s.sphere.w)}));
             else
                 rays.push_back(gpuCase(PlaneKernel,
                     {v4(origin), v4(s.direction), v4(s.planePoint), v4(s.width), v4(s.height),

@@ -16,6 +16,9 @@ InterleavedTiming timeInterleaved(RayRenderer &renderer, const Scene *scene, con
         renderer.setScene(*scene);
         renderer.renderImage(settings.width, settings.height);
         timing.msFirstFrame = millisecondsSince(start);
+        // The frame after the first compiles the queue entries the first one filled
+        // (docs/shader-features.md): untimed, so that no warm round is a compilation.
+        renderer.renderImage(settings.width, settings.height);
     }
     std::vector<double> frames, povFrames;
     for (int round = 0; round < settings.rounds; ++round) {

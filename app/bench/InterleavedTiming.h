@@ -1,7 +1,8 @@
 // The timing both POV-Ray comparisons share (the scaling sweep, ScalingSweep.h, and the
 // mesh case, MeshBench.h): the tracer's first frame of a scene once (program
-// compilation, scene upload and LLVM's compilation at the first draw), then `rounds`
-// rounds of one warm frame of the tracer followed by one POV-Ray render of the same scene
+// compilation, scene upload and LLVM's compilation at the first draw), one untimed frame
+// (where a glass scene's learned queue entries compile), then `rounds` rounds of one warm
+// frame of the tracer followed by one POV-Ray render of the same scene
 // exported to SDL, so that both columns are measured under the same load of the machine
 // (the second core throttles after a minute; interleave what you compare).
 #pragma once

@@ -84,9 +84,19 @@ GpuTriangle packTriangle(const TracedTriangle &triangle, const glm::dvec3 &origi
     return {a, triangle.object, b, triangle.material, c, shading};
 }
 
+glm::dvec3 sphereAnchor(const glm::dvec3 &centerFromCamera, double radius)
+{
+    const double distance = glm::length(centerFromCamera);
+    // A camera at the centre sees every point of the surface as near: any one will do.
+    const glm::dvec3 towardCamera = distance > 0.0 ? -centerFromCamera / distance : glm::dvec3(0.0, 1.0, 0.0);
+    return centerFromCamera + radius * towardCamera;
+}
+
 GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
 {
-    return {relative(sphere.center, origin, static_cast<float>(sphere.radius)), glm::ivec4(sphere.material, 0, 0, 0)};
+    const glm::vec3 anchor(sphereAnchor(sphere.center - origin, sphere.radius));
+    return {relative(sphere.center, origin, static_cast<float>(sphere.radius)), glm::vec4(anchor, 0.0f),
+        glm::ivec4(sphere.material, 0, 0, 0)};
 }
 
 PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin)

@@ -30,6 +30,7 @@ struct GpuMaterial {
 };
 struct GpuSphere {
     glm::vec4 centerRadius;
+    glm::vec4 anchor; // xyz: sphereAnchor, relative to the packing origin
     glm::ivec4 materialIndex;
 };
 struct GpuPlane {
@@ -53,7 +54,8 @@ struct GpuTexture {
 // std140 as glsl.frag's blocks declare it (scene_buffers.glsl): 16-byte members, no
 // padding, so an array's stride is sizeof. A member added on one side only breaks these.
 static_assert(sizeof(GpuMaterial) == 64 && offsetof(GpuMaterial, textureIndex) == 48, "GpuMaterial std140");
-static_assert(sizeof(GpuSphere) == 32 && offsetof(GpuSphere, materialIndex) == 16, "GpuSphere std140");
+static_assert(sizeof(GpuSphere) == 48 && offsetof(GpuSphere, anchor) == 16 && offsetof(GpuSphere, materialIndex) == 32,
+    "GpuSphere std140");
 static_assert(sizeof(GpuPlane) == 64 && offsetof(GpuPlane, normal) == 48, "GpuPlane std140");
 static_assert(sizeof(GpuBox) == 32 && offsetof(GpuBox, max) == 16, "GpuBox std140");
 static_assert(sizeof(GpuLight) == 32 && offsetof(GpuLight, colorSamples) == 16, "GpuLight std140");
@@ -112,6 +114,10 @@ struct PackedScene {
 PackedScene packScene(const Scene &scene, const glm::dvec3 &origin, ObjectKinds objects = {});
 // One sphere as packScene and packHierarchy pack it: a moving sphere is re-packed alone.
 GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin);
+// The point of the sphere's surface nearest the camera, relative to it (the camera at
+// the origin of the packed scene), in double: glsl.frag's line_sphere_intersection
+// measures origins from it, since float keeps |O - C| only to half an ulp of R.
+glm::dvec3 sphereAnchor(const glm::dvec3 &centerFromCamera, double radius);
 // One triangle relative to origin, shifted in double then rounded once per coordinate. A
 // triangle that float rounding makes degenerate (its float vertices collinear) comes out
 // as a point (all three at its first vertex), which the watertight test never hits (its
