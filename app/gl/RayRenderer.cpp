@@ -23,7 +23,7 @@ namespace rt {
 namespace {
 
 // The fewest pixels a frame needs for the renderer to learn from it the queue entries the
-// view fills, and so compile a second, smaller program. A smaller queue saves 10-25 % of
+// view fills, and so compile a second, smaller program. A smaller queue saves 5-20 % of
 // a frame (docs/performance.md) and its compilation costs 1-2 s on llvmpipe: at 320x240
 // and more (the window's, the bench's frames) that is paid back within a few hundred
 // frames; a smaller frame (the tests' 24x18 to 160x120) keeps the whole queue.
