@@ -3,10 +3,10 @@
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
 // The queue holds QMAX rays, the entries compiled in, which may be fewer than the
 // scene's queue_size (the contract's capacity), because the queue's cost grows with its
-// entries. The host (app/gl/RayRenderer) traces a feature set's first frame with all
-// queue_size entries, reads from queue_peak_over how many the pixels held, and compiles
-// the entries that suffice for the frames after; where a later view wants more, it grows
-// them. A pixel whose queue never held more than QMAX rays is traced exactly as with
+// entries. The host (app/gl/RayRenderer) traces a feature set's first frame with
+// queue_size entries (at most 16: ShaderFeatures' firstFrameQueueEntries), reads from
+// queue_peak_over how many the pixels held, and compiles the entries that suffice for the
+// frames after; where a later view wants more, it grows them. A pixel whose queue never held more than QMAX rays is traced exactly as with
 // queue_size entries; any other pixel counts in queue_overflows, and the frame is traced
 // again with more entries.
 uniform int queue_size;

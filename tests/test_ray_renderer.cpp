@@ -261,6 +261,19 @@ Scene loopBudgetScene()
         (test::testDataDir() + QStringLiteral("/differential/two_octahedra_crossing_supersampled.json")).toStdString());
 }
 
+// The loop-budget tests' check: `image` of the octahedra is the CPU reference's picture
+// to 1e-3 (a failure saves both as `name`); `what` names the image in the log.
+void verifyLoopBudgetImageMatchesTheReference(
+    const Image &image, const Scene &scene, const char *what, int samplesPerDraw, const QString &name)
+{
+    const Image reference = renderReference(scene, image.width, image.height);
+    const ImageDifference d = compareImages(image, reference, 1e-3);
+    qInfo("%s, %d samples a draw: max |diff| %.2e", what, samplesPerDraw, d.maxAbs);
+    if (d.maxAbs > 1e-3)
+        test::saveFailedComparison(name, image, reference);
+    QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
+}
+
 } // namespace
 
 class RayRendererTest : public QObject {
@@ -544,12 +557,8 @@ private slots:
         QCOMPARE(m_renderer->loopCutPixels(), 0u);
         if (m_renderer->glRenderer().find("llvmpipe") != std::string::npos)
             QVERIFY(m_renderer->samplesPerDraw() < scene.render.samplesPerPixel);
-        const Image reference = renderReference(scene, w, h);
-        const ImageDifference d = compareImages(image, reference, 1e-3);
-        qInfo("140 samples per pixel, %d a draw: max |diff| %.2e", m_renderer->samplesPerDraw(), d.maxAbs);
-        if (d.maxAbs > 1e-3)
-            test::saveFailedComparison(QStringLiteral("loop_budget_octahedra"), image, reference);
-        QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
+        verifyLoopBudgetImageMatchesTheReference(image, scene, "140 samples per pixel", m_renderer->samplesPerDraw(),
+            QStringLiteral("loop_budget_octahedra"));
     }
 
     // The window's progressive passes run into the same budget and are split the same
@@ -564,13 +573,8 @@ private slots:
         m_renderer->drawProgressive(shown.name(), w, h, w, h);
         QCOMPARE(m_renderer->accumulatedPasses(), 1);
         QCOMPARE(m_renderer->loopCutPixels(), 0u);
-        const Image image = m_renderer->accumulatedImage();
-        const Image reference = renderReference(scene, w, h);
-        const ImageDifference d = compareImages(image, reference, 1e-3);
-        qInfo("progressive pass 0, %d samples a draw: max |diff| %.2e", m_renderer->samplesPerDraw(), d.maxAbs);
-        if (d.maxAbs > 1e-3)
-            test::saveFailedComparison(QStringLiteral("loop_budget_octahedra_progressive"), image, reference);
-        QVERIFY2(d.maxAbs <= 1e-3, d.summary().c_str());
+        verifyLoopBudgetImageMatchesTheReference(m_renderer->accumulatedImage(), scene, "progressive pass 0",
+            m_renderer->samplesPerDraw(), QStringLiteral("loop_budget_octahedra_progressive"));
     }
 
     // Past the loops' uniform blocks (256 spheres) only the hierarchy can trace a scene.

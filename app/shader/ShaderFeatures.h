@@ -52,10 +52,9 @@ struct ShaderFeatures {
     bool sphereHierarchy = false, planeHierarchy = false, boxHierarchy = false, triangleHierarchy = false;
     // QMAX, the queue entries compiled in. The scene's queue_size is the contract's
     // capacity; featuresFor compiles at most firstFrameQueueEntries of them first; after
-    // the first frame the renderer
-    // compiles the entries that frame filled (at least minimumQueueEntries) and doubles
-    // them while some later pixel wants more (the queue's cost grows with its entries, and
-    // most views fill far fewer than queue_size).
+    // the first frame the renderer compiles the entries that frame filled (at least
+    // minimumQueueEntries) and doubles them while some later pixel wants more (the queue's
+    // cost grows with its entries, and most views fill far fewer than queue_size).
     int queueSize = 1;
     // Object counts compiled in as constants (loops unroll, scene reads become scalar);
     // -1: read from a uniform at run time (the full shader), or not used (the hierarchy).
