@@ -974,7 +974,7 @@ private slots:
 
     void movingLowersTheTracedResolutionAt640x480()
     {
-        // The report of the issue: frame times of the default scene at 640x480, moving
+        // Frame times of the default scene at 640x480, moving
         // (a held key) and at rest, on this machine's GL.
         QVector<double> moving, resting;
         QVector<double> movingScales;

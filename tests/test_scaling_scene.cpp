@@ -169,8 +169,8 @@ private slots:
         const QByteArray json = committed.readAll();
         QVERIFY2(json == field.json(),
             qPrintable(file + QStringLiteral(" differs from raytrace --ball-field ") + QString::number(smallBalls)));
-        // What the loader takes today loads from where it is committed (the texture
-        // path is rebased to its folder); the larger one waits for the hierarchy (issue 12).
+        // Each loads from where it is committed (the texture path is rebased to its
+        // folder), within the loader's sphere limit.
         if (smallBalls + 3 <= limits::maxSpheres) {
             const Scene scene = parseScene(json, file.toStdString(), folder.toStdString());
             QCOMPARE(static_cast<int>(scene.spheres.size()), smallBalls + 3);

@@ -60,7 +60,7 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
 // column was not measured, note the refusal or POV-Ray's error.
 std::string scalingCsv(const ScalingResult &result);
 
-// The table of the issue (N across, raytrace and POV-Ray and their ratio down, the first
+// The sweep's table (N across, raytrace and POV-Ray and their ratio down, the first
 // frame below), the settings and the machine.
 std::string scalingMarkdown(const ScalingResult &result, const std::string &machine);
 
