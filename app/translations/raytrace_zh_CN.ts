@@ -431,7 +431,7 @@
     </message>
     <message>
         <source>local term</source>
-        <translation>开 / 关局部光照项（环境光、漫反射、镜面高光）</translation>
+        <translation>局部光照</translation>
     </message>
     <message>
         <source>C</source>
@@ -467,7 +467,7 @@
     </message>
     <message>
         <source>normals</source>
-        <translation>代价热力图（每像素光线数）</translation>
+        <translation>法线</translation>
     </message>
     <message>
         <source>depth</source>
