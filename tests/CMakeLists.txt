@@ -19,6 +19,10 @@ function(rt_add_test name)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
 endfunction()
 
+# --- the documentation: README.zh-CN.md keeps step with README.md; the layout, the docs
+# index and the links name what the tree holds; no picture carries a machine's path
+rt_add_test(test_readme_translation SOURCES test_readme_translation.cpp)
+
 # --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 rt_add_test(test_image_file SOURCES test_image_file.cpp)
