@@ -22,6 +22,7 @@ endfunction()
 # --- the documentation: README.zh-CN.md keeps step with README.md; the layout, the docs
 # index and the links name what the tree holds; no picture carries a machine's path
 rt_add_test(test_readme_translation SOURCES test_readme_translation.cpp)
+rt_add_test(test_documentation SOURCES test_documentation.cpp)
 
 # --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
