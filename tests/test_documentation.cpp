@@ -70,7 +70,7 @@ QStringList pngTextChunks(const QString &path, QString &error)
 }
 
 // Whether a text names an absolute path: a slash after a space, quote, '=', ':' or the
-// start, then a folder name and another slash ("/work/...", "/home/...", "/tmp/...").
+// start, then a folder name and another slash ("/home/...", "/srv/...", "/tmp/...").
 bool namesAnAbsolutePath(const QString &text)
 {
     static const QRegularExpression absolutePath(QStringLiteral("(^|[\\s\"'=:(])/[A-Za-z0-9._-]+/"));
@@ -176,7 +176,7 @@ private slots:
         const QString path = rt::test::outputDir() + QStringLiteral("/with-path.png");
         QFile file(path);
         QVERIFY(file.open(QIODevice::WriteOnly));
-        const QByteArray text = QByteArrayLiteral("Software\0oiiotool a.png -o /work/x/b.png");
+        const QByteArray text = QByteArrayLiteral("Software\0oiiotool a.png -o /srv/build/b.png");
         QByteArray chunk = QByteArrayLiteral("tEXt") + text;
         const quint32 length = static_cast<quint32>(text.size());
         const char header[] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n', static_cast<char>(length >> 24),
@@ -190,7 +190,7 @@ private slots:
         const QStringList texts = pngTextChunks(path, error);
         QVERIFY2(error.isEmpty(), qPrintable(error));
         QCOMPARE(texts.size(), 1);
-        QVERIFY(texts.first().contains(QStringLiteral("/work/x/b.png")));
+        QVERIFY(texts.first().contains(QStringLiteral("/srv/build/b.png")));
         QVERIFY(namesAnAbsolutePath(texts.first()));
         QVERIFY(!namesAnAbsolutePath(QStringLiteral("tEXt raytrace:view: {\"scene\": \"scenes/default.json\"}")));
     }
