@@ -177,3 +177,7 @@ target_link_libraries(differential_tester PRIVATE rt_differential rt_warnings)
 target_compile_definitions(differential_tester PRIVATE
   RT_DIFFERENTIAL_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/data/differential")
 rt_add_test(test_differential SOURCES test_differential.cpp LIBS rt_differential TIMEOUT 600)
+
+# --- the ray tree of one pixel: its recorder in the reference's queue loop (app/reference),
+# summed against the reference and, through the differential runner, the GLSL tracer
+rt_add_test(test_ray_tree_recorder SOURCES test_ray_tree_recorder.cpp LIBS rt_differential rt_reference TIMEOUT 600)

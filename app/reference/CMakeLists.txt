@@ -8,6 +8,8 @@ add_library(rt_reference STATIC
   PixelTracer.cpp
   PlaneIntersection.cpp
   RayOffset.cpp
+  RayTree.cpp
+  RayTreeRecorder.cpp
   ReferenceTracer.cpp
   SceneIntersector.cpp
   SkyboxLookup.cpp

@@ -30,8 +30,11 @@ glm::dvec3 PixelTracer::pixel(int i, int j)
     const int n = m_scene.render.samplesPerPixel;
     m_pixelCost = {};
     glm::dvec3 sum(0.0);
-    for (int k = 0; k < n; ++k)
+    for (int k = 0; k < n; ++k) {
+        if (m_observer)
+            m_observer->sampleStarted(k);
         sum += traceSample(m_camera.ray(i, j, pixelSampleOffset(k, n)));
+    }
     return sum / static_cast<double>(n);
 }
 
@@ -45,16 +48,22 @@ glm::dvec3 PixelTracer::traceSample(const Ray &primary)
     // The primary ray always starts the queue (§5.7; conventions: "the primary ray always
     // fits"); the queue's rules below apply to the rays hits spawn.
     glm::dvec3 color(0.0);
-    m_queue.push({primary, 1.0, 0});
+    const QueuedRay primaryRay {primary, 1.0, 0};
+    m_queue.push(primaryRay);
+    if (m_observer)
+        m_observer->rayQueued(primaryRay, RayKind::Primary);
     while (!m_queue.empty()) {
         const QueuedRay ray = m_queue.pop();
         ++m_stats.raysTraced;
         ++m_pixelCost.queueRays;
         const std::optional<SurfaceHit> hit = m_intersector.closestHit(ray.ray);
-        if (hit)
-            color += shadeHit(ray, *hit);
-        else
-            color += ray.power * skyboxLookup(m_scene.skybox, ray.ray.direction);
+        if (m_observer)
+            m_observer->rayTaken(ray, hit);
+        const glm::dvec3 added
+            = hit ? shadeHit(ray, *hit) : ray.power * skyboxLookup(m_scene.skybox, ray.ray.direction);
+        if (m_observer)
+            m_observer->contributionAdded(added);
+        color += added;
     }
     return color;
 }
@@ -114,6 +123,8 @@ void PixelTracer::spawnRays(
     const Refraction fresnel = mirror
         ? Refraction {1.0, std::nullopt}
         : refraction(direction, facing.shading, entering ? material.eta : 1.0 / material.eta);
+    if (m_observer)
+        m_observer->powerSplit({fresnel.kr, !mirror, !mirror && !fresnel.transmitted});
     const QueuedRay reflectedRay {
         {offsetRayOrigin(hit.point, facing.geometric, reflected, camera, hit.minOffset), reflected}, q * fresnel.kr,
         depth};
@@ -129,7 +140,7 @@ void PixelTracer::spawnRays(
     }
 
     if (!fresnel.transmitted) {
-        enqueue(reflectedRay);
+        enqueue(reflectedRay, RayKind::Reflected);
         return;
     }
 
@@ -139,24 +150,31 @@ void PixelTracer::spawnRays(
         {offsetRayOrigin(hit.point, facing.geometric, refracted, camera, hit.minOffset), refracted}, refractedPower,
         depth};
     if (refractedRay.power > reflectedRay.power) {
-        enqueue(refractedRay);
-        enqueue(reflectedRay);
+        enqueue(refractedRay, RayKind::Refracted);
+        enqueue(reflectedRay, RayKind::Reflected);
     } else {
-        enqueue(reflectedRay);
-        enqueue(refractedRay);
+        enqueue(reflectedRay, RayKind::Reflected);
+        enqueue(refractedRay, RayKind::Refracted);
     }
 }
 
-void PixelTracer::enqueue(const QueuedRay &ray)
+void PixelTracer::enqueue(const QueuedRay &ray, RayKind kind)
 {
     // Dropped is dropped, not redistributed: too deep, too weak, or no room.
     const bool tooDeep = ray.depth > m_scene.render.maxDepth;
     const bool tooWeak = ray.power < m_scene.render.minPower;
     if (tooDeep || tooWeak || m_queue.full()) {
         ++m_stats.raysDropped;
+        if (m_observer)
+            m_observer->rayDropped(ray, kind,
+                tooDeep       ? RayDrop::TooDeep
+                    : tooWeak ? RayDrop::TooWeak
+                              : RayDrop::QueueFull);
         return;
     }
     m_queue.push(ray);
+    if (m_observer)
+        m_observer->rayQueued(ray, kind);
 }
 
 double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingGeometric)
@@ -172,7 +190,11 @@ double PixelTracer::lightVisibility(const Light &light, const SurfaceHit &hit, c
             = offsetRayOrigin(point, facingGeometric, target - point, m_scene.camera.position, hit.minOffset);
         const glm::dvec3 toTarget = target - origin;
         const double distance = glm::length(toTarget);
-        if (!m_intersector.blocked({origin, toTarget / distance}, distance))
+        const Ray shadowRay {origin, toTarget / distance};
+        const bool blocked = m_intersector.blocked(shadowRay, distance);
+        if (m_observer)
+            m_observer->shadowRayTested(shadowRay, distance, static_cast<int>(&light - m_scene.lights.data()), blocked);
+        if (!blocked)
             ++unblocked;
     }
     return static_cast<double>(unblocked) / count;

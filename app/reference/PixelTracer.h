@@ -9,6 +9,7 @@
 #pragma once
 
 #include "reference/CameraRays.h"
+#include "reference/RayObserver.h"
 #include "reference/RayQueue.h"
 #include "reference/ReferenceTracer.h"
 #include "reference/SceneIntersector.h"
@@ -44,6 +45,10 @@ public:
 
     const ReferenceStats &stats() const { return m_stats; }
 
+    // Tells observer every step of the queue from now on (nullptr: nobody); the observer
+    // must outlive the calls. Only pixel() calls it.
+    void setObserver(RayObserver *observer) { m_observer = observer; }
+
 private:
     // A hit's two normals turned against the arriving ray (SurfaceHit: normal, shadingNormal).
     struct Facing {
@@ -55,7 +60,7 @@ private:
     glm::dvec3 shadeHit(const QueuedRay &arriving, const SurfaceHit &hit);
     void spawnRays(const QueuedRay &arriving, const SurfaceHit &hit, const Material &material, bool entering,
         const Facing &facing);
-    void enqueue(const QueuedRay &ray);
+    void enqueue(const QueuedRay &ray, RayKind kind);
     double lightVisibility(const Light &light, const SurfaceHit &hit, const glm::dvec3 &facingGeometric);
 
     const Scene &m_scene;
@@ -65,6 +70,7 @@ private:
     RayQueue m_queue;
     ReferenceStats m_stats;
     PixelCost m_pixelCost;
+    RayObserver *m_observer = nullptr;
 };
 
 } // namespace rt::reference
