@@ -12,12 +12,13 @@
 #   gl/        the one GL renderer (scene buffers, the ray-tracing pass, accumulation)
 #   shader/    scene features -> shader defines, glsl.frag source assembly
 #   reference/ CPU reference tracer in double precision
+#   raytree/   one pixel's ray tree drawn over a picture and printed (--explain)
 #   views/     the teaching views' data as pictures (heatmap ramp and totals, normals, depth, id)
 #   cli/       the command-line contract (render, reference, stats)
 #   ui/        what both windows draw over their frame: key table with F1 help, overlay text, UI language
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene meshgen motion hierarchy context glcore shader gl reference views cli ui window bench)
+foreach(module program image skybox scene meshgen motion hierarchy context glcore shader gl reference raytree views cli ui window bench)
   add_subdirectory(${module})
 endforeach()
 

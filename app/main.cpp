@@ -2,11 +2,13 @@
 //   raytrace [SCENE]                 the RayWindow; with no display, a headless render
 //   raytrace --render SCENE ...      GLSL tracer, headless (EGL or OSMesa)
 //   raytrace --reference SCENE ...   CPU reference tracer
+//   raytrace --explain X,Y [SCENE]   one pixel's ray tree, printed (app/cli/ExplainCommand)
 //   raytrace --bench SCENE...        accuracy knobs against time (app/bench)
 //   raytrace --bench --scaling       time against the number of spheres, beside POV-Ray (app/bench)
 //   raytrace --ball-field N -o OUT   writes the generated ball-field sample scene (app/bench)
 #include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
+#include "cli/ExplainCommand.h"
 #include "cli/RenderCommands.h"
 #include "program/Version.h"
 #include "window/WindowMain.h"
@@ -67,6 +69,8 @@ int main(int argc, char **argv)
         return rt::runRender(options);
     case rt::CliOptions::Mode::Reference:
         return rt::runReference(options);
+    case rt::CliOptions::Mode::Explain:
+        return rt::runExplain(options);
     case rt::CliOptions::Mode::Bench:
         return rt::runBench(options);
     case rt::CliOptions::Mode::BallField:

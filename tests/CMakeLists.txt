@@ -181,3 +181,9 @@ rt_add_test(test_differential SOURCES test_differential.cpp LIBS rt_differential
 # --- the ray tree of one pixel: its recorder in the reference's queue loop (app/reference),
 # summed against the reference and, through the differential runner, the GLSL tracer
 rt_add_test(test_ray_tree_recorder SOURCES test_ray_tree_recorder.cpp LIBS rt_differential rt_reference TIMEOUT 600)
+# its drawing (projection, segments, painter) and its text (table, JSON) (app/raytree)
+rt_add_test(test_ray_tree_view SOURCES test_ray_tree_view.cpp LIBS rt_raytree rt_reference rt_scene)
+# raytrace --explain and --ray-tree, run as a separate process (app/cli)
+rt_add_test(test_ray_tree_cli SOURCES test_ray_tree_cli.cpp)
+add_dependencies(test_ray_tree_cli raytrace)
+target_compile_definitions(test_ray_tree_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")

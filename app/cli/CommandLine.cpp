@@ -61,6 +61,13 @@ struct Parser {
     QCommandLineOption camera {QStringLiteral("camera"),
         QStringLiteral("Trace through the camera of FILE: a kept view (.json) or a screenshot (.png) (docs/cli.md)."),
         QStringLiteral("FILE")};
+    QCommandLineOption explain {QStringLiteral("explain"),
+        QStringLiteral("Print the ray tree of pixel X,Y of SCENE (default: the built-in scene; --size default "
+                       "640x480): every ray the queue traced, as a table (docs/cli.md)."),
+        QStringLiteral("X,Y")};
+    QCommandLineOption json {QStringLiteral("json"), QStringLiteral("--explain: print the tree as JSON instead.")};
+    QCommandLineOption rayTree {QStringLiteral("ray-tree"),
+        QStringLiteral("--render, --reference: draw the ray tree of pixel X,Y over the image."), QStringLiteral("X,Y")};
     QCommandLineOption help {{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")};
     QCommandLineOption version {QStringLiteral("version"), QStringLiteral("Show the program's version.")};
     // --bench SCENE... (app/bench)
@@ -94,6 +101,7 @@ struct Parser {
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view,
             effectsOff, camera, help, version});
         parser.addOptions({time, sequence});
+        parser.addOptions({explain, json, rayTree});
         parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, mesh, triangles, ballField});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
@@ -292,6 +300,38 @@ CliOptions parseBench(const Parser &p)
     return options;
 }
 
+// --explain X,Y [SCENE] [--size WxH] [--camera FILE] [--time T] [--json]
+CliOptions parseExplain(const Parser &p)
+{
+    for (const auto *other : {&p.render, &p.reference, &p.bench, &p.ballField})
+        if (p.parser.isSet(*other))
+            throw UsageError("--explain and --" + other->names().last().toStdString() + " exclude each other");
+    for (const auto *notExplain : {&p.output, &p.backend, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang,
+             &p.view, &p.effectsOff, &p.sequence, &p.rayTree, &p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts,
+             &p.noPovRay, &p.mesh, &p.triangles})
+        if (p.parser.isSet(*notExplain))
+            throw UsageError("--" + notExplain->names().last().toStdString() + " does not apply to --explain");
+    const QStringList positional = p.parser.positionalArguments();
+    if (positional.size() > 1)
+        throw UsageError("--explain traces one scene, got " + std::to_string(positional.size()));
+    CliOptions options;
+    options.mode = CliOptions::Mode::Explain;
+    options.scenePath = positional.isEmpty() ? std::string() : positional.first().toStdString();
+    options.width = 640;
+    options.height = 480;
+    if (p.parser.isSet(p.size))
+        parseSize(p.parser.value(p.size), options);
+    options.explainPixel = parsePixelArgument(p.parser.value(p.explain), "explain", options.width, options.height);
+    options.json = p.parser.isSet(p.json);
+    if (p.parser.isSet(p.camera)) {
+        options.cameraPath = p.parser.value(p.camera).toStdString();
+        if (options.cameraPath.empty())
+            throw UsageError("--camera needs a file");
+    }
+    parseTime(p, options);
+    return options;
+}
+
 } // namespace
 
 std::string usageText()
@@ -341,6 +381,12 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.mode = CliOptions::Mode::Version;
         return options;
     }
+    if (p.parser.isSet(p.explain))
+        return parseExplain(p);
+    if (p.parser.isSet(p.json))
+        throw UsageError("--json needs --explain");
+    if (p.parser.isSet(p.rayTree) && !p.parser.isSet(p.render) && !p.parser.isSet(p.reference))
+        throw UsageError("--ray-tree needs --render or --reference");
     if (p.parser.isSet(p.bench) && p.parser.isSet(p.ballField))
         throw UsageError("--bench and --ball-field exclude each other");
     if (p.parser.isSet(p.bench))
@@ -390,6 +436,11 @@ CliOptions parseCommandLine(const QStringList &arguments)
     if (!p.parser.isSet(p.size))
         throw UsageError("--size WxH is required with --render and --reference");
     parseSize(p.parser.value(p.size), options);
+    if (p.parser.isSet(p.rayTree)) {
+        if (options.sequenceFps > 0.0)
+            throw UsageError("--ray-tree draws on one image and does not apply to --sequence");
+        options.rayTreePixel = parsePixelArgument(p.parser.value(p.rayTree), "ray-tree", options.width, options.height);
+    }
     if (p.parser.isSet(p.frames))
         options.frames = positiveInt(p.parser.value(p.frames), "frames", 100000);
     options.stats = p.parser.isSet(p.stats);

@@ -1,12 +1,14 @@
 // The command-line contract (docs/cli.md), parsed into options.
 #pragma once
 
+#include "cli/PixelArgument.h"
 #include "context/HeadlessContext.h"
 #include "scene/Effects.h"
 #include "scene/FrameView.h"
 
 #include <QStringList>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,7 +22,7 @@ public:
 };
 
 struct CliOptions {
-    enum class Mode { Window, Render, Reference, Bench, BallField, Help, Version };
+    enum class Mode { Window, Render, Reference, Explain, Bench, BallField, Help, Version };
     Mode mode = Mode::Window;
     std::string scenePath; // empty: the built-in scene
     std::string outputPath;
@@ -40,6 +42,11 @@ struct CliOptions {
     double sequenceFps = 0.0; // 0: one image, no sequence
     double sequenceDuration = 0.0;
     std::string language; // --lang zh_CN|en: the window's language; empty: the locale's
+
+    // --explain X,Y [SCENE] (--size defaults to 640x480): the pixel's ray tree as a table,
+    // or as JSON with --json. --render/--reference --ray-tree X,Y: drawn over the image.
+    std::optional<PickedPixel> explainPixel, rayTreePixel;
+    bool json = false;
 
     // --bench SCENE... (app/bench); with --bench, --size defaults to 320x240.
     std::vector<std::string> benchScenes;

@@ -1,5 +1,6 @@
 #include "cli/RenderCommands.h"
 
+#include "cli/ExplainCommand.h"
 #include "cli/FramePattern.h"
 #include "cli/FrameTiming.h"
 #include "gl/RayRenderer.h"
@@ -163,7 +164,8 @@ int runRender(const CliOptions &options)
         // renderImage ends with a readback, so the GPU has finished when it returns.
         const TracedFrames traced
             = traceFrames(options.frames, [&] { return renderer.renderImage(options.width, options.height); });
-        writeImage(options.outputPath, colourView(options.view, traced.image));
+        const Scene placed = motion::sceneAtTime(scene, options.time);
+        writeImage(options.outputPath, withRayTree(options, placed, colourView(options.view, traced.image)));
         if (renderer.loopCutPixels() > 0)
             std::cerr << "raytrace: warning: " << renderer.loopCutPixels()
                       << " pixels ran out of llvmpipe's loop budget even at one sample a draw; their rays were cut"
@@ -204,7 +206,7 @@ int runReference(const CliOptions &options)
         }
         const Scene placed = motion::sceneAtTime(scene, options.time);
         const TracedFrames traced = traceFrames(options.frames, [&] { return trace(placed, &referenceStats); });
-        writeImage(options.outputPath, colourView(options.view, traced.image));
+        writeImage(options.outputPath, withRayTree(options, placed, colourView(options.view, traced.image)));
         if (!options.stats)
             return;
         QJsonObject stats = commonStats(options, traced, withEffects(featuresFor(scene), options.effects));
