@@ -187,3 +187,10 @@ rt_add_test(test_ray_tree_view SOURCES test_ray_tree_view.cpp LIBS rt_raytree rt
 rt_add_test(test_ray_tree_cli SOURCES test_ray_tree_cli.cpp)
 add_dependencies(test_ray_tree_cli raytrace)
 target_compile_definitions(test_ray_tree_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+# the RayWindow's picked pixel (key Y, a click) under Xvfb: its own display search from 190 up
+add_executable(test_ray_tree_window test_ray_tree_window.cpp)
+target_link_libraries(test_ray_tree_window PRIVATE rt_test_support rt_warnings rt_window rt_raytree)
+add_test(NAME test_ray_tree_window
+  COMMAND xvfb-run -a -n 190 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_tree_window>)
+set_tests_properties(test_ray_tree_window PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_ray_tree_window")

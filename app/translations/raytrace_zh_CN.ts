@@ -40,6 +40,93 @@
     </message>
 </context>
 <context>
+    <name>rt::RayTreePanel</name>
+    <message>
+        <source>primary</source>
+        <translation>主光线</translation>
+    </message>
+    <message>
+        <source>reflected</source>
+        <translation>反射</translation>
+    </message>
+    <message>
+        <source>refracted</source>
+        <translation>折射</translation>
+    </message>
+    <message>
+        <source>shadow</source>
+        <translation>阴影</translation>
+    </message>
+    <message>
+        <source>dropped: deeper than max depth</source>
+        <translation>舍弃：超过最大深度</translation>
+    </message>
+    <message>
+        <source>dropped: below min power</source>
+        <translation>舍弃：低于最小强度</translation>
+    </message>
+    <message>
+        <source>dropped: queue full</source>
+        <translation>舍弃：队列已满</translation>
+    </message>
+    <message>
+        <source>light %1 blocked by %2 at %3</source>
+        <translation>光源 %1 被 %2 遮挡，距离 %3</translation>
+    </message>
+    <message>
+        <source>reaches light %1</source>
+        <translation>到达光源 %1</translation>
+    </message>
+    <message>
+        <source>sky</source>
+        <translation>天空</translation>
+    </message>
+    <message>
+        <source>%1 entering at %2</source>
+        <translation>%1，射入，距离 %2</translation>
+    </message>
+    <message>
+        <source>%1 leaving at %2</source>
+        <translation>%1，射出，距离 %2</translation>
+    </message>
+    <message>
+        <source>%1, mirror</source>
+        <translation>%1，镜面</translation>
+    </message>
+    <message>
+        <source>%1, total internal reflection</source>
+        <translation>%1，全反射</translation>
+    </message>
+    <message>
+        <source>%1, Fresnel kr %2 kt %3</source>
+        <translation>%1，菲涅耳 kr %2 kt %3</translation>
+    </message>
+    <message>
+        <source> s%1</source>
+        <translation> 样本%1</translation>
+    </message>
+    <message>
+        <source> %1 d%2 p %3: %4</source>
+        <translation> %1 深度%2 强度 %3：%4</translation>
+    </message>
+    <message>
+        <source>; adds %1</source>
+        <translation>；贡献 %1</translation>
+    </message>
+    <message>
+        <source>rays of pixel %1,%2 (max depth %3, queue %4, min power %5; Y hides)</source>
+        <translation>像素 %1,%2 的光线（最大深度 %3，队列 %4，最小强度 %5；Y 隐藏）</translation>
+    </message>
+    <message>
+        <source>... %1 more rays (raytrace --explain %2,%3 lists them all)</source>
+        <translation>……另有 %1 条光线（raytrace --explain %2,%3 列出全部）</translation>
+    </message>
+    <message>
+        <source>%1 rays, %2 shadow, %3 dropped; sum of contributions = pixel value %4</source>
+        <translation>共 %1 条光线，阴影 %2 条，舍弃 %3 条；贡献之和 = 像素值 %4</translation>
+    </message>
+</context>
+<context>
     <name>rt::RayWindow</name>
     <message>
         <source>built-in scene</source>
@@ -500,6 +587,22 @@
     <message>
         <source>effects off: %1 (F5-F8)</source>
         <translation>已关闭的效果：%1（F5-F8）</translation>
+    </message>
+    <message>
+        <source>Y, then click</source>
+        <translation>Y，然后单击</translation>
+    </message>
+    <message>
+        <source>a pixel&apos;s rays: its ray tree drawn in the scene and listed (Y hides it)</source>
+        <translation>一个像素的光线：在场景中画出并列出其光线树（Y 隐藏）</translation>
+    </message>
+    <message>
+        <source>click a pixel to see its rays (Y: cancel)</source>
+        <translation>单击一个像素查看其光线（Y：取消）</translation>
+    </message>
+    <message>
+        <source>rays of pixel %1,%2</source>
+        <translation>像素 %1,%2 的光线</translation>
     </message>
 </context>
 <context>

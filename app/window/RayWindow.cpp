@@ -179,6 +179,7 @@ void RayWindow::paintGL()
         } catch (const std::exception &e) {
             showError(QString::fromStdString(e.what()));
         }
+        paintRayTree();
         paintOverlay();
         ++m_framesPainted;
         return;
@@ -208,6 +209,7 @@ void RayWindow::paintGL()
         paintOverlay();
         return;
     }
+    paintRayTree();
     paintOverlay();
     // The time of this frame is the time to finish it; without glFinish the tracer
     // would still be running when the clock stops.
@@ -325,6 +327,7 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     m_animation = animation;
     m_shownTime = animation.time();
     m_movingSpheres = motion::movingSpheres(scene);
+    retraceRayTree(path == m_scenePath);
     m_scenePath = path;
     // A window without a renderer keeps saying why; a scene shown clears any other error.
     if (!m_glFailed)
@@ -458,6 +461,11 @@ void RayWindow::mousePressEvent(QMouseEvent *ev)
 {
     if (splitMousePress(ev))
         return;
+    if (m_rayTree.isArmed() && ev->button() == Qt::LeftButton && !m_tracking) {
+        pickRayTree(ev->localPos());
+        ev->accept();
+        return;
+    }
     if (ev->button() == Qt::RightButton) {
         toggleFullScreen();
     } else if (ev->button() == Qt::LeftButton) {

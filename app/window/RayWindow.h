@@ -39,6 +39,7 @@
 #include "window/AnimationClock.h"
 #include "window/BackgroundSceneLoader.h"
 #include "window/OrbitCamera.h"
+#include "window/RayTreePick.h"
 #include "window/ResolutionGovernor.h"
 #include "window/SceneBrowser.h"
 #include "window/SceneWatcher.h"
@@ -143,6 +144,9 @@ public:
     QualitySettings quality() const;
     void setQuality(const QualitySettings &quality);
 
+    // The picked pixel's ray tree (key Y, then a click; RayWindowRayTree.cpp).
+    const RayTreePick &rayTreePick() const { return m_rayTree; }
+
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
 
@@ -232,6 +236,13 @@ private:
     long long countFrameRays(int width, int height);
     QStringList accuracySection() const;
 
+    // A pixel's ray tree (RayWindowRayTree.cpp): Y arms the pick (or hides the tree), the
+    // click traces it, a new setting of the same scene traces it again, paintGL draws it.
+    void toggleRayTreePick();
+    void pickRayTree(const QPointF &position);
+    void retraceRayTree(bool sameScene);
+    void paintRayTree();
+
     void saveScreenshot();
     // Writes the kept view beside the screenshots; its path, or empty when it failed.
     QString keepView();
@@ -291,6 +302,7 @@ private:
     int m_resolutionDivisor = 1; // the panel's resolution: 1 full, 2 half, ...
     std::unique_ptr<RayRenderer> m_countRenderer; // the heatmap pass that counts a frame's rays
     long long m_raysPerFrame = 0;
+    RayTreePick m_rayTree;
 };
 
 } // namespace rt

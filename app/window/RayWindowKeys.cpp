@@ -98,6 +98,9 @@ void RayWindow::bindKeys()
     k.addPress({Qt::Key_V}, QT_TRANSLATE_NOOP("rt::RayWindow", "V"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "next view: picture, cost heatmap, normals, depth, object id"),
         [this](const KeyPress &) { stepView(); });
+    k.addPress({Qt::Key_Y}, QT_TRANSLATE_NOOP("rt::RayWindow", "Y, then click"),
+        QT_TRANSLATE_NOOP("rt::RayWindow", "a pixel's rays: its ray tree drawn in the scene and listed (Y hides it)"),
+        [this](const KeyPress &) { toggleRayTreePick(); });
     k.addPress({Qt::Key_X}, QT_TRANSLATE_NOOP("rt::RayWindow", "X"),
         QT_TRANSLATE_NOOP("rt::RayWindow", "split: Phong only left, ray tracing right (drag the divider)"),
         [this](const KeyPress &) { toggleSplit(); });

@@ -110,6 +110,7 @@ void RayWindow::toggleEffect(bool Effects::*effect, const char *name)
     }
     doneCurrent();
     m_timeNextFrame = false; // a new program: LLVM compiles it on the first draw
+    retraceRayTree(true);
     const QString label = QCoreApplication::translate("rt::RayWindow", name);
     showMessage(effects.*effect ? tr("%1 on").arg(label) : tr("%1 off").arg(label));
     renderLater();
