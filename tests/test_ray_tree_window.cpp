@@ -140,17 +140,19 @@ private slots:
         // Orbit by a drag; the tree stays in the world, so the frame shows the primary
         // ray, no longer end on, where the new camera projects it.
         const std::vector<RaySegment> segments = m_window->rayTreePick().segments();
-        // Dragged right to left: the old eye, where the primary ray starts, moves to the
-        // left, away from the panel.
-        const QPoint start(200, 320);
+        // Dragged right to left and down: the view turns and looks down on the ball, and
+        // the old eye, where the primary ray starts, moves to the left, away from the panel.
+        const QPoint start(200, 100);
+        const QPoint step(-12, 10);
         QTest::mousePress(m_window.get(), Qt::LeftButton, Qt::NoModifier, start);
-        for (int step = 1; step <= 6; ++step)
-            QTest::mouseMove(m_window.get(), start - QPoint(10 * step, 0));
-        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, start - QPoint(60, 0));
+        for (int k = 1; k <= 6; ++k)
+            QTest::mouseMove(m_window.get(), start + step * k);
+        QTest::mouseRelease(m_window.get(), Qt::LeftButton, Qt::NoModifier, start + step * 6);
         const Camera orbited = m_window->orbitCamera().camera();
         QVERIFY(glm::length(orbited.position - m_window->rayTreePick().pickCamera().position) > 0.1);
+        // Also the documentation's picture: docs/images/window_ray_tree.png comes from here.
         QImage after;
-        grabConverged(after, QStringLiteral("orbited"));
+        grabConverged(after, QStringLiteral("window_ray_tree"));
         if (QTest::currentTestFailed())
             return;
         QCOMPARE(m_window->rayTreePick().segments().size(), segments.size());

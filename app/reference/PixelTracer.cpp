@@ -14,6 +14,20 @@
 
 namespace rt::reference {
 
+namespace {
+
+// The first of the queue's three rules that dropped a ray, in the order enqueue asks them.
+RayDrop dropReason(bool tooDeep, bool tooWeak)
+{
+    if (tooDeep)
+        return RayDrop::TooDeep;
+    if (tooWeak)
+        return RayDrop::TooWeak;
+    return RayDrop::QueueFull;
+}
+
+} // namespace
+
 PixelTracer::PixelTracer(
     const Scene &scene, const SceneIntersector &intersector, const CameraRays &camera, const Effects &effects)
     : m_scene(scene)
@@ -166,10 +180,7 @@ void PixelTracer::enqueue(const QueuedRay &ray, RayKind kind)
     if (tooDeep || tooWeak || m_queue.full()) {
         ++m_stats.raysDropped;
         if (m_observer)
-            m_observer->rayDropped(ray, kind,
-                tooDeep       ? RayDrop::TooDeep
-                    : tooWeak ? RayDrop::TooWeak
-                              : RayDrop::QueueFull);
+            m_observer->rayDropped(ray, kind, dropReason(tooDeep, tooWeak));
         return;
     }
     m_queue.push(ray);
