@@ -72,8 +72,8 @@ QString RayTreePanel::metText(const RayRecord &ray, const Scene &scene)
                            : tr("reaches light %1").arg(ray.light);
     if (ray.object < 0)
         return tr("sky");
-    const QString met = (ray.entering ? tr("%1 entering at %2") : tr("%1 leaving at %2"))
-                            .arg(thing(scene, ray.object, ray.material), number(ray.distance));
+    QString met = (ray.entering ? tr("%1 entering at %2") : tr("%1 leaving at %2"))
+                      .arg(thing(scene, ray.object, ray.material), number(ray.distance));
     if (!ray.split)
         return met;
     if (!ray.powerSplit.dielectric)
