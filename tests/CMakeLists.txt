@@ -182,3 +182,20 @@ target_link_libraries(differential_tester PRIVATE rt_differential rt_warnings)
 target_compile_definitions(differential_tester PRIVATE
   RT_DIFFERENTIAL_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/data/differential")
 rt_add_test(test_differential SOURCES test_differential.cpp LIBS rt_differential TIMEOUT 600)
+
+# --- the ray tree of one pixel: its recorder in the reference's queue loop (app/reference),
+# summed against the reference and, through the differential runner, the GLSL tracer
+rt_add_test(test_ray_tree_recorder SOURCES test_ray_tree_recorder.cpp LIBS rt_differential rt_reference TIMEOUT 600)
+# its drawing (projection, segments, painter) and its text (table, JSON) (app/raytree)
+rt_add_test(test_ray_tree_view SOURCES test_ray_tree_view.cpp LIBS rt_raytree rt_reference rt_scene)
+# raytrace --explain and --ray-tree, run as a separate process (app/cli)
+rt_add_test(test_ray_tree_cli SOURCES test_ray_tree_cli.cpp)
+add_dependencies(test_ray_tree_cli raytrace)
+target_compile_definitions(test_ray_tree_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+# the RayWindow's picked pixel (key Y, a click) under Xvfb: its own display search from 190 up
+add_executable(test_ray_tree_window test_ray_tree_window.cpp)
+target_link_libraries(test_ray_tree_window PRIVATE rt_test_support rt_warnings rt_window rt_raytree)
+add_test(NAME test_ray_tree_window
+  COMMAND xvfb-run -a -n 190 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_tree_window>)
+set_tests_properties(test_ray_tree_window PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_ray_tree_window")
