@@ -176,8 +176,8 @@ void BounceWindow::paintOverlay()
         QPainter painter(this);
         OverlayPainter overlay(painter, QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8));
         const QStringList lines = overlayLines();
-        overlay.addTop(lines.mid(0, 1));
-        overlay.addTop(lines.mid(1));
+        overlay.addTop({lines.mid(0, 1)});
+        overlay.addTop({lines.mid(1)});
     }
     // QPainter draws with shaders and buffers of its own; the fixed-function scene
     // needs no program bound (display() sets the rest of its state each frame).

@@ -149,6 +149,15 @@ foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
 endforeach()
 
+# --- the RayWindow's info overlay as drawn (what the painter laid out, and the pixels),
+# under Xvfb at scale 1 (a budget of a 640x480 window); its own display search from 190 up.
+add_executable(test_ray_window_overlay test_ray_window_overlay.cpp)
+target_link_libraries(test_ray_window_overlay PRIVATE rt_test_support rt_warnings rt_window)
+add_test(NAME test_ray_window_overlay
+  COMMAND xvfb-run -a -n 190 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_window_overlay>)
+set_tests_properties(test_ray_window_overlay PROPERTIES TIMEOUT 400
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_ray_window_overlay")
+
 # --- the RayWindow on a moving scene (app/window with app/motion), under Xvfb at scale 1;
 # its own display search from 180 up. It runs raytrace --render --time for its reference.
 add_executable(test_ray_window_animation test_ray_window_animation.cpp)

@@ -181,6 +181,45 @@ private slots:
         QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
     }
 
+    void noSpecializeCompilesEveryEffectInForTheSamePicture()
+    {
+        // --no-specialize in the window: the program has every effect (the overlay's
+        // shader line names more of them), and pass 0 is still the specialised headless
+        // render of the scene.
+        QImage grabbed;
+        bool wanted = false;
+        openWindow(m_scene, QString(), m_testSize, [&](RayWindow *window) {
+            if (wanted && grabbed.isNull() && window->accumulatedPasses() == 1 && window->renderScale() == 1.0)
+                grabbed = window->grabFramebuffer();
+        });
+        m_window->setOverlayVisible(true);
+        QTRY_VERIFY_WITH_TIMEOUT(drawnText().contains(QStringLiteral("shader: ")), frameTimeoutMs);
+        const auto shaderLine = [this] {
+            for (const QString &line : m_window->drawnOverlay().sourceLines())
+                if (line.startsWith(QStringLiteral("shader")))
+                    return line;
+            return QString();
+        };
+        const QString specialised = shaderLine();
+        m_window->setOverlayVisible(false);
+        wanted = true;
+        m_window->setSpecialized(false);
+        QVERIFY(!m_window->isSpecialized());
+        QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
+        const Image shown = fromQImage(grabbed);
+        const ImageDifference d = compareImages(shown, clamped(m_expected), eightBitTolerance);
+        qInfo("window pass 0 with every effect vs the specialised headless render: %s", d.summary().c_str());
+        if (d.fractionOver > 0.0)
+            test::saveFailedComparison(QStringLiteral("no-specialize"), shown, clamped(m_expected));
+        QVERIFY2(d.fractionOver == 0.0, d.summary().c_str());
+        m_window->setOverlayVisible(true);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            drawnText().contains(QStringLiteral("shader, every effect (--no-specialize): ")), frameTimeoutMs);
+        const QString everyEffect = shaderLine();
+        qInfo("%s\n%s", qPrintable(specialised), qPrintable(everyEffect));
+        QVERIFY(everyEffect.split(QLatin1Char(' ')).size() > specialised.split(QLatin1Char(' ')).size());
+    }
+
     void framesConvergeAndThenStop()
     {
         openWindow(m_scene, QString(), m_testSize);
@@ -225,8 +264,7 @@ private slots:
         QCOMPARE(again, converged);
         m_window->setOverlayVisible(true);
         const QString passText = QStringLiteral("pass %1/%1").arg(RayWindow::convergedPasses);
-        QVERIFY2(m_window->infoLines().join(QLatin1Char('\n')).contains(passText),
-            qPrintable(m_window->infoLines().join(QLatin1Char('\n'))));
+        QTRY_VERIFY_WITH_TIMEOUT(drawnText().contains(passText), frameTimeoutMs);
     }
 
     void helpIsOneLinePerRowOfTheKeyTable()
@@ -257,13 +295,17 @@ private slots:
             R"("version": 1, "extra": { "title": "Lake glass", "description": "One glass ball." },)");
         writeFile(path, json);
         openWindow(loadSceneFile(path.toStdString()), path, m_testSize);
-        const QStringList info = m_window->infoLines();
+        m_window->setOverlayVisible(true);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->drawnOverlay().lines.isEmpty(), frameTimeoutMs);
+        const QStringList info = m_window->drawnOverlay().sourceLines();
         QCOMPARE(info.value(0), QStringLiteral("Lake glass (gallery.json)"));
         QCOMPARE(info.value(1), QStringLiteral("One glass ball."));
         // The built-in scene has its own.
         m_window.reset();
         openWindow(m_scene, QString(), m_testSize);
-        QVERIFY(m_window->infoLines().value(0).startsWith(QString::fromStdString(m_scene.title)));
+        m_window->setOverlayVisible(true);
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->drawnOverlay().lines.isEmpty(), frameTimeoutMs);
+        QVERIFY(m_window->drawnOverlay().sourceLines().value(0).startsWith(QString::fromStdString(m_scene.title)));
     }
 
     void horizontalDragOrbitsAtConstantDistance()
@@ -562,6 +604,10 @@ private slots:
         m_window->setFrameView(FrameView::Heatmap);
         QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
         QVERIFY(m_window->heatmapTotals().queueRays >= 640LL * 480);
+        // The totals are on screen, as the overlay's painter laid them out.
+        QTRY_VERIFY_WITH_TIMEOUT(
+            drawnText().contains(QStringLiteral("rays this frame: %1 queue").arg(m_window->heatmapTotals().queueRays)),
+            frameTimeoutMs);
         // The legend's bar in the bottom-right corner runs from the ramp's black to its
         // pale yellow (device pixels: at the scale of the screen).
         const int w = static_cast<int>(640 / m_dpr), h = static_cast<int>(480 / m_dpr);
@@ -621,6 +667,7 @@ private slots:
         const QString text = m_window->infoLines().join(QLatin1Char('\n'));
         QVERIFY2(text.contains(QStringLiteral("%1 dB").arg(atQuarter, 0, 'f', 1)), qPrintable(text));
         QVERIFY2(text.contains(QStringLiteral("Mrays/s")), qPrintable(text));
+        QTRY_VERIFY_WITH_TIMEOUT(drawnText().contains(QStringLiteral("Mrays/s")), frameTimeoutMs);
         // On the frame: the panel's text in its own colour at the top left, absent before.
         QTRY_VERIFY_WITH_TIMEOUT(!withPanel.isNull(), frameTimeoutMs);
         QVERIFY(withPanel.save(test::outputDir() + QStringLiteral("/window_accuracy.png")));
@@ -704,7 +751,7 @@ private slots:
         m_window->setOverlayVisible(true);
         m_window->setSplit(0.5);
         QTRY_VERIFY_WITH_TIMEOUT(!converged.isNull(), 60000);
-        QVERIFY(m_window->infoLines().join(QLatin1Char('\n')).contains(QStringLiteral("phong_factor 0")));
+        QTRY_VERIFY_WITH_TIMEOUT(drawnText().contains(QStringLiteral("phong_factor 0")), frameTimeoutMs);
         QVERIFY(converged.save(test::outputDir() + QStringLiteral("/window_split.png")));
     }
 
@@ -832,7 +879,7 @@ private slots:
         const QStringList chineseHelp = m_window->helpLines();
         QTest::keyClick(m_window.get(), Qt::Key_F1);
         frame(chineseInfo);
-        const QStringList chineseInfoLines = m_window->infoLines();
+        const QStringList chineseInfoLines = m_window->drawnOverlay().sourceLines();
         QCoreApplication::removeTranslator(chinese.get());
         for (const QImage *image : {&englishInfo, &englishHelpFrame, &chineseHelpFrame, &chineseInfo})
             QVERIFY(!image->isNull());
@@ -1063,6 +1110,9 @@ private:
     }
 
     QSize logical(const QSize &device) const { return device / m_dpr; }
+    // The overlays' lines the last paint laid out (each whole, before wrapping): what is
+    // on screen.
+    QString drawnText() const { return m_window->drawnOverlay().sourceLines().join(QLatin1Char('\n')); }
     QPoint centre() const { return QPoint(m_window->width() / 2, m_window->height() / 2); }
 
     QProcess m_windowManager;

@@ -274,6 +274,10 @@
         <translation>着色器：%1</translation>
     </message>
     <message>
+        <source>shader, every effect (--no-specialize): %1</source>
+        <translation>着色器，编入全部效果（--no-specialize）：%1</translation>
+    </message>
+    <message>
         <source>F1 help</source>
         <translation>F1 帮助</translation>
     </message>
@@ -296,10 +300,6 @@
     <message>
         <source>a moving ball&apos;s material (the scene&apos;s key_materials)</source>
         <translation>运动小球的材质（场景的 key_materials）</translation>
-    </message>
-    <message>
-        <source>still scene</source>
-        <translation>静止场景</translation>
     </message>
     <message>
         <source>t = %1 s, %2 (Space)</source>

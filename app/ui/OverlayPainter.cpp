@@ -20,6 +20,34 @@ bool isTwoColumns(const QString &line)
 
 } // namespace
 
+QStringList OverlayLayout::sourceLines() const
+{
+    QStringList sources;
+    int last = -1;
+    for (const LaidOutLine &line : lines) {
+        if (line.sourceLine != last)
+            sources << line.source;
+        last = line.sourceLine;
+    }
+    return sources;
+}
+
+QStringList OverlayLayout::drawnText() const
+{
+    QStringList text;
+    for (const LaidOutLine &line : lines)
+        text << line.text;
+    return text;
+}
+
+long long OverlayLayout::coveredArea() const
+{
+    long long area = 0;
+    for (const QRect &panel : panels)
+        area += static_cast<long long>(panel.width()) * panel.height();
+    return area;
+}
+
 OverlayPainter::OverlayPainter(QPainter &painter, const QRect &bounds)
     : m_painter(painter)
     , m_bounds(bounds)
@@ -31,20 +59,20 @@ OverlayPainter::OverlayPainter(QPainter &painter, const QRect &bounds)
     painter.setFont(font);
 }
 
-void OverlayPainter::addTop(const QStringList &lines, const QColor &textColor, int maxLinesEach)
+void OverlayPainter::addTop(const OverlayPanel &panel)
 {
-    if (lines.isEmpty())
+    if (panel.lines.isEmpty())
         return;
-    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_topY), false, lines, textColor, maxLinesEach);
-    m_topY = panel.bottom() + 1 + panelGap;
+    const QRect drawn = drawPanel(QPoint(m_bounds.left(), m_topY), false, panel);
+    m_topY = drawn.bottom() + 1 + panelGap;
 }
 
-void OverlayPainter::addBottom(const QStringList &lines, const QColor &textColor)
+void OverlayPainter::addBottom(const OverlayPanel &panel)
 {
-    if (lines.isEmpty())
+    if (panel.lines.isEmpty())
         return;
-    const QRect panel = drawPanel(QPoint(m_bounds.left(), m_bottomY), true, lines, textColor, 0);
-    m_bottomY = panel.top() - 1 - panelGap;
+    const QRect drawn = drawPanel(QPoint(m_bounds.left(), m_bottomY), true, panel);
+    m_bottomY = drawn.top() - 1 - panelGap;
 }
 
 QStringList OverlayPainter::wrapped(const QFontMetrics &metrics, const QString &text, int width)
@@ -83,42 +111,55 @@ QStringList OverlayPainter::wrapped(const QFontMetrics &metrics, const QString &
     return lines;
 }
 
-QRect OverlayPainter::drawPanel(
-    const QPoint &corner, bool fromBottom, const QStringList &text, const QColor &textColor, int maxLinesEach)
+QRect OverlayPainter::drawPanel(const QPoint &corner, bool fromBottom, const OverlayPanel &given)
 {
     const QFontMetrics metrics = m_painter.fontMetrics();
-    QStringList lines;
-    for (const QString &line : text)
-        lines << (isTwoColumns(line) ? QStringList {line}
-                                     : wrapped(metrics, line, m_bounds.width() - 2 * margin, maxLinesEach));
+    const int panelWidth = given.maxWidth > 0 ? std::min(given.maxWidth, m_bounds.width()) : m_bounds.width();
+    // Each line's pieces, with the line they came from.
+    QVector<LaidOutLine> pieces;
+    for (const QString &line : given.lines) {
+        const QStringList parts = isTwoColumns(line)
+            ? QStringList {line}
+            : wrapped(metrics, line, panelWidth - 2 * margin, given.maxLinesEach);
+        for (const QString &part : parts)
+            pieces.append({m_sourceLines, line, part, QRect()});
+        ++m_sourceLines;
+    }
     int firstColumn = 0;
-    for (const QString &line : lines)
-        if (isTwoColumns(line))
-            firstColumn = std::max(firstColumn, metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 0, 0)));
+    for (const LaidOutLine &piece : pieces)
+        if (isTwoColumns(piece.text))
+            firstColumn = std::max(firstColumn, metrics.horizontalAdvance(piece.text.section(QLatin1Char('\t'), 0, 0)));
+    const auto advance = [&](const QString &text) {
+        return isTwoColumns(text)
+            ? firstColumn + columnGap + metrics.horizontalAdvance(text.section(QLatin1Char('\t'), 1))
+            : metrics.horizontalAdvance(text);
+    };
     int width = 0;
-    for (const QString &line : lines)
-        width = std::max(width,
-            isTwoColumns(line) ? firstColumn + columnGap + metrics.horizontalAdvance(line.section(QLatin1Char('\t'), 1))
-                               : metrics.horizontalAdvance(line));
-    const QSize size(width + 2 * margin, static_cast<int>(lines.size()) * metrics.height() + 2 * margin);
+    for (const LaidOutLine &piece : pieces)
+        width = std::max(width, advance(piece.text));
+    const QSize size(width + 2 * margin, static_cast<int>(pieces.size()) * metrics.height() + 2 * margin);
     QRect panel(QPoint(0, 0), size);
     if (fromBottom)
         panel.moveBottomLeft(corner);
     else
         panel.moveTopLeft(corner);
     m_painter.fillRect(panel, panelColor);
-    m_painter.setPen(textColor);
+    m_painter.setPen(given.textColor);
     const int x = panel.left() + margin;
-    int y = panel.top() + margin + metrics.ascent();
-    for (const QString &line : lines) {
-        if (isTwoColumns(line)) {
-            m_painter.drawText(x, y, line.section(QLatin1Char('\t'), 0, 0));
-            m_painter.drawText(x + firstColumn + columnGap, y, line.section(QLatin1Char('\t'), 1));
+    int top = panel.top() + margin;
+    for (LaidOutLine &piece : pieces) {
+        const int baseline = top + metrics.ascent();
+        if (isTwoColumns(piece.text)) {
+            m_painter.drawText(x, baseline, piece.text.section(QLatin1Char('\t'), 0, 0));
+            m_painter.drawText(x + firstColumn + columnGap, baseline, piece.text.section(QLatin1Char('\t'), 1));
         } else {
-            m_painter.drawText(x, y, line);
+            m_painter.drawText(x, baseline, piece.text);
         }
-        y += metrics.height();
+        piece.rect = QRect(x, top, advance(piece.text), metrics.height());
+        m_layout.lines.append(piece);
+        top += metrics.height();
     }
+    m_layout.panels.append(panel);
     return panel;
 }
 

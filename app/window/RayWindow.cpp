@@ -132,7 +132,7 @@ void RayWindow::initializeGL()
             [ctx](const char *n) { return reinterpret_cast<rt::GlProc>(ctx->getProcAddress(n)); });
         Scene shown = motion::sceneAtTime(m_scene, m_animation.time());
         shown.camera = m_camera.camera();
-        renderer->setScene(shown);
+        renderer->setScene(shown, m_specialize);
         m_shownTime = m_animation.time();
         m_renderer = std::move(renderer);
     } catch (const std::exception &e) {
@@ -309,7 +309,7 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
         shown.camera = camera.camera();
         makeCurrent();
         try {
-            m_renderer->setScene(shown);
+            m_renderer->setScene(shown, m_specialize);
             m_renderer->restartAccumulation();
         } catch (const std::exception &e) {
             doneCurrent();
@@ -338,6 +338,17 @@ bool RayWindow::showScene(const Scene &scene, const QString &anyPath, const QStr
     renderLater();
     emit sceneShown(sceneName());
     return true;
+}
+
+void RayWindow::setSpecialized(bool specialize)
+{
+    if (specialize == m_specialize)
+        return;
+    m_specialize = specialize;
+    // A renderer made already recompiles for the scene shown; before initializeGL the
+    // first program is compiled this way.
+    if (m_renderer)
+        showScene(m_scene, m_scenePath, QString());
 }
 
 void RayWindow::loadScene(const QString &path, const QString &refusalContext)

@@ -14,7 +14,7 @@
 // motion), RayWindowKeys.cpp (the one key table, ui/KeyBindings, that also writes the
 // F1 help) and RayWindowOverlay.cpp (what the info overlay says, section by section,
 // laid out by ui/OverlayPainter). A new key is a row in bindKeys(); a new block of
-// overlay text is a section in infoLines().
+// overlay text is a section in infoPanels(), the one list paintOverlay draws.
 //
 // Rendering is progressive and governed: while the view moves, frames are traced at
 // the resolution the ResolutionGovernor says fits the frame-time budget; at rest
@@ -34,6 +34,7 @@
 #include "scene/FrameView.h"
 #include "scene/Scene.h"
 #include "ui/KeyBindings.h"
+#include "ui/OverlayPainter.h"
 #include "views/ViewColours.h"
 #include "window/AccuracyPanel.h"
 #include "window/AnimationClock.h"
@@ -109,12 +110,19 @@ public:
     // Jumps a moving scene to `seconds`, running or paused (tests, and a scrub to come).
     void setAnimationTime(double seconds);
 
-    // The info overlay (scene, timing, shader); on by default, key I toggles it.
+    // The info overlay (scene, timing, shader); on by default, key I folds it away.
     void setOverlayVisible(bool visible);
     bool isOverlayVisible() const { return m_overlayVisible; }
     bool isHelpVisible() const { return m_helpVisible; }
-    // The text of the overlay's panels as drawn (translated), for tests.
+    // The panels in the top-left corner, top to bottom, as paintOverlay draws them: the
+    // info overlay's sections (none while I has folded it away or F1 shows the help)
+    // and the accuracy panel (F2, shown with the info overlay folded too).
+    QVector<OverlayPanel> infoPanels() const;
+    // Their lines (translated), in order.
     QStringList infoLines() const;
+    // What the last paint laid out in its overlays (panels and lines, with rectangles in
+    // logical pixels): the text on screen, for tests.
+    const OverlayLayout &drawnOverlay() const { return m_drawnOverlay; }
     QStringList helpLines() const { return m_keys.helpLines(); }
     const KeyBindings &keyBindings() const { return m_keys; }
     // Whether the picture has all its passes: paintGL then shows it without tracing.
@@ -142,6 +150,12 @@ public:
     // The settings shown: the scene's render settings and light samples, the resolution divisor.
     QualitySettings quality() const;
     void setQuality(const QualitySettings &quality);
+
+    // false: every shader effect compiled in, whatever the scene uses (--no-specialize,
+    // the baseline the specialised shader is measured against; the same picture).
+    // Applies to the scene shown and every scene after it.
+    void setSpecialized(bool specialize);
+    bool isSpecialized() const { return m_specialize; }
 
     // Where key P saves screenshots; the current folder by default.
     void setScreenshotFolder(const QString &folder) { m_screenshotFolder = folder; }
@@ -250,6 +264,7 @@ private:
     KeyBindings m_keys; // every key, and the F1 help
     OrbitCamera m_camera;
     bool m_sceneChanged = true, m_cameraChanged = true;
+    bool m_specialize = true;
     SceneWatcher m_watcher;
     BackgroundSceneLoader m_loader; // hot reloads and scene browsing, off the UI thread
     ResolutionGovernor m_governor;
@@ -270,6 +285,7 @@ private:
     QElapsedTimer m_sinceCameraChange;
 
     bool m_overlayVisible = true, m_helpVisible = false;
+    OverlayLayout m_drawnOverlay;
     QString m_error, m_message;
     bool m_glFailed = false; // no renderer could be made: nothing is traced
     QBasicTimer m_messageTimer;

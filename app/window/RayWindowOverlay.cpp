@@ -21,6 +21,10 @@ namespace {
 
 // Lines a scene's description may wrap to on screen (infoLines() has it whole).
 constexpr int descriptionLines = 3;
+// The info panels' widest, in logical pixels: in a 640x480 window the default lines
+// cover at most a third of the picture (tests/test_ray_window_overlay), the right of it
+// stays clear.
+constexpr int infoPanelWidth = 480;
 // The accuracy panel's text, apart from the info overlay's white (tests look for it).
 const QColor accuracyTextColour(255, 230, 140);
 
@@ -69,29 +73,48 @@ QStringList RayWindow::settingsSection() const
             .arg(render.shading == Shading::Phong ? tr("Phong only") : tr("ray tracing"))
             .arg(render.maxDepth)
             .arg(render.samplesPerPixel),
-        tr("shader: %1").arg(features.join(QLatin1Char(' '))),
+        (m_specialize ? tr("shader: %1") : tr("shader, every effect (--no-specialize): %1"))
+            .arg(features.join(QLatin1Char(' '))),
     };
 }
 
-// A moving scene's clock (Space pauses it); a still scene says so.
+// A moving scene's clock (Space pauses it); nothing for a still scene.
 QStringList RayWindow::animationSection() const
 {
     if (!isAnimated())
-        return {tr("still scene")};
+        return {};
     return {tr("t = %1 s, %2 (Space)")
                 .arg(m_animation.time(), 0, 'f', 3)
                 .arg(m_animation.isPaused() ? tr("paused") : tr("running"))};
 }
 
-// The panels paintOverlay draws, in its order.
+QVector<OverlayPanel> RayWindow::infoPanels() const
+{
+    QVector<OverlayPanel> panels;
+    if (m_helpVisible)
+        return panels;
+    if (m_overlayVisible) {
+        panels.append({gallerySection(), Qt::white, descriptionLines, infoPanelWidth});
+        panels.append({frameSection() + settingsSection() + animationSection() + viewSection() + splitSection()
+                + QStringList {tr("F1 help")},
+            Qt::white, 0, infoPanelWidth});
+    }
+    // The accuracy panel has its own key (F2): it shows with the info overlay folded too.
+    panels.append({accuracySection(), accuracyTextColour, 0, 0});
+    return panels;
+}
+
 QStringList RayWindow::infoLines() const
 {
-    return gallerySection() + frameSection() + settingsSection() + animationSection() + accuracySection()
-        + viewSection() + splitSection() + QStringList {tr("F1 help")};
+    QStringList lines;
+    for (const OverlayPanel &panel : infoPanels())
+        lines << panel.lines;
+    return lines;
 }
 
 void RayWindow::paintOverlay()
 {
+    m_drawnOverlay = {};
     if (!m_overlayVisible && !m_helpVisible && !m_accuracyVisible && m_error.isEmpty() && m_message.isEmpty())
         return;
     // The renderer uploads tightly packed images (unpack alignment 1); QPainter's glyph
@@ -101,20 +124,16 @@ void RayWindow::paintOverlay()
     QPainter painter(this);
     OverlayPainter overlay(painter, QRect(QPoint(0, 0), size()).adjusted(8, 8, -8, -8));
     if (m_helpVisible)
-        overlay.addTop(helpLines());
-    else if (m_overlayVisible) {
-        overlay.addTop(gallerySection(), Qt::white, descriptionLines);
-        overlay.addTop(frameSection() + settingsSection() + animationSection() + QStringList {tr("F1 help")});
-    }
-    // The accuracy panel has its own key (F2): it shows with the info overlay off too.
-    if (!m_helpVisible)
-        overlay.addTop(accuracySection(), accuracyTextColour);
+        overlay.addTop({helpLines()});
+    for (const OverlayPanel &panel : infoPanels())
+        overlay.addTop(panel);
     QStringList bottom;
     if (!m_message.isEmpty())
         bottom << m_message;
     if (!m_error.isEmpty())
         bottom << m_error.split(QLatin1Char('\n'));
-    overlay.addBottom(bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100));
+    overlay.addBottom({bottom, m_error.isEmpty() ? QColor(Qt::white) : QColor(255, 110, 100)});
+    m_drawnOverlay = overlay.layout();
     if (m_overlayVisible && !m_helpVisible)
         paintHeatmapLegend(painter);
 }

@@ -60,7 +60,7 @@ void RayWindow::traceSplitPass(int renderWidth, int renderHeight)
         Scene phong = m_scene;
         phong.render.shading = Shading::Phong;
         phong.camera = m_camera.camera();
-        m_phongRenderer->setScene(phong);
+        m_phongRenderer->setScene(phong, m_specialize);
         m_phongStale = false;
     } else if (m_renderer->accumulatedPasses() == 0) {
         // The ray-traced side starts again (a new camera): so does this one.
