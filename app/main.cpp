@@ -76,5 +76,5 @@ int main(int argc, char **argv)
     }
     if (!hasDisplay())
         return renderWithoutDisplay(options);
-    return rt::runWindow({options.scenePath, options.language}, argc, argv);
+    return rt::runWindow({options.scenePath, options.language, options.specialize}, argc, argv);
 }

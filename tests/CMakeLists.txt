@@ -66,6 +66,10 @@ rt_add_test(test_moving_scene_render SOURCES test_moving_scene_render.cpp
 rt_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli raytrace)
 target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+# Every (mode, option) pair of --help against the mode table (app/cli/CliModes.h)
+rt_add_test(test_cli_modes SOURCES test_cli_modes.cpp LIBS rt_cli)
+add_dependencies(test_cli_modes raytrace)
+target_compile_definitions(test_cli_modes PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
 # --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
 rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)

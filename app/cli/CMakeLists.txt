@@ -1,3 +1,3 @@
-add_library(rt_cli STATIC CommandLine.cpp FramePattern.cpp RenderCommands.cpp)
+add_library(rt_cli STATIC CliModes.cpp CommandLine.cpp FramePattern.cpp RenderCommands.cpp)
 target_include_directories(rt_cli PUBLIC ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt_cli PUBLIC rt_gl rt_context rt_reference rt_views rt_scene rt_motion rt_image rt_program Qt5::Core PRIVATE rt_ui rt_warnings)

@@ -1,5 +1,6 @@
 #include "cli/CommandLine.h"
 
+#include "cli/CliModes.h"
 #include "cli/FramePattern.h"
 #include "image/ImageFile.h"
 #include "scene/BuiltinScene.h"
@@ -91,14 +92,79 @@ struct Parser {
     Parser()
     {
         parser.setApplicationDescription(QStringLiteral("GLSL ray tracer of balls, planes and boxes in a skybox."));
-        parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view,
-            effectsOff, camera, help, version});
-        parser.addOptions({time, sequence});
-        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, mesh, triangles, ballField});
-        parser.addPositionalArgument(
-            QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
+        parser.addOptions(all());
+        parser.addPositionalArgument(QStringLiteral("SCENE"),
+            QStringLiteral("Scene to open in the window (default: the built-in scene); --bench: the scenes to sweep."));
+    }
+
+    // Every option, in the order --help lists them.
+    QList<QCommandLineOption> all() const
+    {
+        return {render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view, effectsOff,
+            camera, help, version, time, sequence, bench, out, rounds, knobs, scaling, counts, noPovRay, mesh,
+            triangles, ballField};
+    }
+
+    bool isSet(const std::string &longName) const { return parser.isSet(QString::fromStdString(longName)); }
+
+    // The option of that long name; the mode table names only options that exist.
+    QCommandLineOption option(const std::string &longName) const
+    {
+        for (const QCommandLineOption &option : all())
+            if (option.names().last().toStdString() == longName)
+                return option;
+        throw std::logic_error("the mode table names an option raytrace does not have: " + longName);
     }
 };
+
+// An option as messages name it: "--threads", "-o/--output".
+std::string displayName(const QCommandLineOption &option)
+{
+    QStringList names;
+    for (const QString &name : option.names())
+        names << (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
+    return names.join(QLatin1Char('/')).toStdString();
+}
+
+std::string longName(const QCommandLineOption &option)
+{
+    return option.names().last().toStdString();
+}
+
+// The modes that take option, for the message that refuses it elsewhere.
+std::string modesTaking(const std::string &option)
+{
+    std::string names;
+    for (const CliMode &mode : cliModes())
+        if (mode.takes(option))
+            names += (names.empty() ? "" : ", ") + mode.name;
+    return names;
+}
+
+// Refuses every option given that mode does not take (cli/CliModes.h), those that
+// choose another mode first: "--render is not used with --bench" says more than the
+// first of --render's own options would.
+void refuseOptionsNotTaken(const Parser &p, const CliMode &mode)
+{
+    const QList<QCommandLineOption> options = p.all();
+    for (const bool selectors : {true, false})
+        for (const QCommandLineOption &option : options) {
+            const std::string name = longName(option);
+            if (isModeSelector(name) != selectors || !p.isSet(name) || mode.takes(name))
+                continue;
+            // Where it is used, unless that is only the mode it chooses ("--render").
+            const std::string elsewhere = modesTaking(name);
+            const bool sayWhere = !elsewhere.empty() && elsewhere != "--" + name;
+            throw UsageError(displayName(option) + " is not used with " + mode.name
+                + (sayWhere ? "; it is used with " + elsewhere : std::string()));
+        }
+    const QStringList scenes = p.parser.positionalArguments();
+    if (mode.maxScenes == 0 && !scenes.isEmpty())
+        throw UsageError(
+            "unexpected argument \"" + scenes.first().toStdString() + "\": " + mode.name + " takes no SCENE after it");
+    if (mode.maxScenes == 1 && scenes.size() > 1)
+        throw UsageError("the window opens one scene, got " + std::to_string(scenes.size()));
+}
 
 // The most spheres --counts and --ball-field generate: a scene file of about 7 MB.
 constexpr int maxGeneratedSpheres = 100000;
@@ -188,13 +254,10 @@ Backend parseBackendOption(const QString &text)
     return *backend;
 }
 
-// --bench --scaling [--counts LIST] [--no-povray]: generated scenes, no SCENE, no knobs.
+// --bench --scaling [--counts LIST] [--no-povray]: generated scenes (no SCENE, no knobs:
+// the mode table refuses them).
 void parseScaling(const Parser &p, CliOptions &options)
 {
-    if (!options.benchScenes.empty())
-        throw UsageError("--scaling generates its scenes and takes no SCENE");
-    if (p.parser.isSet(p.knobs))
-        throw UsageError("--knobs does not apply to --scaling");
     options.width = 640;
     options.height = 480;
     options.povRay = !p.parser.isSet(p.noPovRay);
@@ -207,14 +270,9 @@ void parseScaling(const Parser &p, CliOptions &options)
     }
 }
 
-// --bench --mesh [--triangles N] [--no-povray]: a generated scene, no SCENE, no knobs.
+// --bench --mesh [--triangles N] [--no-povray]: a generated scene (no SCENE, no knobs).
 void parseMesh(const Parser &p, CliOptions &options)
 {
-    if (!options.benchScenes.empty())
-        throw UsageError("--mesh generates its scene and takes no SCENE");
-    for (const auto *other : {&p.knobs, &p.scaling, &p.counts})
-        if (p.parser.isSet(*other))
-            throw UsageError("--" + other->names().last().toStdString() + " does not apply to --mesh");
     options.width = 640;
     options.height = 480;
     options.povRay = !p.parser.isSet(p.noPovRay);
@@ -225,12 +283,6 @@ void parseMesh(const Parser &p, CliOptions &options)
 // --ball-field N -o OUT.json
 CliOptions parseBallField(const Parser &p)
 {
-    for (const auto *other : {&p.render, &p.reference, &p.size, &p.backend, &p.frames, &p.stats, &p.noSpecialize,
-             &p.threads, &p.scaling, &p.counts, &p.noPovRay})
-        if (p.parser.isSet(*other))
-            throw UsageError("--" + other->names().last().toStdString() + " does not apply to --ball-field");
-    if (!p.parser.positionalArguments().isEmpty())
-        throw UsageError("unexpected argument \"" + p.parser.positionalArguments().first().toStdString() + "\"");
     CliOptions options;
     options.mode = CliOptions::Mode::BallField;
     options.ballFieldBalls = positiveInt(p.parser.value(p.ballField), "ball-field", maxGeneratedSpheres);
@@ -240,33 +292,22 @@ CliOptions parseBallField(const Parser &p)
     return options;
 }
 
-// --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa].
-// The knob names are checked by the bench itself, which knows them.
-CliOptions parseBench(const Parser &p)
+// --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa],
+// --bench --scaling and --bench --mesh. The knob names are checked by the bench itself,
+// which knows them.
+CliOptions parseBench(const Parser &p, const CliMode &mode)
 {
-    for (const auto *excluded : {&p.render, &p.reference})
-        if (p.parser.isSet(*excluded))
-            throw UsageError("--bench and --" + excluded->names().last().toStdString() + " exclude each other");
-    for (const auto *notBench : {&p.output, &p.frames, &p.stats, &p.noSpecialize, &p.threads, &p.lang, &p.view,
-             &p.effectsOff, &p.camera, &p.time, &p.sequence})
-        if (p.parser.isSet(*notBench))
-            throw UsageError("--" + notBench->names().last().toStdString() + " does not apply to --bench");
     CliOptions options;
     options.mode = CliOptions::Mode::Bench;
     for (const QString &scene : p.parser.positionalArguments())
         options.benchScenes.push_back(scene.toStdString());
-    options.benchScaling = p.parser.isSet(p.scaling);
-    options.benchMesh = p.parser.isSet(p.mesh);
-    if (!options.benchMesh && p.parser.isSet(p.triangles))
-        throw UsageError("--triangles needs --mesh");
+    options.benchScaling = mode.kind == CliMode::Kind::BenchScaling;
+    options.benchMesh = mode.kind == CliMode::Kind::BenchMesh;
     if (options.benchMesh) {
         parseMesh(p, options);
     } else if (options.benchScaling) {
         parseScaling(p, options);
     } else {
-        for (const auto *scalingOnly : {&p.counts, &p.noPovRay})
-            if (p.parser.isSet(*scalingOnly))
-                throw UsageError("--" + scalingOnly->names().last().toStdString() + " needs --scaling");
         if (options.benchScenes.empty())
             throw UsageError("--bench needs at least one SCENE");
         options.width = 320;
@@ -292,95 +333,29 @@ CliOptions parseBench(const Parser &p)
     return options;
 }
 
-} // namespace
-
-std::string usageText()
+// raytrace [SCENE] [--lang zh_CN|en] [--no-specialize]
+CliOptions parseWindow(const Parser &p)
 {
-    // helpText() reads the program name from the QCoreApplication, which must exist.
-    int argc = 1;
-    char name[] = "raytrace";
-    char *argv[] = {name, nullptr};
-    const bool needsApplication = QCoreApplication::instance() == nullptr;
-    std::unique_ptr<QCoreApplication> application(needsApplication ? new QCoreApplication(argc, argv) : nullptr);
-    Parser p;
-    // Where the bundled data was found, and the sample scenes there (the N key's list).
-    std::string text = p.parser.helpText().toStdString();
-    text += "\nSample scenes (" + sampleSceneDir() + "):\n";
-    const QDir scenes(QString::fromStdString(sampleSceneDir()));
-    for (const QString &name : scenes.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
-        text += "  " + name.toStdString() + "\n";
-    text += "Bundled skyboxes (" + bundledSkyboxRoot() + "):";
-    for (const std::string &name : bundledSkyboxNames())
-        text += " " + name;
-    return text + "\n";
-}
-
-int sequenceFrameCount(double fps, double duration)
-{
-    // ceil(fps * duration) counts k < fps * duration, but for rounding of the product:
-    // the last k is checked against the times themselves.
-    auto frames = static_cast<long long>(std::ceil(fps * duration));
-    while (frames > 1 && static_cast<double>(frames - 1) / fps >= duration)
-        --frames;
-    while (static_cast<double>(frames) / fps < duration)
-        ++frames;
-    return static_cast<int>(std::min<long long>(frames, std::numeric_limits<int>::max()));
-}
-
-CliOptions parseCommandLine(const QStringList &arguments)
-{
-    Parser p;
-    if (!p.parser.parse(joinSequenceValues(arguments)))
-        throw UsageError(p.parser.errorText().toStdString());
     CliOptions options;
-    if (p.parser.isSet(p.help)) {
-        options.mode = CliOptions::Mode::Help;
-        return options;
-    }
-    if (p.parser.isSet(p.version)) {
-        options.mode = CliOptions::Mode::Version;
-        return options;
-    }
-    if (p.parser.isSet(p.bench) && p.parser.isSet(p.ballField))
-        throw UsageError("--bench and --ball-field exclude each other");
-    if (p.parser.isSet(p.bench))
-        return parseBench(p);
-    if (p.parser.isSet(p.ballField))
-        return parseBallField(p);
-    for (const auto *benchOnly :
-        {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay, &p.mesh, &p.triangles})
-        if (p.parser.isSet(*benchOnly))
-            throw UsageError("--" + benchOnly->names().last().toStdString() + " needs --bench");
-    const bool render = p.parser.isSet(p.render), reference = p.parser.isSet(p.reference);
-    if (render && reference)
-        throw UsageError("--render and --reference exclude each other");
+    options.mode = CliOptions::Mode::Window;
     const QStringList positional = p.parser.positionalArguments();
-
-    if (!render && !reference) {
-        for (const auto *headlessOnly : {&p.output, &p.size, &p.backend, &p.frames, &p.stats, &p.view, &p.effectsOff,
-                 &p.camera, &p.time, &p.sequence})
-            if (p.parser.isSet(*headlessOnly))
-                throw UsageError("--" + headlessOnly->names().last().toStdString() + " needs --render or --reference");
-        if (positional.size() > 1)
-            throw UsageError("the window opens one scene, got " + std::to_string(positional.size()));
-        options.mode = CliOptions::Mode::Window;
-        options.scenePath = positional.isEmpty() ? std::string() : positional.first().toStdString();
-        options.specialize = !p.parser.isSet(p.noSpecialize);
-        if (p.parser.isSet(p.lang)) {
-            const QString language = p.parser.value(p.lang);
-            if (!isUiLanguage(language))
-                throw UsageError("--lang is zh_CN or en, got \"" + language.toStdString() + "\"");
-            options.language = language.toStdString();
-        }
-        return options;
+    options.scenePath = positional.isEmpty() ? std::string() : positional.first().toStdString();
+    options.specialize = !p.parser.isSet(p.noSpecialize);
+    if (p.parser.isSet(p.lang)) {
+        const QString language = p.parser.value(p.lang);
+        if (!isUiLanguage(language))
+            throw UsageError("--lang is zh_CN or en, got \"" + language.toStdString() + "\"");
+        options.language = language.toStdString();
     }
-    if (p.parser.isSet(p.lang))
-        throw UsageError("--lang is the window's language; --render and --reference write no text");
+    return options;
+}
 
+// --render SCENE and --reference SCENE: -o OUT --size WxH and what to trace.
+CliOptions parseTracer(const Parser &p, bool render)
+{
+    CliOptions options;
     options.mode = render ? CliOptions::Mode::Render : CliOptions::Mode::Reference;
     options.scenePath = p.parser.value(render ? p.render : p.reference).toStdString();
-    if (!positional.isEmpty())
-        throw UsageError("unexpected argument \"" + positional.first().toStdString() + "\"");
     if (!p.parser.isSet(p.output))
         throw UsageError("-o OUT is required with --render and --reference");
     options.outputPath = p.parser.value(p.output).toStdString();
@@ -394,11 +369,8 @@ CliOptions parseCommandLine(const QStringList &arguments)
         options.frames = positiveInt(p.parser.value(p.frames), "frames", 100000);
     options.stats = p.parser.isSet(p.stats);
     options.specialize = !p.parser.isSet(p.noSpecialize);
-    if (p.parser.isSet(p.backend)) {
-        if (reference)
-            throw UsageError("--backend applies to --render; the reference tracer runs on the CPU");
+    if (p.parser.isSet(p.backend))
         options.backend = parseBackendOption(p.parser.value(p.backend));
-    }
     if (p.parser.isSet(p.view)) {
         const std::string name = p.parser.value(p.view).toStdString();
         const std::optional<FrameView> view = frameViewFromName(name);
@@ -428,6 +400,91 @@ CliOptions parseCommandLine(const QStringList &arguments)
             throw UsageError("--threads needs a whole number from 0 to 256");
     }
     return options;
+}
+
+} // namespace
+
+std::string usageText()
+{
+    // helpText() reads the program name from the QCoreApplication, which must exist.
+    int argc = 1;
+    char name[] = "raytrace";
+    char *argv[] = {name, nullptr};
+    const bool needsApplication = QCoreApplication::instance() == nullptr;
+    std::unique_ptr<QCoreApplication> application(needsApplication ? new QCoreApplication(argc, argv) : nullptr);
+    Parser p;
+    // Where the bundled data was found, and the sample scenes there (the N key's list).
+    std::string text = p.parser.helpText().toStdString();
+    // The mode table (cli/CliModes.h): any other option is refused in that mode.
+    text += "\nModes and the options each takes:\n";
+    for (const CliMode &mode : cliModes()) {
+        text += "  " + mode.synopsis + "\n";
+        // Its other options, wrapped at 80 columns.
+        std::string line;
+        for (const std::string &option : mode.options) {
+            if (std::find(mode.selectors.begin(), mode.selectors.end(), option) != mode.selectors.end())
+                continue;
+            const std::string name = displayName(p.option(option));
+            if (!line.empty() && line.size() + 1 + name.size() > 80) {
+                text += line + "\n";
+                line.clear();
+            }
+            line += (line.empty() ? "      " : " ") + name;
+        }
+        if (!line.empty())
+            text += line + "\n";
+    }
+    text += "\nSample scenes (" + sampleSceneDir() + "):\n";
+    const QDir scenes(QString::fromStdString(sampleSceneDir()));
+    for (const QString &name : scenes.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        text += "  " + name.toStdString() + "\n";
+    text += "Bundled skyboxes (" + bundledSkyboxRoot() + "):";
+    for (const std::string &name : bundledSkyboxNames())
+        text += " " + name;
+    return text + "\n";
+}
+
+int sequenceFrameCount(double fps, double duration)
+{
+    // ceil(fps * duration) counts k < fps * duration, but for rounding of the product:
+    // the last k is checked against the times themselves.
+    auto frames = static_cast<long long>(std::ceil(fps * duration));
+    while (frames > 1 && static_cast<double>(frames - 1) / fps >= duration)
+        --frames;
+    while (static_cast<double>(frames) / fps < duration)
+        ++frames;
+    return static_cast<int>(std::min<long long>(frames, std::numeric_limits<int>::max()));
+}
+
+CliOptions parseCommandLine(const QStringList &arguments)
+{
+    Parser p;
+    if (!p.parser.parse(joinSequenceValues(arguments)))
+        throw UsageError(p.parser.errorText().toStdString());
+    const CliMode &mode = chooseCliMode([&p](const std::string &name) { return p.isSet(name); });
+    refuseOptionsNotTaken(p, mode);
+    CliOptions options;
+    switch (mode.kind) {
+    case CliMode::Kind::Help:
+        options.mode = CliOptions::Mode::Help;
+        return options;
+    case CliMode::Kind::Version:
+        options.mode = CliOptions::Mode::Version;
+        return options;
+    case CliMode::Kind::Bench:
+    case CliMode::Kind::BenchScaling:
+    case CliMode::Kind::BenchMesh:
+        return parseBench(p, mode);
+    case CliMode::Kind::BallField:
+        return parseBallField(p);
+    case CliMode::Kind::Render:
+        return parseTracer(p, true);
+    case CliMode::Kind::Reference:
+        return parseTracer(p, false);
+    case CliMode::Kind::Window:
+        break;
+    }
+    return parseWindow(p);
 }
 
 } // namespace rt

@@ -42,6 +42,7 @@ int runWindow(const WindowOptions &options, int argc, char **argv)
         return 1;
     }
     RayWindow window(scene, QString::fromStdString(options.scenePath));
+    window.setSpecialized(options.specialize);
     window.resize(640, 480);
     window.show();
     return QGuiApplication::exec();

@@ -10,6 +10,7 @@ namespace rt {
 struct WindowOptions {
     std::string scenePath; // empty: the built-in scene
     std::string language; // --lang: "zh_CN", "en", or empty for the system locale's
+    bool specialize = true; // --no-specialize: every shader effect compiled in
 };
 
 // Creates the QGuiApplication, opens the RayWindow on options.scenePath (the built-in
