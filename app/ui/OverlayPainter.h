@@ -79,7 +79,7 @@ public:
 
 private:
     // Lays out and draws one panel with its top-left (or bottom-left) at corner.
-    QRect drawPanel(const QPoint &corner, bool fromBottom, const OverlayPanel &panel);
+    QRect drawPanel(const QPoint &corner, bool fromBottom, const OverlayPanel &given);
 
     QPainter &m_painter;
     QRect m_bounds;
