@@ -71,6 +71,10 @@ rt_add_test(test_moving_scene_render SOURCES test_moving_scene_render.cpp
 rt_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli raytrace)
 target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+# Every (mode, option) pair of --help against the mode table (app/cli/CliModes.h)
+rt_add_test(test_cli_modes SOURCES test_cli_modes.cpp LIBS rt_cli)
+add_dependencies(test_cli_modes raytrace)
+target_compile_definitions(test_cli_modes PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
 # --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
 rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
@@ -153,6 +157,15 @@ foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
 endforeach()
+
+# --- the RayWindow's info overlay as drawn (what the painter laid out, and the pixels),
+# under Xvfb at scale 1 (a budget of a 640x480 window); its own display search from 190 up.
+add_executable(test_ray_window_overlay test_ray_window_overlay.cpp)
+target_link_libraries(test_ray_window_overlay PRIVATE rt_test_support rt_warnings rt_window)
+add_test(NAME test_ray_window_overlay
+  COMMAND xvfb-run -a -n 190 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_ray_window_overlay>)
+set_tests_properties(test_ray_window_overlay PROPERTIES TIMEOUT 400
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_ray_window_overlay")
 
 # --- the RayWindow on a moving scene (app/window with app/motion), under Xvfb at scale 1;
 # its own display search from 180 up. It runs raytrace --render --time for its reference.

@@ -144,16 +144,17 @@ private slots:
                                  << QStringLiteral("wants X,Y");
         QTest::newRow("negative") << QStringList {QStringLiteral("--explain=-3,4")} << QStringLiteral("wants X,Y");
         QTest::newRow("two scenes") << QStringList {QStringLiteral("--explain"), QStringLiteral("1,1"), glassBall(),
-            glassBall()} << QStringLiteral("one scene");
+            glassBall()} << QStringLiteral("takes one SCENE");
         QTest::newRow("with --render") << QStringList {QStringLiteral("--explain"), QStringLiteral("1,1"),
             QStringLiteral("--render"), glassBall()}
-                                       << QStringLiteral("exclude each other");
+                                       << QStringLiteral("--render is not used with --explain");
         QTest::newRow("with -o") << QStringList {QStringLiteral("--explain"), QStringLiteral("1,1"),
             QStringLiteral("-o"), QStringLiteral("x.png")}
-                                 << QStringLiteral("does not apply to --explain");
-        QTest::newRow("--json alone") << QStringList {QStringLiteral("--json")} << QStringLiteral("needs --explain");
+                                 << QStringLiteral("is not used with --explain");
+        QTest::newRow("--json alone") << QStringList {QStringLiteral("--json")}
+                                      << QStringLiteral("it is used with --explain");
         QTest::newRow("--ray-tree alone") << QStringList {QStringLiteral("--ray-tree"), QStringLiteral("1,1")}
-                                          << QStringLiteral("needs --render or --reference");
+                                          << QStringLiteral("it is used with --render, --reference");
         QTest::newRow("--ray-tree outside") << QStringList {QStringLiteral("--reference"), glassBall(),
             QStringLiteral("-o"), output("x.png"), QStringLiteral("--size"), size, QStringLiteral("--ray-tree"),
             QStringLiteral("64,0")} << QStringLiteral("outside the 64x48 image");
