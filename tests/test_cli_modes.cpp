@@ -167,6 +167,8 @@ bool parsedAs(const CliOptions &options, CliMode::Kind kind)
         return options.mode == Mode::Bench && options.benchMesh;
     case CliMode::Kind::BallField:
         return options.mode == Mode::BallField;
+    case CliMode::Kind::Explain:
+        return options.mode == Mode::Explain;
     case CliMode::Kind::Help:
         return options.mode == Mode::Help;
     case CliMode::Kind::Version:

@@ -83,7 +83,8 @@ private slots:
         for (const auto &state : states) {
             state.enter();
             convergeAndRepaint();
-            const QStringList drawn = m_window->drawnOverlay().sourceLines();
+            // The top panels: a message (the view just chosen) may still show at the bottom.
+            const QStringList drawn = m_window->drawnOverlay().topSourceLines();
             qInfo("%s: %d lines drawn:\n%s", state.state, static_cast<int>(drawn.size()), qPrintable(joined(drawn)));
             const QStringList composed = m_window->infoLines();
             if (drawn != composed)
@@ -148,7 +149,7 @@ private slots:
         QTest::keyClick(m_window.get(), Qt::Key_I);
         convergeAndRepaint();
         QVERIFY(m_window->isOverlayVisible());
-        QCOMPARE(m_window->drawnOverlay().sourceLines(), m_window->infoLines());
+        QCOMPARE(m_window->drawnOverlay().topSourceLines(), m_window->infoLines());
     }
 
     void textIsDrawnWhereTheLayoutSaysIt()
@@ -181,7 +182,8 @@ private slots:
                 qWarning("line \"%s\" at %d,%d %dx%d: %d text pixels", qPrintable(line.text), line.rect.x(),
                     line.rect.y(), line.rect.width(), line.rect.height(), count);
             QVERIFY2(count >= line.text.trimmed().size(), qPrintable(line.text));
-            QVERIFY2(info.copy(line.rect) != plain.copy(line.rect), qPrintable(line.text));
+            // A message at the bottom shows with the info overlay folded too.
+            QVERIFY2(line.bottom || info.copy(line.rect) != plain.copy(line.rect), qPrintable(line.text));
         }
         int stray = 0;
         for (const QRect &panel : layout.panels)

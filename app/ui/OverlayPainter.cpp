@@ -20,16 +20,32 @@ bool isTwoColumns(const QString &line)
 
 } // namespace
 
-QStringList OverlayLayout::sourceLines() const
+namespace {
+
+QStringList sourceLinesOf(const QVector<LaidOutLine> &lines, bool includeBottom)
 {
     QStringList sources;
     int last = -1;
     for (const LaidOutLine &line : lines) {
+        if (line.bottom && !includeBottom)
+            continue;
         if (line.sourceLine != last)
             sources << line.source;
         last = line.sourceLine;
     }
     return sources;
+}
+
+} // namespace
+
+QStringList OverlayLayout::sourceLines() const
+{
+    return sourceLinesOf(lines, true);
+}
+
+QStringList OverlayLayout::topSourceLines() const
+{
+    return sourceLinesOf(lines, false);
 }
 
 QStringList OverlayLayout::drawnText() const
@@ -122,7 +138,7 @@ QRect OverlayPainter::drawPanel(const QPoint &corner, bool fromBottom, const Ove
             ? QStringList {line}
             : wrapped(metrics, line, panelWidth - 2 * margin, given.maxLinesEach);
         for (const QString &part : parts)
-            pieces.append({m_sourceLines, line, part, QRect()});
+            pieces.append({m_sourceLines, line, part, QRect(), fromBottom});
         ++m_sourceLines;
     }
     int firstColumn = 0;

@@ -40,6 +40,7 @@ struct LaidOutLine {
     QString source; // that line as given
     QString text; // what was drawn of it here (a two-column line keeps its tab)
     QRect rect; // where: the text's advance by the font's height, in logical pixels
+    bool bottom = false; // in a panel stacked from the bottom (the window's messages)
 };
 
 // What an OverlayPainter drew, in the order it drew it.
@@ -49,6 +50,8 @@ struct OverlayLayout {
 
     // The lines given to the painter that were drawn, each once, in order.
     QStringList sourceLines() const;
+    // The same, of the panels stacked from the top only (without the messages).
+    QStringList topSourceLines() const;
     // The drawn pieces, in order.
     QStringList drawnText() const;
     // The panels' area in logical pixels (they do not overlap).

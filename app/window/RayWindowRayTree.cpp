@@ -81,7 +81,10 @@ void RayWindow::paintRayTree()
         return;
     const int left = static_cast<int>(width() * (1.0 - panelWidthShare));
     OverlayPainter panel(painter, QRect(QPoint(left, 0), QPoint(width(), height())).adjusted(8, 8, -8, -8));
-    panel.addTop(m_rayTree.panelLines(), panelTextColour);
+    OverlayPanel rays;
+    rays.lines = m_rayTree.panelLines();
+    rays.textColor = panelTextColour;
+    panel.addTop(rays);
 }
 
 } // namespace rt
