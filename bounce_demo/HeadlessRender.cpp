@@ -14,7 +14,7 @@ Image renderOffscreen(const FixedFunctionGl &gl, int width, int height, const st
 
 Image renderFrame(const FrameRequest &request)
 {
-    const auto context = createHeadlessContext(request.backend, GlProfile::Compatibility45);
+    const auto context = createHeadlessContext(request.backend, GlProfile::Compatibility);
     const FixedFunctionGl gl(context->resolver());
     BounceScene scene(request.scene);
     scene.TimerFunc(request.time);

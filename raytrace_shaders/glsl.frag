@@ -51,7 +51,14 @@
 // compile-time index is one load, at a per-lane index a gather. So what a scene does not
 // use is compiled out (app/shader/ShaderFeatures) rather than branched around.
 
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;
+// What the host must know of each pixel's draw, read back and counted by app/gl/RayRenderer
+// after each draw: an integer render target, since OpenGL 4.1 has no atomic counters.
+// Integer targets are never blended, so every draw writes its own flags.
+layout(location = 1) out uint pixel_flags;
+const uint FLAG_QUEUE_OVERFLOWED = 1u; // a ray the scene's queue_size had room for found none among QMAX
+const uint FLAG_LOOP_CUT = 2u;         // llvmpipe's loop budget cut the pixel short (loop_budget.glsl)
+const int FLAG_QUEUE_PEAK_SHIFT = 2;   // bits 2 .. 7: queue_peak_flags() (ray_queue.glsl)
 
 // The primary ray of pixel (i, j) (j = 0 the top row) through sub-pixel offset o.
 vec3 primary_direction(vec2 pixel, vec2 o)
@@ -215,9 +222,12 @@ void main()
     // llvmpipe also runs this shader for lanes that no pixel shows, helper invocations in
     // GLSL's words: their buffer loads read zeros, but their loops run as long as a real
     // pixel's would, and with the lanes of real pixels (docs/performance.md, "Triangles").
-    // They trace nothing: no pixel shows their colour.
-    if (gl_HelperInvocation) {
+    // They trace nothing: no pixel shows their colour. The full-screen triangle covers the
+    // whole viewport, so its only helpers are the lanes of a 2x2 quad that stick out past
+    // an odd width or height, outside the image (gl_HelperInvocation is GLSL 4.50's).
+    if (any(greaterThanEqual(gl_FragCoord.xy, image_size))) {
         frag_color = vec4(0.0);
+        pixel_flags = 0u;
         return;
     }
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG)
@@ -247,11 +257,10 @@ void main()
 #ifdef VIEW_HEATMAP
     frag_color = vec4(float(view_queue_rays), float(view_shadow_rays), float(view_queue_rays + view_shadow_rays), 1.0);
 #endif
+    pixel_flags = loop_cut ? FLAG_LOOP_CUT : 0u;
 #if defined(FEATURE_TRANSPORT) && !defined(SHADING_PHONG) && !defined(VIEW_OF_PRIMARY_HIT)
     if (queue_overflowed)
-        atomicCounterIncrement(queue_overflows);
-    count_queue_peak();
+        pixel_flags |= FLAG_QUEUE_OVERFLOWED;
+    pixel_flags |= queue_peak_flags() << FLAG_QUEUE_PEAK_SHIFT;
 #endif
-    if (loop_cut)
-        atomicCounterIncrement(loop_cuts);
 }

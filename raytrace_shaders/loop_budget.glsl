@@ -4,9 +4,8 @@
 // later rays are then cut short: a wrong picture, not a slow one. So each loop whose end
 // can be told from its state (a walk that has not reached the end, a queue not empty, a
 // sample or light-sample loop short of its count) sets loop_cut when it stops early, and
-// the pixel counts in loop_cuts; app/gl/RayRenderer then traces the pass again with the
+// the pixel says so in glsl.frag's pixel_flags; app/gl/RayRenderer then traces the pass again with the
 // pixel's samples split over more draws (sample_first, sample_count), and says so where
-// even one sample a draw is cut. No real GPU has such a budget: there the count stays 0.
+// even one sample a draw is cut. No real GPU has such a budget: there no pixel says so.
 
-layout(binding = 0, offset = 4) uniform atomic_uint loop_cuts;
 bool loop_cut;

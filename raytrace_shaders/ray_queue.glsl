@@ -5,14 +5,11 @@
 // scene's queue_size (the contract's capacity), because the queue's cost grows with its
 // entries. The host (app/gl/RayRenderer) traces a feature set's first frame with
 // queue_size entries (at most 16: ShaderFeatures' firstFrameQueueEntries), reads from
-// queue_peak_over how many the pixels held, and compiles the entries that suffice for the
+// the pixels' queue_peak_flags how many they held, and compiles the entries that suffice for the
 // frames after; where a later view wants more, it grows them. A pixel whose queue never held more than QMAX rays is traced exactly as with
-// queue_size entries; any other pixel counts in queue_overflows, and the frame is traced
-// again with more entries.
+// queue_size entries; any other pixel sets queue_overflowed (glsl.frag's pixel_flags),
+// and the frame is traced again with more entries.
 uniform int queue_size;
-layout(binding = 0, offset = 0) uniform atomic_uint queue_overflows;
-// queue_peak_over[k]: pixels whose queue held more than 2^k rays at once (k = 0 .. 5).
-layout(binding = 0, offset = 8) uniform atomic_uint queue_peak_over[6];
 ray queue[QMAX];
 int queue_head;
 int queue_count;
@@ -57,12 +54,15 @@ void enqueue_pair(in ray first, in bool has_second, in ray second)
     queue_overflowed = queue_overflowed || (wants_first && !keep_first) || (wants_second && !keep_second);
 }
 
-// Counts the pixel in queue_peak_over; once, at the end of main.
-void count_queue_peak()
+// How full the queue got, for pixel_flags: bit k (k = 0 .. 5) set where it held more
+// than 2^k rays at once.
+uint queue_peak_flags()
 {
+    uint flags = 0u;
     for (int k = 0; k < 6; ++k) {
         if (queue_peak > (1 << k))
-            atomicCounterIncrement(queue_peak_over[k]);
+            flags |= 1u << uint(k);
     }
+    return flags;
 }
 #endif

@@ -34,12 +34,14 @@ struct GpuTexture {
     ivec4 offset_size;         // x first texel in texels[], y width, z height
 };
 
-layout(std140, binding = 0) uniform Materials { GpuMaterial materials[MATERIAL_CAPACITY]; };
-layout(std140, binding = 1) uniform Spheres { GpuSphere spheres[SPHERE_CAPACITY]; };
-layout(std140, binding = 2) uniform Planes { GpuPlane planes[PLANE_CAPACITY]; };
-layout(std140, binding = 3) uniform Boxes { GpuBox boxes[BOX_CAPACITY]; };
-layout(std140, binding = 4) uniform Lights { GpuLight lights[LIGHT_CAPACITY]; };
-layout(std140, binding = 5) uniform Textures { GpuTexture textures[TEXTURE_CAPACITY]; };
+// Each block's binding point is set by the host (app/gl/RayRenderer, glUniformBlockBinding),
+// as OpenGL 4.1 has no layout(binding = ...).
+layout(std140) uniform Materials { GpuMaterial materials[MATERIAL_CAPACITY]; };
+layout(std140) uniform Spheres { GpuSphere spheres[SPHERE_CAPACITY]; };
+layout(std140) uniform Planes { GpuPlane planes[PLANE_CAPACITY]; };
+layout(std140) uniform Boxes { GpuBox boxes[BOX_CAPACITY]; };
+layout(std140) uniform Lights { GpuLight lights[LIGHT_CAPACITY]; };
+layout(std140) uniform Textures { GpuTexture textures[TEXTURE_CAPACITY]; };
 // The skybox's six faces in texels (GL_TEXTURE_CUBE_MAP_POSITIVE_X + i order, each
 // side x side, top row first): x the first texel of face 0, y the side.
 uniform ivec2 sky_faces;

@@ -26,8 +26,10 @@ vec3 bilinear_texels(in texel_lookup q)
     ivec2 first = ivec2(base);
     ivec2 second = first + 1;
     if (q.repeat) {
-        first = mix(first, first + q.size, lessThan(first, ivec2(0)));
-        second = mix(second, second - q.size, greaterThanEqual(second, q.size));
+        // Wrapped by one period where out of range: ivec2(bvec2) is 1 where true (the
+        // integer mix with a bvec2 selector is GLSL 4.50's).
+        first += ivec2(lessThan(first, ivec2(0))) * q.size;
+        second -= ivec2(greaterThanEqual(second, q.size)) * q.size;
     } else {
         first = clamp(first, ivec2(0), q.size - 1);
         second = clamp(second, ivec2(0), q.size - 1);

@@ -49,6 +49,8 @@ rt_add_test(test_reference_tracer SOURCES test_reference_tracer.cpp LIBS rt_refe
 
 # --- the GL layer both programs share (app/glcore): errors, framebuffer, readback
 rt_add_test(test_glcore SOURCES test_glcore.cpp LIBS rt_glcore rt_context)
+# which OpenGL the tracer accepts (app/glcore/GlVersion)
+rt_add_test(test_gl_version SOURCES test_gl_version.cpp LIBS rt_glcore)
 
 # --- the GL renderer (app/gl), analytic checks
 rt_add_test(test_ray_renderer SOURCES test_ray_renderer.cpp LIBS rt_gl rt_context rt_scene rt_reference)
@@ -148,6 +150,17 @@ foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
 endforeach()
+
+# --- OpenGL 4.1 core (glcore/GlVersion, GLSL 410): every sample scene headless and in the
+# RayWindow on Mesa's 4.1 overrides against the 4.5 path, and the refusals below 4.1. Under
+# Xvfb, its own display search from 190 up.
+add_executable(test_gl41_core test_gl41_core.cpp)
+target_link_libraries(test_gl41_core PRIVATE rt_test_support rt_warnings rt_window rt_context)
+add_dependencies(test_gl41_core raytrace)
+target_compile_definitions(test_gl41_core PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+add_test(NAME test_gl41_core COMMAND xvfb-run -a -n 190 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_gl41_core>)
+set_tests_properties(test_gl41_core PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_gl41_core;MESA_GL_VERSION_OVERRIDE=4.1;MESA_GLSL_VERSION_OVERRIDE=410")
 
 # --- the RayWindow on a moving scene (app/window with app/motion), under Xvfb at scale 1;
 # its own display search from 180 up. It runs raytrace --render --time for its reference.

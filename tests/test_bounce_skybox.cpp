@@ -144,7 +144,7 @@ class SkyBoxTest : public QObject {
 private slots:
     void initTestCase()
     {
-        m_context = createHeadlessContext(Backend::Egl, GlProfile::Compatibility45);
+        m_context = createHeadlessContext(Backend::Egl, GlProfile::Compatibility);
         m_gl = std::make_unique<FixedFunctionGl>(m_context->resolver());
     }
     void cleanupTestCase()

@@ -52,7 +52,7 @@ class EffectTogglesTest : public QObject {
 private slots:
     void initTestCase()
     {
-        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core);
         m_renderer = std::make_unique<RayRenderer>(m_context->resolver());
     }
 

@@ -67,7 +67,7 @@ class FrameViewsTest : public QObject {
 private slots:
     void initTestCase()
     {
-        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core);
         m_renderer = std::make_unique<RayRenderer>(m_context->resolver());
     }
 

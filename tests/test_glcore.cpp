@@ -42,7 +42,7 @@ class GlCoreTest : public QObject {
 private slots:
     void initTestCase()
     {
-        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core);
         m_gl = std::make_unique<GlFunctions>(m_context->resolver());
     }
     void cleanupTestCase()

@@ -133,7 +133,7 @@ struct Centroid {
 class GlTracer {
 public:
     GlTracer()
-        : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
+        : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core))
         , m_renderer(std::make_unique<RayRenderer>(m_context->resolver()))
     {
     }

@@ -79,7 +79,7 @@ Image clamped(Image image)
 Image headlessRender(
     const Scene &scene, int width, int height, FrameView view = FrameView::Shaded, const Effects &effects = {})
 {
-    auto context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+    auto context = createHeadlessContext(Backend::Egl, GlProfile::Core);
     Image image;
     {
         RayRenderer renderer(context->resolver());

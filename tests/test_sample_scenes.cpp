@@ -34,7 +34,7 @@ struct TracerBackend {
     std::unique_ptr<RayRenderer> renderer;
 
     explicit TracerBackend(rt::Backend which)
-        : context(createHeadlessContext(which, GlProfile::Core45))
+        : context(createHeadlessContext(which, GlProfile::Core))
         , renderer(std::make_unique<RayRenderer>(context->resolver()))
     {
         context->doneCurrent();

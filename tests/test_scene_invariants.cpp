@@ -176,7 +176,7 @@ private slots:
     void initTestCase()
     {
         // No GL is a broken machine, not a reason to skip: createHeadlessContext throws.
-        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core45);
+        m_context = createHeadlessContext(Backend::Egl, GlProfile::Core);
         m_renderer = std::make_unique<RayRenderer>(m_context->resolver());
         qInfo("GL: %s, %s; %d x %d images", m_renderer->glRenderer().c_str(), m_renderer->glVersion().c_str(), width,
             height);

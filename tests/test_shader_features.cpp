@@ -206,7 +206,7 @@ private slots:
         scene.materials = {dielectric(1.5)};
         scene.render.queueSize = 3;
         const std::string source = assembleShader("glsl.frag", featuresFor(scene).defines());
-        QVERIFY(source.rfind("#version 450 core\n", 0) == 0);
+        QVERIFY(source.rfind("#version 410 core\n", 0) == 0); // OpenGL 4.1 core, the tracer's one dialect
         QVERIFY(source.find("#define FEATURE_REFRACTION\n") != std::string::npos);
         QVERIFY(source.find("#define QMAX 3\n") != std::string::npos);
         QVERIFY(source.find("#define FEATURE_LOCAL\n") == std::string::npos);

@@ -159,18 +159,36 @@ void main()
 }
 )";
 
+// The harness is a compute shader: GLSL 4.30 or later, and two OpenGL 4.3 entry points
+// that the tracer's own table (GlFunctions, OpenGL 4.1) leaves out.
+constexpr int computeGlslVersion = 450;
+struct ComputeFunctions {
+    explicit ComputeFunctions(const GlProcResolver &resolve)
+    {
+        std::string missing;
+        resolveGlFunction(glDispatchCompute, resolve, "glDispatchCompute", missing);
+        resolveGlFunction(glMemoryBarrier, resolve, "glMemoryBarrier", missing);
+        if (!missing.empty())
+            throw GlError("the GL context lacks " + missing);
+    }
+    PFNGLDISPATCHCOMPUTEPROC glDispatchCompute = nullptr;
+    PFNGLMEMORYBARRIERPROC glMemoryBarrier = nullptr;
+};
+
 class ShaderHarness {
 public:
     ShaderHarness()
-        : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
+        : m_context(createHeadlessContext(Backend::Egl, GlProfile::Core))
         , m_gl(m_context->resolver())
+        , m_compute(m_context->resolver())
     {
         // The tracer's standalone modules as glsl.frag gets them, each compiled directly;
         // assembleShader puts `#version` first, so the later files' copies of that line go.
-        const std::string version = "#version 450 core\n";
+        // A compute shader needs GLSL 4.30; the modules are the tracer's 4.10 text.
+        const std::string version = glslVersionLine(computeGlslVersion);
         std::string source = version;
         for (const char *module : {"geometry.glsl", "optics.glsl", "texels.glsl", "boxes.glsl", "triangles.glsl"}) {
-            std::string text = assembleShader(module, "");
+            std::string text = assembleShader(module, "", computeGlslVersion);
             if (text.rfind(version, 0) != 0)
                 throw ShaderSourceError("assembleShader no longer starts with " + version);
             source += text.erase(0, version.size());
@@ -212,8 +230,8 @@ public:
         m_gl.glBufferData(GL_SHADER_STORAGE_BUFFER, resultBytes, nullptr, GL_DYNAMIC_READ);
         m_gl.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, m_results.name());
         m_gl.glUniform1i(m_caseCount, static_cast<GLint>(cases.size()));
-        m_gl.glDispatchCompute(static_cast<GLuint>((cases.size() + 63) / 64), 1, 1);
-        m_gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        m_compute.glDispatchCompute(static_cast<GLuint>((cases.size() + 63) / 64), 1, 1);
+        m_compute.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
         std::vector<GpuResult> results(cases.size());
         m_gl.glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, resultBytes, results.data());
         m_gl.check("running the harness");
@@ -223,6 +241,7 @@ public:
 private:
     std::unique_ptr<HeadlessContext> m_context;
     GlFunctions m_gl;
+    ComputeFunctions m_compute;
     GlBuffer m_cases {m_gl};
     GlBuffer m_results {m_gl};
     GlBuffer m_texelBuffer {m_gl};

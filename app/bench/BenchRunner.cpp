@@ -54,7 +54,7 @@ Image scaleBilinear(const Image &image, int width, int height)
 }
 
 BenchRunner::BenchRunner(Backend backend, int rounds, std::size_t totalPoints, Progress progress)
-    : m_context(createHeadlessContext(backend, GlProfile::Core45))
+    : m_context(createHeadlessContext(backend, GlProfile::Core))
     , m_rounds(std::max(rounds, 1))
     , m_totalPoints(totalPoints)
     , m_progress(std::move(progress))

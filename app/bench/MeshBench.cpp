@@ -74,7 +74,7 @@ MeshBenchResult runMeshBench(const QJsonObject &showcase, const std::string &sce
         povImage = imagePath(name + "-povray.png");
     }
 
-    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core45);
+    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core);
     std::optional<RayRenderer> renderer(std::in_place, context->resolver());
     result.glRenderer = renderer->glRenderer();
     progress(name + ": first frame (compile, upload, first draw), then " + std::to_string(options.timing.rounds)

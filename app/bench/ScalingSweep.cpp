@@ -36,7 +36,7 @@ ScalingResult runScalingSweep(const QJsonObject &showcase, const std::string &sc
     auto imagePath
         = [&](const std::string &file) { return imageDir.filePath(QString::fromStdString(file)).toStdString(); };
 
-    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core45);
+    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core);
     std::optional<RayRenderer> renderer(std::in_place, context->resolver());
     result.glRenderer = renderer->glRenderer();
 

@@ -146,7 +146,7 @@ void writeSequence(const CliOptions &options, const std::function<Image(double)>
 int runRender(const CliOptions &options)
 {
     return withScene(options, [&](const Scene &scene) {
-        auto context = createHeadlessContext(options.backend, GlProfile::Core45);
+        auto context = createHeadlessContext(options.backend, GlProfile::Core);
         RayRenderer renderer(context->resolver());
         renderer.setScene(motion::sceneAtTime(scene, options.time), options.specialize);
         renderer.setView(options.view);
@@ -177,6 +177,7 @@ int runRender(const CliOptions &options)
         stats.insert(QStringLiteral("backend"), QString::fromStdString(backendName(options.backend)));
         stats.insert(QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer()));
         stats.insert(QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion()));
+        stats.insert(QStringLiteral("glsl_version"), tracerGlslVersion);
         stats.insert(QStringLiteral("specialized"), options.specialize);
         stats.insert(QStringLiteral("queue_entries"), renderer.features().queueSize);
         stats.insert(QStringLiteral("samples_per_draw"), renderer.samplesPerDraw());

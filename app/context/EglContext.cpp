@@ -1,5 +1,7 @@
 #include "context/EglContext.h"
 
+#include "glcore/GlVersion.h"
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
@@ -72,6 +74,20 @@ EGLDisplay openHeadlessDisplay()
     return EGL_NO_DISPLAY;
 }
 
+// The version of the context EGL makes when no version is asked for: what the system
+// offers, for the message that refuses it.
+GlVersion defaultContextVersion(EGLDisplay display)
+{
+    EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, nullptr);
+    if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+        return {};
+    const GlVersion version
+        = currentGlVersion([](const char *name) { return reinterpret_cast<GlProc>(eglGetProcAddress(name)); });
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display, context);
+    return version;
+}
+
 } // namespace
 
 EglContext::EglContext(GlProfile profile)
@@ -86,15 +102,21 @@ EglContext::EglContext(GlProfile profile)
         eglTerminate(display);
         throw GlContextError("EGL: desktop OpenGL is not available: " + eglErrorName(eglGetError()));
     }
-    const EGLint profileBit = profile == GlProfile::Core45 ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
-                                                           : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
-    const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit, EGL_NONE};
-    EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+    const EGLint profileBit = profile == GlProfile::Core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                                                         : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+    EGLContext context = EGL_NO_CONTEXT;
+    for (const GlVersion version : tracerContextVersions) {
+        const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, version.major, EGL_CONTEXT_MINOR_VERSION, version.minor,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK, profileBit, EGL_NONE};
+        context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+        if (context != EGL_NO_CONTEXT)
+            break;
+    }
     if (context == EGL_NO_CONTEXT) {
         const EGLint error = eglGetError();
+        const GlVersion offered = defaultContextVersion(display);
         eglTerminate(display);
-        throw GlContextError("EGL: cannot create an OpenGL 4.5 context: " + eglErrorName(error));
+        throw GlContextError("EGL: " + glVersionRefusal(offered) + " (" + eglErrorName(error) + ")");
     }
     m_context = context;
     makeCurrent();

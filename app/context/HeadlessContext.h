@@ -1,4 +1,6 @@
 // Headless GL contexts: EGL surfaceless (the default) and OSMesa, neither needing X.
+// Each asks for the tracer's OpenGL versions, highest first, and refuses one below 4.1
+// core (glcore/GlVersion).
 //
 // A context here has no default framebuffer worth using: renderers draw into their
 // own FBO. Every GL function must be resolved through resolver(): with OSMesa the
@@ -16,7 +18,7 @@
 namespace rt {
 
 enum class Backend { Egl, OsMesa };
-enum class GlProfile { Core45, Compatibility45 };
+enum class GlProfile { Core, Compatibility };
 
 // No context could be created or made current; what() says which backend and why.
 class GlContextError : public std::runtime_error {

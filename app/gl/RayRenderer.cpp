@@ -4,6 +4,7 @@
 #include "glcore/Framebuffer.h"
 #include "glcore/GlObjects.h"
 #include "glcore/GlProgram.h"
+#include "glcore/GlVersion.h"
 #include "glcore/Readback.h"
 #include "scene/TracedTriangles.h"
 #include "shader/EffectMask.h"
@@ -29,8 +30,15 @@ namespace {
 // frames; a smaller frame (the tests' 24x18 to 160x120) keeps the whole queue.
 constexpr int queueLearningPixels = 320 * 240;
 
-// The binding = N of each of glsl.frag's uniform blocks.
+// The binding point of each of glsl.frag's uniform blocks, set on each program
+// (scene_buffers.glsl names them in this order).
 enum BlockBinding : GLuint { Materials, Spheres, Planes, Boxes, Lights, Textures, BlockCount };
+constexpr std::array<const char *, BlockCount> blockNames {
+    "Materials", "Spheres", "Planes", "Boxes", "Lights", "Textures"};
+// glsl.frag's pixel_flags, one byte a pixel in the tracer's second render target.
+constexpr unsigned flagQueueOverflowed = 1u;
+constexpr unsigned flagLoopCut = 2u;
+constexpr int flagQueuePeakShift = 2; // bit 2 + k: the queue held more than 2^k rays (k = 0 .. 5)
 // hierarchy.glsl's buffers, each an integer buffer texture on texture unit
 // firstHierarchyUnit + its number (unit 1 holds the texels).
 enum HierarchyBinding : GLuint {
@@ -92,6 +100,15 @@ void uploadTexels(
     gl.glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer.name());
 }
 
+// Refuses a context below OpenGL 4.1 (glcore/GlVersion) with its one message, before the
+// function table asks it for entry points it may not have.
+const GlProcResolver &requireTracerGlVersion(const GlProcResolver &resolver)
+{
+    if (const std::string refusal = glVersionRefusal(currentGlVersion(resolver)); !refusal.empty())
+        throw GlError(refusal);
+    return resolver;
+}
+
 bool sameImage(const Image &a, const Image &b)
 {
     return a.width == b.width && a.height == b.height && a.pixels == b.pixels;
@@ -115,12 +132,13 @@ bool sameImages(const Scene &a, const Scene &b)
     return true;
 }
 
-// The float colour target `target`, (re)made when it is missing or of another size.
-const Framebuffer &floatTarget(const GlFunctions &gl, std::optional<Framebuffer> &target, int width, int height)
+// The tracer's target `target`, (re)made when it is missing or of another size: float
+// colour, and glsl.frag's pixel_flags as an 8-bit integer second colour.
+const Framebuffer &tracerTarget(const GlFunctions &gl, std::optional<Framebuffer> &target, int width, int height)
 {
     if (!target || target->width() != width || target->height() != height) {
         target.reset(); // the old one goes before the new one is made
-        target.emplace(gl, width, height, GL_RGBA32F);
+        target.emplace(gl, width, height, GL_RGBA32F, Framebuffer::DepthStencil::None, GL_R8UI);
     }
     return *target;
 }
@@ -132,6 +150,8 @@ struct RayRenderer::TracerProgram {
     explicit TracerProgram(GlProgram linked)
         : program(std::move(linked))
     {
+        for (GLuint binding = 0; binding < BlockCount; ++binding)
+            program.bindUniformBlock(blockNames[binding], binding);
     }
 
     GlProgram program;
@@ -182,14 +202,13 @@ struct RayRenderer::GlState {
         GlTexture(gl), GlTexture(gl), GlTexture(gl)}; // the buffer textures over them
     GlBuffer texels {gl}; // every texture's and the skybox's texels
     GlTexture texelTexture {gl}; // the buffer texture over texels
-    GlBuffer counters {gl}; // glsl.frag's atomic counters queue_overflows, loop_cuts, queue_peak_over[6]
     std::map<std::string, TracerProgram> programs; // by the feature defines they were built with
     std::optional<Framebuffer> target; // renderImage's
     std::optional<Framebuffer> accumulation; // drawProgressive's running mean
 };
 
 RayRenderer::RayRenderer(const GlProcResolver &resolver)
-    : m_gl(std::make_unique<GlState>(resolver))
+    : m_gl(std::make_unique<GlState>(requireTracerGlVersion(resolver)))
 {
     const GlFunctions &gl = m_gl->gl;
     GLint maxTexels = 0;
@@ -402,13 +421,9 @@ void RayRenderer::uploadImages()
     gl.check("uploading the textures and the skybox");
 }
 
-void RayRenderer::draw(unsigned framebuffer, int width, int height)
+bool RayRenderer::tracePass(const Framebuffer &target, int pass, float weight)
 {
-    tracePass(framebuffer, width, height, 0, 1.0f);
-}
-
-bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pass, float weight)
-{
+    const int width = target.width(), height = target.height();
     const GlFunctions &gl = m_gl->gl;
     const int samples = m_scene.render.samplesPerPixel;
     adoptLearnedQueueEntries();
@@ -426,8 +441,7 @@ bool RayRenderer::tracePass(unsigned framebuffer, int width, int height, int pas
                 gl.glEnable(GL_BLEND);
                 gl.glBlendFunc(GL_CONSTANT_ALPHA, first == 0 ? GL_ONE_MINUS_CONSTANT_ALPHA : GL_ONE);
             }
-            const DrawCounts drawn
-                = drawPass(framebuffer, width, height, pass, first, std::min(perDraw, samples - first));
+            const DrawCounts drawn = drawPass(target, pass, first, std::min(perDraw, samples - first));
             counts.queueOverflows += drawn.queueOverflows;
             counts.loopCuts += drawn.loopCuts;
             counts.queueEntriesFilled = std::max(counts.queueEntriesFilled, drawn.queueEntriesFilled);
@@ -489,12 +503,12 @@ void RayRenderer::adoptLearnedQueueEntries()
         useQueueEntries(learned->second);
 }
 
-RayRenderer::DrawCounts RayRenderer::drawPass(
-    unsigned framebuffer, int width, int height, int pass, int firstSample, int sampleCount)
+RayRenderer::DrawCounts RayRenderer::drawPass(const Framebuffer &target, int pass, int firstSample, int sampleCount)
 {
     const GlFunctions &gl = m_gl->gl;
     const TracerProgram &program = *m_program;
-    gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    const int width = target.width(), height = target.height();
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, target.name());
     gl.glViewport(0, 0, width, height);
     gl.glUseProgram(program.program.name());
     const CameraFrame frame = cameraFrame(m_scene.camera, static_cast<double>(width) / height);
@@ -515,10 +529,6 @@ RayRenderer::DrawCounts RayRenderer::drawPass(
     gl.glUniform1i(program.sampleFirst, firstSample);
     gl.glUniform1i(program.sampleCount, sampleCount);
     gl.glUniform1i(program.queueSize, m_scene.render.queueSize);
-    const std::array<GLuint, counterCount> noCounts {};
-    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
-    gl.glBufferData(GL_ATOMIC_COUNTER_BUFFER, sizeof noCounts, noCounts.data(), GL_DYNAMIC_READ);
-    gl.glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, m_gl->counters.name());
     gl.glUniform2i(program.skyFaces, m_skyFaces.x, m_skyFaces.y);
     for (GLuint binding = 0; binding < BlockCount; ++binding)
         gl.glBindBufferBase(GL_UNIFORM_BUFFER, binding, m_gl->blocks[binding].name());
@@ -537,26 +547,27 @@ RayRenderer::DrawCounts RayRenderer::drawPass(
     gl.glBindVertexArray(m_gl->vertexArray.name());
     gl.glDrawArrays(GL_TRIANGLES, 0, 3);
     gl.check("drawing the ray-traced frame");
-    std::array<GLuint, counterCount> counts {};
-    gl.glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl.glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, m_gl->counters.name());
-    gl.glGetBufferSubData(GL_ATOMIC_COUNTER_BUFFER, 0, sizeof counts, counts.data());
-    gl.check("reading the queue's overflow, loop-cut and peak counts");
+    unsigned overflows = 0, loopCuts = 0, peaks = 0;
+    for (const unsigned char flags : readSecondByteBuffer(gl, width, height)) {
+        overflows += (flags & flagQueueOverflowed) != 0 ? 1 : 0;
+        loopCuts += (flags & flagLoopCut) != 0 ? 1 : 0;
+        peaks |= static_cast<unsigned>(flags) >> flagQueuePeakShift;
+    }
     // The fewest entries, a power of two, that held every pixel's queue: 2^k where no
-    // pixel held more than 2^k rays (queue_peak_over[k] is 0); 64, the most a scene has,
-    // where some pixel held more than 32.
+    // pixel held more than 2^k rays (peak bit k clear everywhere); 64, the most a scene
+    // has, where some pixel held more than 32.
     int filled = 64;
-    for (int k = 5; k >= 0 && counts[2 + k] == 0; --k)
+    for (int k = 5; k >= 0 && (peaks & (1u << k)) == 0; --k)
         filled = 1 << k;
     // With the queue at the scene's queue_size an overflow is the contract's own (the
     // ray is dropped, as the reference drops it), not a reason to trace again.
-    return {queueCanGrow() ? counts[0] : 0, counts[1], filled};
+    return {queueCanGrow() ? overflows : 0, loopCuts, filled};
 }
 
 Image RayRenderer::renderImage(int width, int height)
 {
-    const Framebuffer &target = floatTarget(m_gl->gl, m_gl->target, width, height);
-    draw(target.name(), width, height);
+    const Framebuffer &target = tracerTarget(m_gl->gl, m_gl->target, width, height);
+    tracePass(target, 0, 1.0f);
     return readColorBuffer(m_gl->gl, width, height);
 }
 
@@ -566,10 +577,10 @@ void RayRenderer::drawProgressive(unsigned framebuffer, int width, int height, i
     const std::optional<Framebuffer> &previous = m_gl->accumulation;
     if (!previous || previous->width() != renderWidth || previous->height() != renderHeight)
         m_passes = 0;
-    const GLuint accumulation = floatTarget(gl, m_gl->accumulation, renderWidth, renderHeight).name();
+    const Framebuffer &accumulation = tracerTarget(gl, m_gl->accumulation, renderWidth, renderHeight);
     // Running mean by blending: mean_k = mean_(k-1) (1 - w) + pass_k w with w = 1/(k+1);
     // pass 0 (w = 1) overwrites whatever was there.
-    if (tracePass(accumulation, renderWidth, renderHeight, m_passes, 1.0f / static_cast<float>(m_passes + 1)))
+    if (tracePass(accumulation, m_passes, 1.0f / static_cast<float>(m_passes + 1)))
         m_passes = 0; // traced again with a larger queue or split samples: the mean starts over
     ++m_passes;
     showAccumulation(framebuffer, width, height);

@@ -24,6 +24,8 @@
 
 namespace rt {
 
+class Framebuffer;
+
 class RayRenderer {
 public:
     explicit RayRenderer(const GlProcResolver &resolver);
@@ -65,13 +67,11 @@ public:
     // or a `spheres` of another size.
     void updateSpheres(const std::vector<int> &moved, const std::vector<Sphere> &spheres);
 
-    // Traces the scene into framebuffer (0 or a window's FBO) at width x height pixels.
-    // Where llvmpipe's loop budget cut some pixel's rays short (raytrace_shaders/
-    // loop_budget.glsl), the frame is traced again with each pixel's samples split over
-    // more draws, summed by blending; loopCutPixels() counts the pixels still cut.
-    void draw(unsigned framebuffer, int width, int height);
-
-    // Traces into the renderer's own float framebuffer and reads it back, top row first.
+    // Traces the scene into the renderer's own float framebuffer at width x height
+    // pixels and reads it back, top row first. Where llvmpipe's loop budget cut some
+    // pixel's rays short (raytrace_shaders/loop_budget.glsl), the frame is traced again
+    // with each pixel's samples split over more draws, summed by blending;
+    // loopCutPixels() counts the pixels still cut.
     Image renderImage(int width, int height);
 
     // Progressive rendering (the window): each call traces one more pass at
@@ -130,17 +130,16 @@ private:
         unsigned loopCuts = 0;
         int queueEntriesFilled = 1;
     };
-    // glsl.frag's atomic counters: queue_overflows, loop_cuts, queue_peak_over[6].
-    static constexpr std::size_t counterCount = 8;
     // One pass of all of each pixel's samples, in draws of samplesPerDraw() samples,
-    // blended into framebuffer with weight w: (1 - w) what is there + w the pass (w = 1:
+    // blended into target (the renderer's own: its second colour attachment takes
+    // glsl.frag's pixel_flags) with weight w: (1 - w) what is there + w the pass (w = 1:
     // the pass alone). Traced again while a draw wants more queue entries or the loop
     // budget cut a pixel short and the samples can be split further, then as pass 0 with
     // w = 1; returns whether that happened (what was accumulated before is gone).
-    bool tracePass(unsigned framebuffer, int width, int height, int pass, float weight);
+    bool tracePass(const Framebuffer &target, int pass, float weight);
     // One full-screen draw of samples firstSample .. firstSample + sampleCount - 1 of
-    // each pixel (each weighted 1 / samples_per_pixel).
-    DrawCounts drawPass(unsigned framebuffer, int width, int height, int pass, int firstSample, int sampleCount);
+    // each pixel (each weighted 1 / samples_per_pixel), and what its pixel_flags say.
+    DrawCounts drawPass(const Framebuffer &target, int pass, int firstSample, int sampleCount);
     bool queueCanGrow() const;
     // Doubles the compiled queue entries, up to the scene's queue_size (glsl.frag's QMAX).
     void growQueue();

@@ -17,7 +17,8 @@ GlRenderbuffer renderbuffer(const GlFunctions &gl, GLenum format, int width, int
 
 } // namespace
 
-Framebuffer::Framebuffer(const GlFunctions &gl, int width, int height, GLenum colorFormat, DepthStencil depthStencil)
+Framebuffer::Framebuffer(const GlFunctions &gl, int width, int height, GLenum colorFormat, DepthStencil depthStencil,
+    GLenum secondColorFormat)
     : m_color(renderbuffer(gl, colorFormat, width, height))
     , m_framebuffer(gl)
     , m_width(width)
@@ -25,6 +26,12 @@ Framebuffer::Framebuffer(const GlFunctions &gl, int width, int height, GLenum co
 {
     gl.glBindFramebuffer(GL_FRAMEBUFFER, m_framebuffer.name());
     gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_color.name());
+    if (secondColorFormat != GL_NONE) {
+        m_secondColor = renderbuffer(gl, secondColorFormat, width, height);
+        gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, m_secondColor.name());
+        const GLenum both[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        gl.glDrawBuffers(2, both);
+    }
     if (depthStencil == DepthStencil::Depth24Stencil8) {
         m_depthStencil = renderbuffer(gl, GL_DEPTH24_STENCIL8, width, height);
         gl.glFramebufferRenderbuffer(

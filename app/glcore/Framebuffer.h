@@ -13,9 +13,11 @@ public:
     enum class DepthStencil { None, Depth24Stencil8 };
 
     // A complete width x height framebuffer with one colour renderbuffer of
-    // colorFormat, left bound as GL_FRAMEBUFFER. Throws GlError when it is incomplete.
+    // colorFormat, left bound as GL_FRAMEBUFFER. With a secondColorFormat (not GL_NONE)
+    // a second colour renderbuffer is GL_COLOR_ATTACHMENT1 and draws write both (the
+    // tracer's per-pixel flags, GL_R8UI). Throws GlError when it is incomplete.
     Framebuffer(const GlFunctions &gl, int width, int height, GLenum colorFormat,
-        DepthStencil depthStencil = DepthStencil::None);
+        DepthStencil depthStencil = DepthStencil::None, GLenum secondColorFormat = GL_NONE);
 
     GLuint name() const { return m_framebuffer.name(); }
     int width() const { return m_width; }
@@ -23,6 +25,7 @@ public:
 
 private:
     GlRenderbuffer m_color;
+    GlRenderbuffer m_secondColor;
     GlRenderbuffer m_depthStencil;
     GlFramebufferName m_framebuffer;
     int m_width;

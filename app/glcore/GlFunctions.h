@@ -1,5 +1,5 @@
-// The project's one GL function table: the OpenGL 4.5 entry points that the ray tracer's
-// renderer, the shader numerics harness and bounce_demo call, resolved through the
+// The project's one GL function table: the OpenGL 4.1 core entry points that the ray
+// tracer's renderer, the shader numerics harness and bounce_demo call, resolved through the
 // current context's GlProcResolver (EGL, OSMesa or Qt's QOpenGLContext). Calls read as
 // usual, gl.glBindBuffer(...), but never go through the gl* symbols on the link line:
 // with OSMesa those reach GLVND's stub and silently do nothing (docs/headless-gl.md).
@@ -64,9 +64,11 @@ std::string glErrorName(GLenum error);
     X(glBindTexture)                                                                                                   \
     X(glActiveTexture)                                                                                                 \
     X(glTexImage2D)                                                                                                    \
-    X(glTexParameteri)
+    X(glTexParameteri)                                                                                                 \
+    X(glReadBuffer)
 
-// OpenGL 1.5-4.3, typed by glext.h.
+// OpenGL 1.5-4.1, typed by glext.h: nothing later, so that the table resolves on every
+// context the tracer runs on (macOS stops at 4.1).
 #define RT_GL_EXT_FUNCTIONS(X)                                                                                         \
     X(glGenBuffers, PFNGLGENBUFFERSPROC)                                                                               \
     X(glDeleteBuffers, PFNGLDELETEBUFFERSPROC)                                                                         \
@@ -98,8 +100,9 @@ std::string glErrorName(GLenum error);
     X(glGenVertexArrays, PFNGLGENVERTEXARRAYSPROC)                                                                     \
     X(glDeleteVertexArrays, PFNGLDELETEVERTEXARRAYSPROC)                                                               \
     X(glBindVertexArray, PFNGLBINDVERTEXARRAYPROC)                                                                     \
-    X(glDispatchCompute, PFNGLDISPATCHCOMPUTEPROC)                                                                     \
-    X(glMemoryBarrier, PFNGLMEMORYBARRIERPROC)                                                                         \
+    X(glGetUniformBlockIndex, PFNGLGETUNIFORMBLOCKINDEXPROC)                                                           \
+    X(glUniformBlockBinding, PFNGLUNIFORMBLOCKBINDINGPROC)                                                             \
+    X(glDrawBuffers, PFNGLDRAWBUFFERSPROC)                                                                             \
     X(glGenFramebuffers, PFNGLGENFRAMEBUFFERSPROC)                                                                     \
     X(glDeleteFramebuffers, PFNGLDELETEFRAMEBUFFERSPROC)                                                               \
     X(glBindFramebuffer, PFNGLBINDFRAMEBUFFERPROC)                                                                     \

@@ -78,4 +78,11 @@ GLint GlProgram::uniformLocation(const char *uniform) const
     return m_gl->glGetUniformLocation(m_name, uniform);
 }
 
+void GlProgram::bindUniformBlock(const char *block, GLuint binding) const
+{
+    const GLuint index = m_gl->glGetUniformBlockIndex(m_name, block);
+    if (index != GL_INVALID_INDEX)
+        m_gl->glUniformBlockBinding(m_name, index, binding);
+}
+
 } // namespace rt

@@ -36,6 +36,10 @@ public:
     // The uniform's location, -1 when the program has no such active uniform (a
     // specialised shader compiles some out; glUniform* ignores -1).
     GLint uniformLocation(const char *uniform) const;
+    // Binds the uniform block named `block` to binding point `binding` (what GLSL 4.20's
+    // layout(binding = N) says in the shader; OpenGL 4.1 has it from the host only).
+    // Nothing where the program has no such active block (a specialised shader's).
+    void bindUniformBlock(const char *block, GLuint binding) const;
 
 private:
     const GlFunctions *m_gl = nullptr;

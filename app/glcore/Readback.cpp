@@ -20,4 +20,17 @@ Image readColorBuffer(const GlFunctions &gl, int width, int height)
     return image;
 }
 
+std::vector<unsigned char> readSecondByteBuffer(const GlFunctions &gl, int width, int height)
+{
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(width) * height);
+    gl.glReadBuffer(GL_COLOR_ATTACHMENT1);
+    // One-byte pixels: rows are packed tightly, not padded to GL's default 4 bytes.
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_BYTE, bytes.data());
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.glReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.check("reading the pixels' flags back");
+    return bytes;
+}
+
 } // namespace rt

@@ -6,6 +6,8 @@
 
 #include "image/Image.h"
 
+#include <vector>
+
 namespace rt {
 
 // The bound read framebuffer's colour, width x height from (0, 0), as RGB top row
@@ -13,5 +15,11 @@ namespace rt {
 // Alpha is dropped: blending bounce_demo's translucent floor leaves it below 1, and the
 // project's images have none. Throws GlError.
 Image readColorBuffer(const GlFunctions &gl, int width, int height);
+
+// The bound read framebuffer's GL_COLOR_ATTACHMENT1, an 8-bit unsigned integer target
+// (GL_R8UI), width x height from (0, 0), one byte a pixel in GL's row order (bottom row
+// first: its readers count, they do not look). Reads colour attachment 0 again after it.
+// Throws GlError.
+std::vector<unsigned char> readSecondByteBuffer(const GlFunctions &gl, int width, int height);
 
 } // namespace rt

@@ -42,9 +42,14 @@ QString expandIncludes(const QString &name, int depth)
 
 } // namespace
 
-std::string assembleShader(const std::string &name, const std::string &preamble)
+std::string glslVersionLine(int glslVersion)
 {
-    return "#version 450 core\n" + preamble + expandIncludes(QString::fromStdString(name), 0).toStdString();
+    return "#version " + std::to_string(glslVersion) + " core\n";
+}
+
+std::string assembleShader(const std::string &name, const std::string &preamble, int glslVersion)
+{
+    return glslVersionLine(glslVersion) + preamble + expandIncludes(QString::fromStdString(name), 0).toStdString();
 }
 
 } // namespace rt

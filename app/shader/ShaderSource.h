@@ -11,10 +11,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The GLSL the tracer's shaders are written in and compiled as, on every context: OpenGL
+// 4.1 core's, the most macOS offers. Later GLs compile it unchanged, so there is one
+// dialect; a validator (or the compute-shader harness, which needs 4.30) asks
+// assembleShader for another version.
+constexpr int tracerGlslVersion = 410;
+
+// "#version 410 core\n" for 410: the first line of a shader of that GLSL version.
+std::string glslVersionLine(int glslVersion);
+
 // The text of raytrace_shaders/<name>, with every line `#include "other.glsl"` replaced
-// by that file's (expanded) text, prefixed by `#version 450 core` and `preamble` (the
-// feature #defines). GLSL itself has no #include; this keeps one copy of each function
-// for glsl.frag and the shader unit harness. Throws ShaderSourceError.
-std::string assembleShader(const std::string &name, const std::string &preamble);
+// by that file's (expanded) text, prefixed by glslVersionLine(glslVersion) and `preamble`
+// (the feature #defines). GLSL itself has no #include; this keeps one copy of each
+// function for glsl.frag and the shader unit harness. Throws ShaderSourceError.
+std::string assembleShader(const std::string &name, const std::string &preamble, int glslVersion = tracerGlslVersion);
 
 } // namespace rt

@@ -274,6 +274,10 @@
         <translation>着色器：%1</translation>
     </message>
     <message>
+        <source>OpenGL %1, GLSL %2</source>
+        <translation>OpenGL %1，GLSL %2</translation>
+    </message>
+    <message>
         <source>F1 help</source>
         <translation>F1 帮助</translation>
     </message>

@@ -4,6 +4,6 @@
 add_library(rt_window STATIC
   AnimationClock.cpp KeyMaterials.cpp OrbitCamera.cpp ResolutionGovernor.cpp SceneWatcher.cpp SceneBrowser.cpp
   BackgroundSceneLoader.cpp AccuracyPanel.cpp RayWindow.cpp RayWindowKeys.cpp RayWindowOverlay.cpp RayWindowViews.cpp
-  RayWindowSplit.cpp RayWindowAccuracy.cpp WindowMain.cpp)
+  RayWindowSplit.cpp RayWindowAccuracy.cpp TracerFormat.cpp WindowMain.cpp)
 target_include_directories(rt_window PUBLIC ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt_window PUBLIC rt_gl rt_scene rt_motion rt_image rt_ui rt_views Qt5::Gui Qt5::Concurrent PRIVATE rt_warnings)

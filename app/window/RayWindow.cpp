@@ -9,6 +9,7 @@
 #include "scene/SceneLoader.h"
 #include "skybox/SkyboxLoader.h"
 #include "window/KeyMaterials.h"
+#include "window/TracerFormat.h"
 
 #include <QCursor>
 #include <QDateTime>
@@ -94,9 +95,8 @@ RayWindow::~RayWindow()
 
 QSurfaceFormat RayWindow::requiredFormat()
 {
-    QSurfaceFormat format;
-    format.setVersion(4, 5);
-    format.setProfile(QSurfaceFormat::CoreProfile);
+    // Each probe is a throwaway context: once is enough, the display stays the same.
+    static const QSurfaceFormat format = chooseTracerFormat().format;
     return format;
 }
 

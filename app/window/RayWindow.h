@@ -79,8 +79,8 @@ public:
     RayWindow(const Scene &scene, const QString &scenePath);
     ~RayWindow() override;
 
-    // OpenGL 4.5 core: #version 450 and the renderer's uniform blocks, texel buffer and
-    // atomic counter; QPainter draws the overlay on the same context.
+    // The highest OpenGL core version of the tracer's (4.5, else 4.1: window/TracerFormat)
+    // that the display gives, probed once; QPainter draws the overlay on the same context.
     static QSurfaceFormat requiredFormat();
 
     // The document's setTrack: tracking captures the cursor, hides it and lets its

@@ -3,6 +3,7 @@
 #include "window/RayWindow.h"
 
 #include "gl/RayRenderer.h"
+#include "shader/ShaderSource.h"
 #include "ui/OverlayPainter.h"
 
 #include <QOpenGLContext>
@@ -64,13 +65,18 @@ QStringList RayWindow::settingsSection() const
         for (const std::string &name : m_renderer->features().names())
             features << QString::fromStdString(name);
     const RenderSettings &render = m_scene.render;
-    return {
+    QStringList lines {
         tr("%1, max depth %2, %3 spp")
             .arg(render.shading == Shading::Phong ? tr("Phong only") : tr("ray tracing"))
             .arg(render.maxDepth)
             .arg(render.samplesPerPixel),
         tr("shader: %1").arg(features.join(QLatin1Char(' '))),
     };
+    // The tracer needs OpenGL 4.1 core and compiles nothing out there: its one GLSL
+    // dialect is 4.10's, whatever version the context has (glcore/GlVersion).
+    if (m_renderer)
+        lines << tr("OpenGL %1, GLSL %2").arg(QString::fromStdString(m_renderer->glVersion())).arg(tracerGlslVersion);
+    return lines;
 }
 
 // A moving scene's clock (Space pauses it); a still scene says so.

@@ -4,9 +4,9 @@
 #include "scene/SceneLoader.h"
 #include "ui/Translations.h"
 #include "window/RayWindow.h"
+#include "window/TracerFormat.h"
 
 #include <QGuiApplication>
-#include <QOpenGLContext>
 
 #include <iostream>
 
@@ -34,11 +34,9 @@ int runWindow(const WindowOptions &options, int argc, char **argv)
     }
     // Asked before the window opens: a window whose context fails can show nothing,
     // not even why.
-    QOpenGLContext probe;
-    probe.setFormat(RayWindow::requiredFormat());
-    if (!probe.create() || probe.format().version() < qMakePair(4, 5)) {
-        std::cerr << "raytrace: the display offers no OpenGL 4.5 core context (got " << probe.format().majorVersion()
-                  << "." << probe.format().minorVersion() << ")" << std::endl;
+    const TracerFormatChoice choice = chooseTracerFormat();
+    if (!choice.refusal.isEmpty()) {
+        std::cerr << "raytrace: " << choice.refusal.toStdString() << std::endl;
         return 1;
     }
     RayWindow window(scene, QString::fromStdString(options.scenePath));

@@ -82,7 +82,7 @@ QString Verdict::summary() const
 DifferentialRunner::DifferentialRunner(QString assetsDir, Tolerance tolerance)
     : m_assetsDir(std::move(assetsDir))
     , m_tolerance(tolerance)
-    , m_context(createHeadlessContext(Backend::Egl, GlProfile::Core45))
+    , m_context(createHeadlessContext(Backend::Egl, GlProfile::Core))
     , m_renderer(std::make_unique<RayRenderer>(m_context->resolver()))
 {
 }
