@@ -6,7 +6,7 @@
 #   meshgen/   meshes the project makes itself (icosphere, torus knot, rounded cube) and OBJ text
 #   motion/    moving scenes: the ball physics (shared with bounce_demo), the scene at a time
 #   hierarchy/ the bounding volume hierarchy over the scene's objects (built on the CPU)
-#   context/   headless GL context providers: EGL surfaceless and OSMesa
+#   context/   headless GL context providers: EGL surfaceless, OSMesa, Qt's offscreen surface
 #   glcore/    the GL layer both programs share: function table, GlError, owned GL
 #              objects, programs, framebuffer, readback
 #   gl/        the one GL renderer (scene buffers, the ray-tracing pass, accumulation)

@@ -151,6 +151,15 @@ foreach(run IN ITEMS "test_ray_window;150;1" "test_ray_window_hidpi;160;2")
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=${name};QT_SCALE_FACTOR=${scale}")
 endforeach()
 
+# --- the Qt headless backend (app/context/QtContext) against EGL, and its refusals; Qt's
+# contexts need X: under Xvfb, its own display search from 200 up.
+add_executable(test_qt_context test_qt_context.cpp)
+target_link_libraries(test_qt_context PRIVATE rt_test_support rt_warnings rt_gl rt_context rt_scene Qt5::Gui)
+add_dependencies(test_qt_context raytrace)
+target_compile_definitions(test_qt_context PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+add_test(NAME test_qt_context COMMAND xvfb-run -a -n 200 -s "-screen 0 1280x720x24" $<TARGET_FILE:test_qt_context>)
+set_tests_properties(test_qt_context PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=xcb;RT_TEST_NAME=test_qt_context")
+
 # --- OpenGL 4.1 core (glcore/GlVersion, GLSL 410): every sample scene headless and in the
 # RayWindow on Mesa's 4.1 overrides against the 4.5 path, and the refusals below 4.1. Under
 # Xvfb, its own display search from 190 up.

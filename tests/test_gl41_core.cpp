@@ -197,6 +197,7 @@ private slots:
         QTest::newRow("window") << QStringList {scene};
         QTest::newRow("egl") << render + QStringList {QStringLiteral("egl")};
         QTest::newRow("osmesa") << render + QStringList {QStringLiteral("osmesa")};
+        QTest::newRow("qt") << render + QStringList {QStringLiteral("qt")};
     }
 
     void belowGl41EveryPathRefusesWithOneMessage()

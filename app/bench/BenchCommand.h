@@ -1,4 +1,4 @@
-// raytrace --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa]
+// raytrace --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa|qt]
 // raytrace --bench --scaling [--counts LIST] [--no-povray] [--out DIR] [--size WxH] [--rounds N] [--backend ...]
 // raytrace --bench --mesh [--triangles N] [--no-povray] [--out DIR] [--size WxH] [--rounds N] [--backend ...]
 //

@@ -25,7 +25,7 @@ namespace rt {
 struct MeshBenchOptions {
     int triangles = 100000; // about: the knot's are 2 · segments · sides (meshBenchKnot)
     InterleavedSettings timing; // 640x480, 5 rounds, POV-Ray on 2 threads where named
-    Backend backend = Backend::Egl;
+    Backend backend = Backend::FirstAvailable;
     // outDir/images/ gets the OBJ file, the scene file, the .pov with its images, the
     // tracer's last frame (mesh-N-raytrace.png) and POV-Ray's render (mesh-N-povray.png).
     std::string outDir;

@@ -27,7 +27,7 @@ struct ScalingOptions {
     std::vector<int> counts {8, 64, 256, 1024, 4096, 16384};
     InterleavedSettings timing; // 640x480, 5 rounds, POV-Ray on 2 threads where named
     std::uint32_t seed = 12;
-    Backend backend = Backend::Egl;
+    Backend backend = Backend::FirstAvailable;
     // outDir/images/ gets each N's last frame (scaling-N-raytrace.png), its .pov file with
     // the images it reads, and POV-Ray's render of it (scaling-N-povray.png).
     std::string outDir;

@@ -32,8 +32,9 @@ struct Parser {
         QStringLiteral("Output image (.png 8-bit clamped, .exr float)."), QStringLiteral("OUT")};
     QCommandLineOption size {
         QStringLiteral("size"), QStringLiteral("Image size, e.g. 640x480."), QStringLiteral("WxH")};
-    QCommandLineOption backend {QStringLiteral("backend"), QStringLiteral("Headless GL: egl (default) or osmesa."),
-        QStringLiteral("egl|osmesa")};
+    QCommandLineOption backend {QStringLiteral("backend"),
+        QStringLiteral("Headless GL: egl, osmesa or qt (default: the first of them that works, in that order)."),
+        QStringLiteral("egl|osmesa|qt")};
     QCommandLineOption frames {
         QStringLiteral("frames"), QStringLiteral("Render N times; the first is warm-up."), QStringLiteral("N")};
     QCommandLineOption stats {
@@ -184,7 +185,7 @@ Backend parseBackendOption(const QString &text)
 {
     const auto backend = parseBackend(text.toStdString());
     if (!backend)
-        throw UsageError("--backend is egl or osmesa, got \"" + text.toStdString() + "\"");
+        throw UsageError("--backend is egl, osmesa or qt, got \"" + text.toStdString() + "\"");
     return *backend;
 }
 
@@ -240,7 +241,7 @@ CliOptions parseBallField(const Parser &p)
     return options;
 }
 
-// --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa].
+// --bench SCENE... [--out DIR] [--size WxH] [--rounds N] [--knobs LIST] [--backend egl|osmesa|qt].
 // The knob names are checked by the bench itself, which knows them.
 CliOptions parseBench(const Parser &p)
 {

@@ -25,7 +25,7 @@ struct CliOptions {
     std::string scenePath; // empty: the built-in scene
     std::string outputPath;
     int width = 0, height = 0;
-    Backend backend = Backend::Egl;
+    Backend backend = Backend::FirstAvailable; // --backend; without it egl, then osmesa, then qt
     int frames = 1;
     bool stats = false;
     bool specialize = true; // --no-specialize compiles every effect in (the baseline)

@@ -174,7 +174,7 @@ int runRender(const CliOptions &options)
         QJsonObject stats = commonStats(options, traced, renderer.features());
         addViewStats(stats, options.view, options.effects, traced.image);
         stats.insert(QStringLiteral("ms_first_frame"), traced.milliseconds.front());
-        stats.insert(QStringLiteral("backend"), QString::fromStdString(backendName(options.backend)));
+        stats.insert(QStringLiteral("backend"), QString::fromStdString(backendName(context->backend())));
         stats.insert(QStringLiteral("gl_renderer"), QString::fromStdString(renderer.glRenderer()));
         stats.insert(QStringLiteral("gl_version"), QString::fromStdString(renderer.glVersion()));
         stats.insert(QStringLiteral("glsl_version"), tracerGlslVersion);

@@ -1,6 +1,7 @@
-// Headless GL contexts: EGL surfaceless (the default) and OSMesa, neither needing X.
-// Each asks for the tracer's OpenGL versions, highest first, and refuses one below 4.1
-// core (glcore/GlVersion).
+// Headless GL contexts: EGL surfaceless and OSMesa, neither needing X, and Qt's own
+// QOffscreenSurface (context/QtContext), which needs a platform with OpenGL (X here; what
+// Windows and macOS have). Each asks for the tracer's OpenGL versions, highest first,
+// and refuses one below 4.1 core (glcore/GlVersion).
 //
 // A context here has no default framebuffer worth using: renderers draw into their
 // own FBO. Every GL function must be resolved through resolver(): with OSMesa the
@@ -17,7 +18,9 @@
 
 namespace rt {
 
-enum class Backend { Egl, OsMesa };
+// FirstAvailable tries Egl, OsMesa and Qt in that order and keeps the first context made
+// (what the command line does without --backend); a context's backend() is one of the three.
+enum class Backend { Egl, OsMesa, Qt, FirstAvailable };
 enum class GlProfile { Core, Compatibility };
 
 // No context could be created or made current; what() says which backend and why.
@@ -41,11 +44,13 @@ protected:
     HeadlessContext() = default;
 };
 
-// Creates the context and makes it current on the calling thread. Throws GlContextError.
+// Creates the context and makes it current on the calling thread. Throws GlContextError
+// (for FirstAvailable, with every backend's reason).
 std::unique_ptr<HeadlessContext> createHeadlessContext(Backend backend, GlProfile profile);
 
-// "egl" / "osmesa"; empty for anything else.
+// "egl" / "osmesa" / "qt"; empty for anything else.
 std::optional<Backend> parseBackend(const std::string &name);
+// "egl" / "osmesa" / "qt"; "first available" for FirstAvailable.
 std::string backendName(Backend backend);
 
 } // namespace rt

@@ -1,6 +1,6 @@
 // The one GL renderer of the ray tracer: shader program, scene buffers, texel buffer,
 // full-screen pass and readback. Every context provider uses it unchanged: the
-// RayWindow (Qt), and the headless EGL and OSMesa contexts of the command line.
+// RayWindow (Qt), and the headless EGL, OSMesa and Qt contexts of the command line.
 //
 // All calls need the renderer's GL context current on the calling thread; GL objects
 // are created in the constructor / setScene and released in the destructor.
