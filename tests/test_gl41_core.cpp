@@ -183,6 +183,11 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!grabbed.isNull(), frameTimeoutMs);
         const QSurfaceFormat format = window->context()->format();
         QCOMPARE(qMakePair(format.majorVersion(), format.minorVersion()), qMakePair(4, 1));
+        // The info overlay says what the window runs on; nothing is compiled out on 4.1.
+        const QString info = window->infoLines().join(QLatin1Char('\n'));
+        QVERIFY2(
+            info.contains(QStringLiteral("OpenGL 4.1 (Core Profile)")) && info.contains(QStringLiteral("GLSL 410")),
+            qPrintable(info));
         QCOMPARE(grabbed.size(), QSize(width, height));
         checkWithinAStep(name + QStringLiteral("-window-gl41-vs-gl45"), fromQImage(grabbed), eightBit(gl45));
     }
