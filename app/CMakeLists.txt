@@ -1,4 +1,5 @@
 # The raytrace program: one library per folder, each with one job, and main.cpp on top.
+#   platform/  what the operating system provides: isolated work (a child process), system facts
 #   program/   where the bundled data is (installed or the source tree), the version
 #   image/     Image type, OpenImageIO file access, image comparison
 #   skybox/    finds and reads the six cube-map faces (shared with bounce_demo)
@@ -17,10 +18,10 @@
 #   ui/        what both windows draw over their frame: key table with F1 help, overlay text, UI language
 #   window/    RayWindow, the interactive QOpenGLWindow
 #   bench/     raytrace --bench: accuracy knobs against time per frame
-foreach(module program image skybox scene meshgen motion hierarchy context glcore shader gl reference views cli ui window bench)
+foreach(module platform program image skybox scene meshgen motion hierarchy context glcore shader gl reference views cli ui window bench)
   add_subdirectory(${module})
 endforeach()
 
 add_executable(raytrace main.cpp)
-target_link_libraries(raytrace PRIVATE rt_cli rt_window rt_bench rt_program Qt5::Core rt_warnings)
+target_link_libraries(raytrace PRIVATE rt_cli rt_window rt_bench rt_program rt_platform Qt5::Core rt_warnings)
 install(TARGETS raytrace RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,23 +8,16 @@
 #include "bench/BenchCommand.h"
 #include "cli/CommandLine.h"
 #include "cli/RenderCommands.h"
+#include "platform/SystemFacts.h"
 #include "program/Version.h"
 #include "window/WindowMain.h"
 
 #include <QCoreApplication>
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 namespace {
-
-bool hasDisplay()
-{
-    const char *x11 = std::getenv("DISPLAY");
-    const char *wayland = std::getenv("WAYLAND_DISPLAY");
-    return (x11 && *x11) || (wayland && *wayland);
-}
 
 // Without a display the window cannot open; the user still gets the picture.
 int renderWithoutDisplay(const rt::CliOptions &windowOptions)
@@ -74,7 +67,7 @@ int main(int argc, char **argv)
     case rt::CliOptions::Mode::Window:
         break;
     }
-    if (!hasDisplay())
+    if (!rt::platform::hasDisplay())
         return renderWithoutDisplay(options);
     return rt::runWindow({options.scenePath, options.language}, argc, argv);
 }

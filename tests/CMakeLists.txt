@@ -19,6 +19,12 @@ function(rt_add_test name)
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;RT_TEST_NAME=${name};${T_ENVIRONMENT}")
 endfunction()
 
+# --- the system interface (app/platform): isolated work and its fallback, system facts
+rt_add_test(test_platform SOURCES test_platform.cpp LIBS rt_platform)
+if(RT_PLATFORM STREQUAL "posix")
+  target_compile_definitions(test_platform PRIVATE RT_PLATFORM_CHILD_PROCESS=1)
+endif()
+
 # --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 rt_add_test(test_image_file SOURCES test_image_file.cpp)

@@ -3,6 +3,7 @@
 // or damaged files refused from their headers, before a pixel or metadata chunk is
 // decoded, with one message that names the file.
 #include "image/ImageCompare.h"
+#include "image/ImageDecoder.h"
 #include "image/ImageFile.h"
 #include "image/ImageHeader.h"
 #include "image/MetadataStripping.h"
@@ -14,9 +15,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace rt;
 
@@ -77,6 +80,28 @@ std::string pngChunk(const std::string &type, const std::string &data)
 QString regressionFile(const char *name)
 {
     return test::testDataDir() + QStringLiteral("/fuzz_regressions/image_loading/") + QLatin1String(name);
+}
+
+// What decodeImageIsolated makes of a file's bytes through one runner: the image, or the
+// refusal's message (then the image is empty).
+struct IsolatedDecodeResult {
+    Image image;
+    std::string refusal;
+    bool decoded = false; // reached the decoder: the header and the metadata were sound
+};
+
+IsolatedDecodeResult decodeThrough(const std::string &path, const std::string &bytes, IsolatedRunner run)
+{
+    IsolatedDecodeResult result;
+    try {
+        const ImageHeader header = readImageHeader(path, bytes);
+        const std::string stripped = stripMetadata(path, header.format, bytes);
+        result.decoded = true;
+        result.image = decodeImageIsolated(path, stripped, header, {64, 64 * 64}, std::chrono::seconds(20), run);
+    } catch (const ImageError &e) {
+        result.refusal = e.what();
+    }
+    return result;
 }
 
 } // namespace
@@ -149,6 +174,47 @@ private slots:
             qInfo("%s: %s", name, d.summary().c_str());
             QCOMPARE(d.maxAbs, 0.0);
         }
+    }
+
+    // The fallback where there are no child processes (platform::runInThisProcess) must be
+    // the same loader: for TIFF and OpenEXR files, whole and damaged (cut short, bytes
+    // overwritten), the same pixels or the same refusal as the child process. Not
+    // compared: what only a child's limits stop (a decoder's runaway allocation or time).
+    void inProcessFallbackDecodesAndRefusesAsTheIsolatedDecode()
+    {
+        writeImage(scratch("whole.tif").toStdString(), gradient(17, 9));
+        writeImage(scratch("whole.exr").toStdString(), gradient(17, 9));
+        int decoded = 0;
+        int refused = 0;
+        for (const char *name : {"whole.tif", "whole.exr"}) {
+            const std::string whole = fileBytes(scratch(name));
+            std::vector<std::string> variants {whole};
+            for (const std::size_t keep : {whole.size() / 4, whole.size() / 2, whole.size() * 3 / 4, whole.size() - 1})
+                variants.push_back(whole.substr(0, keep));
+            for (std::size_t at = 8; at < whole.size(); at += whole.size() / 7) {
+                std::string overwritten = whole;
+                for (std::size_t i = at; i < std::min(at + 6, overwritten.size()); ++i)
+                    overwritten[i] = static_cast<char>(0xff);
+                variants.push_back(overwritten);
+            }
+            for (std::size_t i = 0; i < variants.size(); ++i) {
+                const std::string path = scratch(name).toStdString();
+                const IsolatedDecodeResult child = decodeThrough(path, variants[i], platform::runIsolated);
+                const IsolatedDecodeResult here = decodeThrough(path, variants[i], platform::runInThisProcess);
+                qInfo("%s variant %zu: %s", name, i, child.refusal.empty() ? "decoded" : child.refusal.c_str());
+                QCOMPARE(here.decoded, child.decoded);
+                QCOMPARE(here.refusal, child.refusal);
+                QCOMPARE(here.image.width, child.image.width);
+                QCOMPARE(here.image.height, child.image.height);
+                if (child.refusal.empty())
+                    QCOMPARE(compareImages(here.image, child.image, 0.0).maxAbs, 0.0);
+                if (child.decoded)
+                    ++(child.refusal.empty() ? decoded : refused);
+            }
+        }
+        qInfo("%d files decoded and %d refused by their decoders alike", decoded, refused);
+        QVERIFY(decoded >= 2);
+        QVERIFY(refused >= 4);
     }
 
     // The 368-byte PNG that took OpenImageIO 5 s and 1.9 GB: its tEXt chunk claims 1.7 GB.

@@ -9,11 +9,11 @@
 #include "bench/ScalingScene.h"
 #include "bench/ScalingSweep.h"
 #include "image/ImageFile.h"
+#include "platform/SystemFacts.h"
 #include "scene/BuiltinScene.h"
 #include "scene/SceneLoader.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QJsonDocument>
@@ -43,30 +43,6 @@ std::string knobList()
     return list;
 }
 
-// The first "model name" of /proc/cpuinfo, e.g. "AMD EPYC".
-std::string cpuModel()
-{
-    QFile file(QStringLiteral("/proc/cpuinfo"));
-    if (file.open(QIODevice::ReadOnly)) {
-        for (const QByteArray &line : file.readAll().split('\n')) {
-            if (line.startsWith("model name")) {
-                const int colon = line.indexOf(':');
-                return line.mid(colon + 1).trimmed().toStdString();
-            }
-        }
-    }
-    return "unknown CPU";
-}
-
-// The 1-minute load average: the numbers mean little when other work shares the cores.
-std::string loadAverage()
-{
-    QFile file(QStringLiteral("/proc/loadavg"));
-    if (!file.open(QIODevice::ReadOnly))
-        return "unknown";
-    return file.readAll().split(' ').value(0).toStdString();
-}
-
 // QPainter's text needs a QGuiApplication. The bench shows no window, so it takes the
 // offscreen platform unless the user chose one.
 std::unique_ptr<QGuiApplication> ensureGuiApplication()
@@ -88,8 +64,8 @@ std::unique_ptr<QGuiApplication> ensureGuiApplication()
 std::string machineText(const std::string &glRenderer, const std::string &loadAtStart)
 {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    return cpuModel() + ", " + std::to_string(cores) + " cores, " + glRenderer + "; load average " + loadAtStart
-        + " at the start, " + loadAverage() + " at the end";
+    return platform::cpuModel() + ", " + std::to_string(cores) + " cores, " + glRenderer + "; load average "
+        + loadAtStart + " at the start, " + platform::loadAverage() + " at the end";
 }
 
 QJsonObject showcaseDocument()
@@ -153,7 +129,7 @@ int runScalingBench(const CliOptions &options)
         scaling.timing = interleavedSettings(options);
         scaling.backend = options.backend;
         scaling.outDir = options.benchOutDir;
-        const std::string loadAtStart = loadAverage();
+        const std::string loadAtStart = platform::loadAverage();
         const ScalingResult result = runScalingSweep(showcaseDocument(), sampleSceneDir(), scaling, printProgress);
         const std::string machine = machineText(result.glRenderer, loadAtStart);
         const std::string base = QDir(outDir).filePath(QStringLiteral("scaling")).toStdString();
@@ -174,7 +150,7 @@ int runMeshBenchCommand(const CliOptions &options)
         mesh.timing = interleavedSettings(options);
         mesh.backend = options.backend;
         mesh.outDir = options.benchOutDir;
-        const std::string loadAtStart = loadAverage();
+        const std::string loadAtStart = platform::loadAverage();
         const MeshBenchResult result = runMeshBench(showcaseDocument(), sampleSceneDir(), mesh, printProgress);
         const std::string machine = machineText(result.glRenderer, loadAtStart);
         const std::string base = QDir(outDir).filePath(QStringLiteral("mesh")).toStdString();
@@ -241,7 +217,7 @@ int runBench(const CliOptions &options)
             plans.push_back(planBench(scene, knobs, options.width, options.height));
             totalPoints += plans.back().pointCount();
         }
-        const std::string loadAtStart = loadAverage();
+        const std::string loadAtStart = platform::loadAverage();
         BenchRunner runner(options.backend, options.benchRounds, totalPoints,
             [](const std::string &line) { std::cerr << line << std::endl; });
         std::vector<SceneResult> results;

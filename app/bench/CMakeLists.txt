@@ -6,4 +6,4 @@ add_library(rt_bench STATIC BenchPlan.cpp BenchRunner.cpp BenchReport.cpp BenchP
 target_include_directories(rt_bench PUBLIC ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(rt_bench
   PUBLIC rt_cli rt_gl rt_context rt_reference rt_scene rt_meshgen rt_image Qt5::Gui
-  PRIVATE rt_warnings)
+  PRIVATE rt_platform rt_warnings)

@@ -1,9 +1,11 @@
 // Decoding image bytes into the project's Image, through OpenImageIO, in this process or
-// in a child process whose memory and time are bounded. ImageFile.cpp decides which.
+// isolated (on POSIX in a child process whose memory and time are bounded). ImageFile.cpp
+// decides which.
 #pragma once
 
 #include "image/Image.h"
 #include "image/ImageHeader.h"
+#include "platform/IsolatedCall.h"
 
 #include <chrono>
 #include <string>
@@ -35,10 +37,15 @@ constexpr int maxImageChannels = 16;
 Image decodeImage(
     const std::string &path, std::string_view bytes, const ImageHeader &header, const DecodeLimits &limits);
 
-// The same decode in a forked child process limited to the memory the image can need
-// and to timeLimit of CPU and wall time; a decoder that crashes, runs out of memory or
-// time only ends the child, and this throws ImageError saying which.
-Image decodeImageInChildProcess(const std::string &path, std::string_view bytes, const ImageHeader &header,
-    const DecodeLimits &limits, std::chrono::milliseconds timeLimit);
+// How isolated work runs: platform::runIsolated (the platform's way), or
+// platform::runInThisProcess (the fallback, which the tests hold to the same answers).
+using IsolatedRunner = platform::IsolatedOutcome (*)(const platform::IsolatedWork &, const platform::IsolationLimits &);
+
+// The same decode as isolated work: on POSIX a forked child process limited to the memory
+// the image can need and to timeLimit of CPU and wall time, where a decoder that crashes,
+// runs out of memory or time only ends the child, and this throws ImageError saying which.
+// Where the platform has no child processes, the decode runs here, unbounded.
+Image decodeImageIsolated(const std::string &path, std::string_view bytes, const ImageHeader &header,
+    const DecodeLimits &limits, std::chrono::milliseconds timeLimit, IsolatedRunner run = platform::runIsolated);
 
 } // namespace rt

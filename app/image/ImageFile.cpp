@@ -40,10 +40,11 @@ std::string readFileBytes(const std::string &path, ImageBudget &budget)
 
 // TIFF and OpenEXR readers (libtiff, OpenEXR) follow offsets, directories and parts far
 // beyond what the header parser checks, and formats without a parser of the project's
-// own are unknown ground: those decode in a child process with bounded memory and time.
+// own are unknown ground: those decode isolated (platform/IsolatedCall.h: on POSIX in a
+// child process with bounded memory and time).
 // PNG, JPEG, BMP, Radiance, PNM and Targa decoders read only what their checked header
 // sizes (and, for PNG and JPEG, the stripped bytes) allow: those decode in this process.
-bool decodesInChildProcess(ImageFormat format)
+bool decodesIsolated(ImageFormat format)
 {
     return format == ImageFormat::Tiff || format == ImageFormat::OpenExr || format == ImageFormat::Other;
 }
@@ -65,9 +66,8 @@ Image readImage(const std::string &path, ImageBudget &budget)
         budget.chargeTexels(path, header.width, header.height);
     const DecodeLimits limits {
         budget.maxSide(), budget.texelsLeft() + static_cast<long long>(header.width) * header.height};
-    Image image = decodesInChildProcess(header.format)
-        ? decodeImageInChildProcess(path, decoderBytes, header, limits, timeLeft)
-        : decodeImage(path, decoderBytes, header, limits);
+    Image image = decodesIsolated(header.format) ? decodeImageIsolated(path, decoderBytes, header, limits, timeLeft)
+                                                 : decodeImage(path, decoderBytes, header, limits);
     if (header.width == 0)
         budget.chargeTexels(path, image.width, image.height);
     return image;

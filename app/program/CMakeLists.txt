@@ -9,6 +9,6 @@ endif()
 
 add_library(rt_program STATIC DataDirectory.cpp Version.cpp)
 target_include_directories(rt_program PUBLIC ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(rt_program PRIVATE rt_warnings)
+target_link_libraries(rt_program PRIVATE rt_platform rt_warnings)
 target_compile_definitions(rt_program PRIVATE
   RT_SOURCE_DATA_DIR="${RT_SOURCE_DATA_DIR}" RT_VERSION="${PROJECT_VERSION}" RT_GIT_REVISION="${RT_GIT_REVISION}")

@@ -35,7 +35,10 @@ add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/image/MetadataStripping.cpp
   ${RT_ROOT}/app/image/ImageBudget.cpp
   ${RT_ROOT}/app/image/ImageDecoder.cpp
-  ${RT_ROOT}/app/image/ChildProcessDecode.cpp
+  ${RT_ROOT}/app/image/IsolatedDecode.cpp
+  ${RT_ROOT}/app/platform/InProcessCall.cpp
+  ${RT_ROOT}/app/platform/posix/ChildProcessCall.cpp
+  ${RT_ROOT}/app/platform/posix/SystemFactsPosix.cpp
   ${RT_ROOT}/app/skybox/SkyboxLoader.cpp
   ${RT_ROOT}/app/program/DataDirectory.cpp
   FuzzInputs.cpp

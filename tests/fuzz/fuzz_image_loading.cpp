@@ -2,7 +2,7 @@
 // (rt::readImage and rt::loadCubeMap, through OpenImageIO), under the loader's size limit.
 #include "FuzzInputs.h"
 
-#include <unistd.h>
+#include <QCoreApplication>
 
 #include <cstddef>
 #include <cstdint>
@@ -17,9 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     // every machine.
     static const std::string scratch = [] {
         const char *fixed = std::getenv("RT_FUZZ_SCRATCH_DIR");
-        return fixed && *fixed
-            ? std::string(fixed)
-            : (std::filesystem::temp_directory_path() / ("rt-fuzz-image-" + std::to_string(getpid()))).string();
+        return fixed && *fixed ? std::string(fixed)
+                               : (std::filesystem::temp_directory_path()
+                                   / ("rt-fuzz-image-" + std::to_string(QCoreApplication::applicationPid())))
+                                     .string();
     }();
     rt::fuzz::loadImageBytes(data, size, scratch);
     return 0;

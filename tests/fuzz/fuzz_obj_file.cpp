@@ -3,7 +3,7 @@
 // zero-area rules on its triangles).
 #include "FuzzInputs.h"
 
-#include <unistd.h>
+#include <QCoreApplication>
 
 #include <cstddef>
 #include <cstdint>
@@ -17,9 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     // is the same on every machine.
     static const std::string scratch = [] {
         const char *fixed = std::getenv("RT_FUZZ_OBJ_SCRATCH_DIR");
-        return fixed && *fixed
-            ? std::string(fixed)
-            : (std::filesystem::temp_directory_path() / ("rt-fuzz-obj-" + std::to_string(getpid()))).string();
+        return fixed && *fixed ? std::string(fixed)
+                               : (std::filesystem::temp_directory_path()
+                                   / ("rt-fuzz-obj-" + std::to_string(QCoreApplication::applicationPid())))
+                                     .string();
     }();
     rt::fuzz::loadObjBytes(data, size, scratch);
     return 0;

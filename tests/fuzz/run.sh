@@ -82,9 +82,9 @@ scene_pid=$!
 # their error paths (libpng's longjmp past a std::string, and more), third-party code the
 # project cannot fix; every crash, overflow and undefined behaviour is still caught.
 # An allocation over the memory limit of a child-process decoder (app/image/
-# ChildProcessDecode.cpp) throws std::bad_alloc there, which the child reports as its
-# refusal, rather than printing a sanitizer report; one in this process would escape the
-# loader as an exception and still be a finding.
+# IsolatedDecode.cpp through app/platform/posix/) throws std::bad_alloc there, which the
+# child reports as its refusal, rather than printing a sanitizer report; one in this
+# process would escape the loader as an exception and still be a finding.
 ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "${launch[@]}" build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
