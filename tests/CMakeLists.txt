@@ -32,6 +32,14 @@ rt_add_test(test_frame_strip SOURCES test_frame_strip.cpp)
 
 # --- shader features and source assembly (app/shader)
 rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader)
+# The covering set of programs (tools/shader_variants) and CI's portability check of its
+# GLSL with Khronos' reference compiler, glslangValidator, in every GLSL version the
+# shaders are written for.
+rt_add_test(test_shader_variants SOURCES test_shader_variants.cpp LIBS rt_shader_variants)
+add_test(NAME validate_shader_variants
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shader_variants.sh $<TARGET_FILE:shader_variants>
+    ${CMAKE_BINARY_DIR}/test-output/validate_shader_variants)
+set_tests_properties(validate_shader_variants PROPERTIES TIMEOUT 300)
 
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)

@@ -1,8 +1,12 @@
 // Tests for app/shader: a scene's features are exactly what it contains, and the
 // assembled shader source carries them.
+#include "scene/SceneLoader.h"
+#include "shader/EffectMask.h"
 #include "shader/ShaderFeatures.h"
 #include "shader/ShaderSource.h"
+#include "support/TestSupport.h"
 
+#include <QDir>
 #include <QtTest>
 
 #include <algorithm>
@@ -216,6 +220,67 @@ private slots:
         for (const char *function : {"line_sphere_intersection", "line_plane_intersection", "next_intersection",
                  "light_intersection", "float refraction("})
             QVERIFY2(source.find(function) != std::string::npos, function);
+    }
+
+    // tableAllows states the table's dependencies apart from its rules: every program the
+    // renderer compiles for the sample and the invariant scenes (specialised, baseline,
+    // each effect off) must be a set it allows.
+    void tableAllowsEveryProgramOfTheScenes()
+    {
+        int programs = 0;
+        for (const QString &folder : {test::scenesDir(), test::testDataDir() + QStringLiteral("/invariants")}) {
+            for (const QFileInfo &file : QDir(folder).entryInfoList({QStringLiteral("*.json")}, QDir::Files)) {
+                const Scene scene = loadSceneFile(file.filePath().toStdString());
+                for (const ShaderFeatures &chosen : {featuresFor(scene), allFeatures(scene)}) {
+                    QVERIFY2(tableAllows(chosen), qPrintable(file.fileName()));
+                    for (const std::string &effect : effectNames()) {
+                        Effects effects;
+                        switchEffectOff(effects, effect);
+                        QVERIFY2(tableAllows(withEffects(chosen, effects)), qPrintable(file.fileName()));
+                        ++programs;
+                    }
+                }
+            }
+        }
+        qInfo("%d programs allowed", programs);
+        QVERIFY(programs >= 12 * 2 * 4);
+    }
+
+    void tableRefusesSetsNoSceneCallsFor()
+    {
+        Scene scene;
+        scene.materials = {phong(0.5)};
+        scene.spheres = {{{0, 0, 0}, 1, 0}};
+        scene.lights = {{}};
+        const ShaderFeatures base = featuresFor(scene);
+        QVERIFY(tableAllows(base));
+        const auto refused = [&](void (*change)(ShaderFeatures &)) {
+            ShaderFeatures f = base;
+            change(f);
+            return !tableAllows(f);
+        };
+        QVERIFY(refused([](ShaderFeatures &f) { f.local = false; })); // shadows without local shading
+        QVERIFY(refused([](ShaderFeatures &f) {
+            f.transport = false; // refraction without the ray queue
+            f.refraction = true;
+        }));
+        QVERIFY(refused([](ShaderFeatures &f) { f.planeTextures = true; })); // and no planes, no `textures`
+        QVERIFY(refused([](ShaderFeatures &f) { f.textures = true; })); // no kind textured
+        QVERIFY(refused([](ShaderFeatures &f) { f.triangles = true; })); // without their hierarchy
+        QVERIFY(refused([](ShaderFeatures &f) { f.sphereHierarchy = true; })); // and not `hierarchy`
+        QVERIFY(refused([](ShaderFeatures &f) {
+            f.shadows = false; // soft shadows without shadow rays
+            f.softShadows = true;
+        }));
+    }
+
+    void glslVersionIsTheFirstLine()
+    {
+        for (const int version : glslVersions()) {
+            const std::string source = assembleShader("glsl.frag", "", version);
+            QVERIFY(source.rfind("#version " + std::to_string(version) + " core\n", 0) == 0);
+        }
+        QCOMPARE(glslVersions().front(), 450);
     }
 
     void unknownShaderFileIsAnError()

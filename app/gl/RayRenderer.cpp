@@ -8,7 +8,6 @@
 #include "scene/TracedTriangles.h"
 #include "shader/EffectMask.h"
 #include "shader/ShaderSource.h"
-#include "shader/ViewDefines.h"
 
 #include <algorithm>
 #include <array>
@@ -217,12 +216,12 @@ std::string RayRenderer::glVersion() const
 
 const RayRenderer::TracerProgram &RayRenderer::programFor(const ShaderFeatures &features)
 {
-    const std::string defines = features.defines() + viewDefines(m_view);
+    const std::string defines = tracerProgramDefines(features, m_view);
     if (const auto found = m_gl->programs.find(defines); found != m_gl->programs.end())
         return found->second;
+    const TracerProgramSource source = tracerProgramSource(defines);
     GlProgram program(m_gl->gl,
-        {{GL_VERTEX_SHADER, assembleShader("fullscreen.vert", ""), "fullscreen.vert"},
-            {GL_FRAGMENT_SHADER, assembleShader("glsl.frag", defines), "glsl.frag"}},
+        {{GL_VERTEX_SHADER, source.vertex, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, source.fragment, "glsl.frag"}},
         "the ray-tracing program");
     return m_gl->programs.try_emplace(defines, std::move(program)).first->second;
 }
@@ -235,7 +234,7 @@ void RayRenderer::selectProgram()
     // A feature set traced before starts with the entries its frames have needed (the
     // bench and a reloaded scene set the same scene again and again); still no more than
     // this scene's queue_size.
-    const std::string startingDefines = features.defines() + viewDefines(m_view);
+    const std::string startingDefines = tracerProgramDefines(features, m_view);
     if (const auto learned = m_queueEntries.find(startingDefines); learned != m_queueEntries.end())
         features.queueSize = std::min(features.queueSize, learned->second);
     m_program = &programFor(features);

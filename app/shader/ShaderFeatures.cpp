@@ -58,16 +58,39 @@ bool phong(const Scene &scene)
     return scene.render.shading == Shading::Phong;
 }
 
+// How a row's flag depends on the other flags in every program the renderer compiles
+// (specialised, baseline, with effects switched off): Needs, on only where `rule` holds
+// (shadows need local shading); Follows, on exactly where it holds (a flag that sums up
+// others). Free rows depend on the scene alone. No row depends on the Phong mode: the
+// baseline compiles shadows and the ray queue into a Phong scene's program too.
+struct Dependency {
+    enum Kind { Free, Needs, Follows } kind = Free;
+    bool (*rule)(const ShaderFeatures &) = nullptr;
+};
+
+Dependency needs(bool (*rule)(const ShaderFeatures &))
+{
+    return {Dependency::Needs, rule};
+}
+
+Dependency follows(bool (*rule)(const ShaderFeatures &))
+{
+    return {Dependency::Follows, rule};
+}
+
 // One row per effect: its flag, its --stats name, its #define, and when a scene calls
 // for it, given the rows above it (the rows are in the order their rules need).
 // `baseline`: compiled into the unspecialised program whatever the scene (false only for
-// the Phong mode, which changes the picture rather than adding to it).
+// the Phong mode, which changes the picture rather than adding to it, and the triangles').
+// `dependency`: what `calledFor` implies about the other flags (tableAllows; the tests
+// hold the two together).
 struct FeatureRow {
     bool ShaderFeatures::*flag;
     const char *name;
     const char *define;
     bool (*calledFor)(const Scene &, const ShaderFeatures &soFar);
     bool baseline;
+    Dependency dependency = {};
 };
 
 const FeatureRow featureTable[] = {
@@ -88,7 +111,8 @@ const FeatureRow featureTable[] = {
         },
         true},
     {&ShaderFeatures::shadows, "shadows", "FEATURE_SHADOWS",
-        [](const Scene &s, const ShaderFeatures &f) { return f.local && !phong(s) && !s.lights.empty(); }, true},
+        [](const Scene &s, const ShaderFeatures &f) { return f.local && !phong(s) && !s.lights.empty(); }, true,
+        needs([](const ShaderFeatures &f) { return f.local; })},
     // Any light of radius > 0 is sampled on its disc, one sample too (at the Vogel point
     // k = 0 of m = 1, not at the centre: docs/tracing-conventions.md).
     {&ShaderFeatures::softShadows, "soft_shadows", "FEATURE_SOFT_SHADOWS",
@@ -96,7 +120,7 @@ const FeatureRow featureTable[] = {
             return f.shadows
                 && std::any_of(s.lights.begin(), s.lights.end(), [](const Light &l) { return l.radius > 0.0; });
         },
-        true},
+        true, needs([](const ShaderFeatures &f) { return f.shadows; })},
     {&ShaderFeatures::transport, "reflection", "FEATURE_TRANSPORT",
         [](const Scene &s, const ShaderFeatures &) {
             return !phong(s) && anyMaterial(s, [](const Material &m) { return m.phongFactor < 1.0; });
@@ -106,46 +130,55 @@ const FeatureRow featureTable[] = {
         [](const Scene &s, const ShaderFeatures &f) {
             return f.transport && anyMaterial(s, [](const Material &m) { return m.phongFactor < 1.0 && m.eta > 0.0; });
         },
-        true},
+        true, needs([](const ShaderFeatures &f) { return f.transport; })},
     // Texture coordinates are compiled in only for the kinds of object that carry a
     // texture: every line of the shader runs for every pixel on llvmpipe (glsl.frag), and
     // a sphere's (atan, asin) is long.
     {&ShaderFeatures::sphereTextures, "sphere_textures", "FEATURE_SPHERE_TEXTURES",
-        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.spheres); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.spheres); }, true,
+        needs([](const ShaderFeatures &f) { return f.spheres; })},
     {&ShaderFeatures::planeTextures, "plane_textures", "FEATURE_PLANE_TEXTURES",
-        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.planes); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, s.planes); }, true,
+        needs([](const ShaderFeatures &f) { return f.planes; })},
     {&ShaderFeatures::boxTextures, "box_textures", "FEATURE_BOX_TEXTURES",
-        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, axisAlignedBoxes(s)); }, true},
+        [](const Scene &s, const ShaderFeatures &) { return anyTextured(s, axisAlignedBoxes(s)); }, true,
+        needs([](const ShaderFeatures &f) { return f.boxes; })},
     {&ShaderFeatures::triangleTextures, "triangle_textures", "FEATURE_TRIANGLE_TEXTURES",
-        [](const Scene &s, const ShaderFeatures &f) { return f.triangles && anyTexturedTriangle(s); }, false},
+        [](const Scene &s, const ShaderFeatures &f) { return f.triangles && anyTexturedTriangle(s); }, false,
+        needs([](const ShaderFeatures &f) { return f.triangles; })},
     {&ShaderFeatures::textures, "textures", "FEATURE_TEXTURES",
         [](const Scene &, const ShaderFeatures &f) {
             return f.sphereTextures || f.planeTextures || f.boxTextures || f.triangleTextures;
         },
-        true},
+        true, follows([](const ShaderFeatures &f) {
+            return f.sphereTextures || f.planeTextures || f.boxTextures || f.triangleTextures;
+        })},
     {&ShaderFeatures::skybox, "skybox", "FEATURE_SKYBOX",
         [](const Scene &s, const ShaderFeatures &) { return s.skybox.has_value(); }, true},
     {&ShaderFeatures::supersampling, "supersampling", "FEATURE_SUPERSAMPLING",
         [](const Scene &s, const ShaderFeatures &) { return s.render.samplesPerPixel > 1; }, true},
     {&ShaderFeatures::sphereHierarchy, "sphere_hierarchy", "HIERARCHY_SPHERES",
         [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.spheres.size(), gpuCapacity::spheres); },
-        true},
+        true, needs([](const ShaderFeatures &f) { return f.spheres; })},
     {&ShaderFeatures::planeHierarchy, "plane_hierarchy", "HIERARCHY_PLANES",
         [](const Scene &s, const ShaderFeatures &) { return needsHierarchy(s.planes.size(), gpuCapacity::planes); },
-        true},
+        true, needs([](const ShaderFeatures &f) { return f.planes; })},
     {&ShaderFeatures::boxHierarchy, "box_hierarchy", "HIERARCHY_BOXES",
         [](const Scene &s, const ShaderFeatures &) {
             return needsHierarchy(static_cast<std::size_t>(axisAlignedBoxCount(s)), gpuCapacity::boxes);
         },
-        true},
+        true, needs([](const ShaderFeatures &f) { return f.boxes; })},
     // Triangles have no brute-force loop: always found through the hierarchy.
     {&ShaderFeatures::triangleHierarchy, "triangle_hierarchy", "HIERARCHY_TRIANGLES",
-        [](const Scene &, const ShaderFeatures &f) { return f.triangles; }, false},
+        [](const Scene &, const ShaderFeatures &f) { return f.triangles; }, false,
+        follows([](const ShaderFeatures &f) { return f.triangles; })},
     {&ShaderFeatures::hierarchy, "hierarchy", "FEATURE_HIERARCHY",
         [](const Scene &, const ShaderFeatures &f) {
             return f.sphereHierarchy || f.planeHierarchy || f.boxHierarchy || f.triangleHierarchy;
         },
-        true},
+        true, follows([](const ShaderFeatures &f) {
+            return f.sphereHierarchy || f.planeHierarchy || f.boxHierarchy || f.triangleHierarchy;
+        })},
     {&ShaderFeatures::phongShading, "phong_only", "SHADING_PHONG",
         [](const Scene &s, const ShaderFeatures &) { return phong(s); }, false},
 };
@@ -157,6 +190,30 @@ bool ShaderFeatures::operator==(const ShaderFeatures &other) const
     return queueSize == other.queueSize
         && std::all_of(std::begin(featureTable), std::end(featureTable),
             [&](const FeatureRow &row) { return this->*row.flag == other.*row.flag; });
+}
+
+std::vector<FeatureSwitch> featureSwitches()
+{
+    std::vector<FeatureSwitch> switches;
+    for (const FeatureRow &row : featureTable)
+        switches.push_back({row.name, row.flag});
+    return switches;
+}
+
+bool tableAllows(const ShaderFeatures &features)
+{
+    return std::all_of(std::begin(featureTable), std::end(featureTable), [&](const FeatureRow &row) {
+        const bool on = features.*row.flag;
+        switch (row.dependency.kind) {
+        case Dependency::Needs:
+            return !on || row.dependency.rule(features);
+        case Dependency::Follows:
+            return on == row.dependency.rule(features);
+        case Dependency::Free:
+            break;
+        }
+        return true;
+    });
 }
 
 std::vector<std::string> ShaderFeatures::names() const

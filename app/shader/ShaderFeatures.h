@@ -69,6 +69,24 @@ struct ShaderFeatures {
     std::string defines() const;
 };
 
+// One effect of the table: its --stats name and its flag, for a caller that enumerates the
+// programs the renderer can compile (tools/shader_variants).
+struct FeatureSwitch {
+    std::string name;
+    bool ShaderFeatures::*flag;
+};
+
+// The table's effects, in its order.
+std::vector<FeatureSwitch> featureSwitches();
+
+// Whether the flags are a set the table's rules can give: each flag's dependency on the
+// others holds (shadows need local shading, soft shadows shadows, refraction the ray
+// queue, a kind's textures and hierarchy objects of that kind; `textures` and
+// `hierarchy` are on exactly when one of their kinds is, the triangles' hierarchy exactly
+// with the triangles). featuresFor's and allFeatures' results are, with effects switched
+// off (withEffects) too.
+bool tableAllows(const ShaderFeatures &features);
+
 // Exactly the effects the scene calls for.
 ShaderFeatures featuresFor(const Scene &scene);
 

@@ -1,5 +1,7 @@
 #include "shader/ShaderSource.h"
 
+#include "shader/ViewDefines.h"
+
 #include <QFile>
 #include <QRegularExpression>
 #include <QString>
@@ -42,9 +44,26 @@ QString expandIncludes(const QString &name, int depth)
 
 } // namespace
 
-std::string assembleShader(const std::string &name, const std::string &preamble)
+const std::vector<int> &glslVersions()
 {
-    return "#version 450 core\n" + preamble + expandIncludes(QString::fromStdString(name), 0).toStdString();
+    static const std::vector<int> versions {450};
+    return versions;
+}
+
+std::string assembleShader(const std::string &name, const std::string &preamble, int glslVersion)
+{
+    return "#version " + std::to_string(glslVersion) + " core\n" + preamble
+        + expandIncludes(QString::fromStdString(name), 0).toStdString();
+}
+
+std::string tracerProgramDefines(const ShaderFeatures &features, FrameView view)
+{
+    return features.defines() + viewDefines(view);
+}
+
+TracerProgramSource tracerProgramSource(const std::string &defines, int glslVersion)
+{
+    return {assembleShader("fullscreen.vert", "", glslVersion), assembleShader("glsl.frag", defines, glslVersion)};
 }
 
 } // namespace rt
