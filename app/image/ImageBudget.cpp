@@ -40,11 +40,21 @@ void ImageBudget::chargeTexels(const std::string &path, int width, int height)
 std::chrono::milliseconds ImageBudget::timeLeft(const std::string &path) const
 {
     using namespace std::chrono;
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+    // The fuzz targets (tests/fuzz): the budget does not age. What is left of the wall time
+    // says how busy the machine is, not what the input is: on a loaded machine a cube map's
+    // six child-process decodes ran out of it, and that refusal's path, new coverage to
+    // libFuzzer, made two runs of one seed differ. Each decode keeps the whole limit, and
+    // libFuzzer's -timeout stops an input that hangs.
+    (void)path;
+    return m_limits.maxTime;
+#else
     const auto left = m_limits.maxTime - duration_cast<milliseconds>(steady_clock::now() - m_start);
     if (left <= milliseconds(0))
         throw ImageError("image " + path + ": loading the images took longer than the budget of "
             + std::to_string(m_limits.maxTime.count()) + " ms");
     return left;
+#endif
 }
 
 } // namespace rt

@@ -26,6 +26,18 @@ add_library(rt_fuzz_tinyobjloader STATIC TinyObjLoader.cpp)
 target_compile_definitions(rt_fuzz_tinyobjloader PUBLIC TINYOBJLOADER_USE_DOUBLE)
 target_compile_options(rt_fuzz_tinyobjloader PRIVATE -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
 
+# The system interface's child process (app/platform/posix), under the sanitizers but
+# without coverage counters: its loops count how the kernel hands over the pipe's bytes
+# and how often poll waits, which depend on the machine's load and not on the input, and
+# as coverage they made two runs of one seed take different inputs into the corpus.
+add_library(rt_fuzz_platform STATIC
+  ${RT_ROOT}/app/platform/InProcessCall.cpp
+  ${RT_ROOT}/app/platform/posix/ChildProcessCall.cpp
+  ${RT_ROOT}/app/platform/posix/SystemFactsPosix.cpp
+)
+target_include_directories(rt_fuzz_platform PUBLIC ${RT_ROOT}/app)
+target_compile_options(rt_fuzz_platform PRIVATE -Wall -Wextra -Wpedantic -Werror ${RT_SANITIZERS})
+
 add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/scene/Scene.cpp
   ${RT_ROOT}/app/scene/SceneLoader.cpp
@@ -36,16 +48,16 @@ add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/image/ImageBudget.cpp
   ${RT_ROOT}/app/image/ImageDecoder.cpp
   ${RT_ROOT}/app/image/IsolatedDecode.cpp
-  ${RT_ROOT}/app/platform/InProcessCall.cpp
-  ${RT_ROOT}/app/platform/posix/ChildProcessCall.cpp
-  ${RT_ROOT}/app/platform/posix/SystemFactsPosix.cpp
   ${RT_ROOT}/app/skybox/SkyboxLoader.cpp
   ${RT_ROOT}/app/program/DataDirectory.cpp
   FuzzInputs.cpp
 )
 target_include_directories(rt_fuzz_loaders PUBLIC ${RT_ROOT}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_DATA_DIR="${RT_ROOT}")
-target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO rt_fuzz_tinyobjloader)
+# FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION, libFuzzer's convention for code that must
+# behave the same on every run of an input: the image budget does not age (ImageBudget.cpp).
+target_compile_definitions(rt_fuzz_loaders PRIVATE RT_SOURCE_DATA_DIR="${RT_ROOT}"
+  PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+target_link_libraries(rt_fuzz_loaders PUBLIC Qt5::Core glm::glm PkgConfig::OIIO rt_fuzz_tinyobjloader rt_fuzz_platform)
 target_compile_options(rt_fuzz_loaders PUBLIC -Wall -Wextra -Wpedantic -Werror -Wno-deprecated-copy
   -fsanitize=fuzzer-no-link ${RT_SANITIZERS})
 

@@ -59,8 +59,12 @@ fi
 # -use_memmem=0) and without address randomisation (setarch -R). Hunts keep both.
 # And the paths the targets see (they reach messages, and their lengths the coverage
 # counts): fixed runs read copies of their data at one fixed path and write scratch files
-# there, whatever folder the clone is in.
-common=(-seed="$seed" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1)
+# there, whatever folder the clone is in. The machine's load reaches no coverage either:
+# the build's image budget does not age, and the child-process code has no coverage
+# counters (tests/fuzz/CMakeLists.txt).
+# A slow input is no finding: libFuzzer writes one over 10 s to the findings as a
+# slow-unit file, which a busy machine's load alone produced; -timeout still reports a hang.
+common=(-seed="$seed" -timeout=25 -report_slow_units=25 -rss_limit_mb=2048 -print_final_stats=1)
 launch=()
 if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
   common+=(-use_cmp=0 -use_memmem=0)
