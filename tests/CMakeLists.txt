@@ -81,6 +81,11 @@ rt_add_test(test_cli SOURCES test_cli.cpp)
 add_dependencies(test_cli raytrace)
 target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
+# --- every sample scene on a second GL implementation: zink over lavapipe against llvmpipe
+rt_add_test(test_gl_implementations SOURCES test_gl_implementations.cpp TIMEOUT 900)
+add_dependencies(test_gl_implementations raytrace)
+target_compile_definitions(test_gl_implementations PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+
 # --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
 rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)
 
