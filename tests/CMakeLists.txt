@@ -82,7 +82,10 @@ add_dependencies(test_cli raytrace)
 target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
 # --- every sample scene on a second GL implementation: zink over lavapipe against llvmpipe
-rt_add_test(test_gl_implementations SOURCES test_gl_implementations.cpp TIMEOUT 900)
+# Qt Test's watchdog (5 minutes a test function, all its rows together) would stop the
+# twelve scenes' two renders each on a busy machine; ctest's TIMEOUT still bounds it.
+rt_add_test(test_gl_implementations SOURCES test_gl_implementations.cpp TIMEOUT 900
+  ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
 add_dependencies(test_gl_implementations raytrace)
 target_compile_definitions(test_gl_implementations PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
