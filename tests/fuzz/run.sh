@@ -62,9 +62,11 @@ fi
 # there, whatever folder the clone is in. The machine's load reaches no coverage either:
 # the build's image budget does not age, and the child-process code has no coverage
 # counters (tests/fuzz/CMakeLists.txt).
-# A slow input is no finding: libFuzzer writes one over 10 s to the findings as a
-# slow-unit file, which a busy machine's load alone produced; -timeout still reports a hang.
-common=(-seed="$seed" -timeout=25 -report_slow_units=25 -rss_limit_mb=2048 -print_final_stats=1)
+# A slow input is no finding: libFuzzer writes one of 10 s or more to the findings as a
+# slow-unit file, which a busy machine's load alone produced (25 s under a load of 22);
+# the threshold goes past -timeout, which still reports a hang.
+timeout_s=25
+common=(-seed="$seed" -timeout="$timeout_s" -report_slow_units=$((timeout_s + 1)) -rss_limit_mb=2048 -print_final_stats=1)
 launch=()
 if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
   common+=(-use_cmp=0 -use_memmem=0)
