@@ -24,6 +24,12 @@ endfunction()
 rt_add_test(test_readme_translation SOURCES test_readme_translation.cpp)
 rt_add_test(test_documentation SOURCES test_documentation.cpp)
 
+# --- the system interface (app/platform): isolated work and its fallback, system facts
+rt_add_test(test_platform SOURCES test_platform.cpp LIBS rt_platform)
+if(RT_PLATFORM STREQUAL "posix")
+  target_compile_definitions(test_platform PRIVATE RT_PLATFORM_CHILD_PROCESS=1)
+endif()
+
 # --- images (app/image): comparison, files
 rt_add_test(test_image_compare SOURCES test_image_compare.cpp)
 rt_add_test(test_image_file SOURCES test_image_file.cpp)
@@ -31,6 +37,14 @@ rt_add_test(test_frame_strip SOURCES test_frame_strip.cpp)
 
 # --- shader features and source assembly (app/shader)
 rt_add_test(test_shader_features SOURCES test_shader_features.cpp LIBS rt_shader)
+# The covering set of programs (tools/shader_variants) and CI's portability check of its
+# GLSL with Khronos' reference compiler, glslangValidator, in every GLSL version the
+# shaders are written for.
+rt_add_test(test_shader_variants SOURCES test_shader_variants.cpp LIBS rt_shader_variants)
+add_test(NAME validate_shader_variants
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shader_variants.sh $<TARGET_FILE:shader_variants>
+    ${CMAKE_BINARY_DIR}/test-output/validate_shader_variants)
+set_tests_properties(validate_shader_variants PROPERTIES TIMEOUT 300)
 
 # --- scene loader: validation and refusals (app/scene)
 rt_add_test(test_scene_loader SOURCES test_scene_loader.cpp LIBS rt_scene)
@@ -77,6 +91,14 @@ target_compile_definitions(test_cli PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:ra
 rt_add_test(test_cli_modes SOURCES test_cli_modes.cpp LIBS rt_cli)
 add_dependencies(test_cli_modes raytrace)
 target_compile_definitions(test_cli_modes PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
+
+# --- every sample scene on a second GL implementation: zink over lavapipe against llvmpipe
+# Qt Test's watchdog (5 minutes a test function, all its rows together) would stop the
+# twelve scenes' two renders each on a busy machine; ctest's TIMEOUT still bounds it.
+rt_add_test(test_gl_implementations SOURCES test_gl_implementations.cpp TIMEOUT 900
+  ENVIRONMENT QTEST_FUNCTION_TIMEOUT=900000)
+add_dependencies(test_gl_implementations raytrace)
+target_compile_definitions(test_gl_implementations PRIVATE RT_RAYTRACE_BINARY="$<TARGET_FILE:raytrace>")
 
 # --- every sample scene: GLSL vs CPU reference, EGL vs OSMesa, specialised vs full
 rt_add_test(test_sample_scenes SOURCES test_sample_scenes.cpp LIBS rt_gl rt_context rt_reference rt_scene TIMEOUT 600)

@@ -1,5 +1,7 @@
 #include "shader/ShaderSource.h"
 
+#include "shader/ViewDefines.h"
+
 #include <QFile>
 #include <QRegularExpression>
 #include <QString>
@@ -47,9 +49,26 @@ std::string glslVersionLine(int glslVersion)
     return "#version " + std::to_string(glslVersion) + " core\n";
 }
 
+const std::vector<int> &glslVersions()
+{
+    // The renderer's dialect first; 450 checks that a later GL takes it unchanged.
+    static const std::vector<int> versions {tracerGlslVersion, 450};
+    return versions;
+}
+
 std::string assembleShader(const std::string &name, const std::string &preamble, int glslVersion)
 {
     return glslVersionLine(glslVersion) + preamble + expandIncludes(QString::fromStdString(name), 0).toStdString();
+}
+
+std::string tracerProgramDefines(const ShaderFeatures &features, FrameView view)
+{
+    return features.defines() + viewDefines(view);
+}
+
+TracerProgramSource tracerProgramSource(const std::string &defines, int glslVersion)
+{
+    return {assembleShader("fullscreen.vert", "", glslVersion), assembleShader("glsl.frag", defines, glslVersion)};
 }
 
 } // namespace rt

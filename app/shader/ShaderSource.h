@@ -1,8 +1,12 @@
 // Assembling GLSL from the project's shader files (compiled in as Qt resources).
 #pragma once
 
+#include "scene/FrameView.h"
+#include "shader/ShaderFeatures.h"
+
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -25,5 +29,20 @@ std::string glslVersionLine(int glslVersion);
 // (the feature #defines). GLSL itself has no #include; this keeps one copy of each
 // function for glsl.frag and the shader unit harness. Throws ShaderSourceError.
 std::string assembleShader(const std::string &name, const std::string &preamble, int glslVersion = tracerGlslVersion);
+
+// The GLSL versions the shaders are validated in (tools/shader_variants), the renderer's
+// tracerGlslVersion first.
+const std::vector<int> &glslVersions();
+
+// The ray-tracing program's defines for a feature set and a view: what tells two of its
+// programs apart (the renderer's cache key).
+std::string tracerProgramDefines(const ShaderFeatures &features, FrameView view);
+
+// The ray-tracing program of those defines: its two stages' full source.
+struct TracerProgramSource {
+    std::string vertex;
+    std::string fragment;
+};
+TracerProgramSource tracerProgramSource(const std::string &defines, int glslVersion = tracerGlslVersion);
 
 } // namespace rt

@@ -3,6 +3,7 @@
 #include "window/RayWindow.h"
 
 #include "gl/RayRenderer.h"
+#include "glcore/GlVersion.h"
 #include "shader/ShaderSource.h"
 #include "ui/OverlayPainter.h"
 
@@ -69,19 +70,23 @@ QStringList RayWindow::settingsSection() const
         for (const std::string &name : m_renderer->features().names())
             features << QString::fromStdString(name);
     const RenderSettings &render = m_scene.render;
-    QStringList lines {
-        tr("%1, max depth %2, %3 spp")
-            .arg(render.shading == Shading::Phong ? tr("Phong only") : tr("ray tracing"))
-            .arg(render.maxDepth)
-            .arg(render.samplesPerPixel),
+    QString shading = tr("%1, max depth %2, %3 spp")
+                          .arg(render.shading == Shading::Phong ? tr("Phong only") : tr("ray tracing"))
+                          .arg(render.maxDepth)
+                          .arg(render.samplesPerPixel);
+    // The tracer needs OpenGL 4.1 core and compiles nothing out there: its one GLSL
+    // dialect is 4.10's, whatever version the context has (glcore/GlVersion). On the
+    // shading line, so that the default lines stay within a third of the window.
+    if (m_renderer)
+        shading += QStringLiteral(" \u00b7 ")
+            + tr("OpenGL %1 core, GLSL %2")
+                  .arg(QString::fromStdString(glVersionText(parseGlVersion(m_renderer->glVersion()))))
+                  .arg(tracerGlslVersion);
+    return {
+        shading,
         (m_specialize ? tr("shader: %1") : tr("shader, every effect (--no-specialize): %1"))
             .arg(features.join(QLatin1Char(' '))),
     };
-    // The tracer needs OpenGL 4.1 core and compiles nothing out there: its one GLSL
-    // dialect is 4.10's, whatever version the context has (glcore/GlVersion).
-    if (m_renderer)
-        lines << tr("OpenGL %1, GLSL %2").arg(QString::fromStdString(m_renderer->glVersion())).arg(tracerGlslVersion);
-    return lines;
 }
 
 // A moving scene's clock (Space pauses it); nothing for a still scene.

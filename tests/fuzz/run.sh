@@ -59,8 +59,14 @@ fi
 # -use_memmem=0) and without address randomisation (setarch -R). Hunts keep both.
 # And the paths the targets see (they reach messages, and their lengths the coverage
 # counts): fixed runs read copies of their data at one fixed path and write scratch files
-# there, whatever folder the clone is in.
-common=(-seed="$seed" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1)
+# there, whatever folder the clone is in. The machine's load reaches no coverage either:
+# the build's image budget does not age, and the child-process code has no coverage
+# counters (tests/fuzz/CMakeLists.txt).
+# A slow input is no finding: libFuzzer writes one of 10 s or more to the findings as a
+# slow-unit file, which a busy machine's load alone produced (25 s under a load of 22);
+# the threshold goes past -timeout, which still reports a hang.
+timeout_s=25
+common=(-seed="$seed" -timeout="$timeout_s" -report_slow_units=$((timeout_s + 1)) -rss_limit_mb=2048 -print_final_stats=1)
 launch=()
 if [ -z "${RT_FUZZ_SECONDS:-}" ]; then
   common+=(-use_cmp=0 -use_memmem=0)
@@ -82,9 +88,9 @@ scene_pid=$!
 # their error paths (libpng's longjmp past a std::string, and more), third-party code the
 # project cannot fix; every crash, overflow and undefined behaviour is still caught.
 # An allocation over the memory limit of a child-process decoder (app/image/
-# ChildProcessDecode.cpp) throws std::bad_alloc there, which the child reports as its
-# refusal, rather than printing a sanitizer report; one in this process would escape the
-# loader as an exception and still be a finding.
+# IsolatedDecode.cpp through app/platform/posix/) throws std::bad_alloc there, which the
+# child reports as its refusal, rather than printing a sanitizer report; one in this
+# process would escape the loader as an exception and still be a finding.
 ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "${launch[@]}" build-fuzz/fuzz_image_loading "${common[@]}" "${budget_image[@]}" -detect_leaks=0 \
   -artifact_prefix="$run/image_loading/findings/" "$run/image_loading/corpus" >"$run/image_loading/log" 2>&1 &
 image_pid=$!
