@@ -132,7 +132,7 @@ private slots:
         // scale the ResolutionGovernor gives a moving view. Times are reported, not
         // asserted (a timed assertion flakes on a shared machine); as in test_ray_window,
         // a full frame clearly over the budget must be traced smaller.
-        std::vector<double> times, scales;
+        std::vector<double> times, scales, estimates;
         std::vector<int> passes;
         openWindow(
             [&](RayWindow *window) {
@@ -140,6 +140,7 @@ private slots:
                     return;
                 times.push_back(window->lastFrameMs());
                 scales.push_back(window->renderScale());
+                estimates.push_back(window->governor().fullFrameMs());
                 passes.push_back(window->accumulatedPasses());
             },
             QSize(640, 480));
@@ -156,8 +157,16 @@ private slots:
               "budget %.0f ms",
             late.size(), late[late.size() / 2], *std::min_element(scales.begin() + settled, scales.end()),
             *std::max_element(scales.begin() + settled, scales.end()), fullFrameMs, m_window->governor().budgetMs());
-        if (fullFrameMs > 1.25 * m_window->governor().budgetMs())
-            QVERIFY(*std::max_element(scales.begin() + settled, scales.end()) < 1.0);
+        // Frame by frame: a frame whose governor estimated a full frame clearly over the
+        // budget (after the frame before it) is traced smaller. The estimate moves while
+        // the ball does, so each frame is held to the estimate it was traced under.
+        for (std::size_t i = settled; i < scales.size(); ++i)
+            if (estimates[i - 1] > 1.25 * m_window->governor().budgetMs())
+                QVERIFY2(scales[i] < 1.0,
+                    qPrintable(QStringLiteral("frame %1 at scale %2, estimate %3 ms")
+                                   .arg(i)
+                                   .arg(scales[i])
+                                   .arg(estimates[i - 1])));
     }
 
     void numberKeysChooseTheBallsMaterial()
