@@ -18,6 +18,8 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Concurrent Test LinguistTools
 find_package(glm CONFIG REQUIRED)
 # Wavefront OBJ meshes (app/scene/ObjFile), in double precision: tinyobjloader_double.
 find_package(tinyobjloader CONFIG REQUIRED)
+# The bounding hierarchy's builder for large scenes (app/hierarchy/EmbreeHierarchy): rtcBuildBVH.
+find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -100,16 +100,9 @@ GpuTriangleShading triangle_shading_at(in int index)
                                intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index + 2)));
     return GpuTriangleShading(normal_u, intBitsToFloat(texelFetch(hierarchy_triangle_shading, 4 * index + 3)));
 }
-// The nodes come in 8 layouts, one per octant of ray directions (bit k: component k < 0),
-// each with the nearer child first at every node (app/hierarchy: orderedForOctant), so
-// the walk meets near objects first and the nearest hit so far prunes what lies behind.
-uniform int hierarchy_node_count; // nodes per layout; 0: no object in the hierarchy
-
-int octant_base(in vec3 direction)
-{
-    int octant = (direction.x < 0.0 ? 1 : 0) | (direction.y < 0.0 ? 2 : 0) | (direction.z < 0.0 ? 4 : 0);
-    return octant * hierarchy_node_count;
-}
+// One layout of the nodes for every ray direction, depth first (the lower child first);
+// measured against one layout per octant of directions in docs/performance.md.
+uniform int hierarchy_node_count; // 0: no object in the hierarchy
 
 // Goes on from `node` to the next leaf the ray enters closer than `limit`: true with the
 // leaf's `leaf` word in `leaf` and `node` at the node after it, or false at the end of the
@@ -121,13 +114,13 @@ int octant_base(in vec3 direction)
 // until the others reach one too (or the end), then all test their leaves together. Where
 // each node's step also tested a leaf, every step of the group ran the leaf loop as soon
 // as one lane was at a leaf (docs/performance.md, "The bounding hierarchy").
-bool advance_to_leaf(in vec3 origin, in vec3 inv_direction, in int base, in float limit, inout int node,
+bool advance_to_leaf(in vec3 origin, in vec3 inv_direction, in float limit, inout int node,
                      inout int step, out int leaf)
 {
     bool found = false;
     leaf = 0;
     for (; step < hierarchy_node_count && node >= 0 && !found; ++step) {
-        GpuNode n = node_at(base + node);
+        GpuNode n = node_at(node);
         bool inner = ((n.leaf >> 2) & 15) == 0;
         bool entered = bounds_entered(origin, inv_direction, n.lo, n.hi, limit);
         found = entered && !inner;
@@ -153,14 +146,13 @@ void hierarchy_nearest(in vec3 origin, in vec3 direction, inout float nearest, i
 #ifdef HIERARCHY_TRIANGLES
     triangle_ray tr = triangle_ray_setup(direction);
 #endif
-    int base = octant_base(direction);
 #ifdef HIERARCHY_SPHERES
     int nearest_sphere = -1; // in leaf order
 #endif
     int node = hierarchy_node_count > 0 ? 0 : -1;
     int step = 0;
     int leaf;
-    while (advance_to_leaf(origin, inv_direction, base, nearest, node, step, leaf)) {
+    while (advance_to_leaf(origin, inv_direction, nearest, node, step, leaf)) {
         int count = (leaf >> 2) & 15;
         int first = leaf >> 6;
         int kind = leaf & 3;
@@ -236,12 +228,11 @@ bool hierarchy_blocked(in vec3 origin, in vec3 direction, in float light_distanc
 #ifdef HIERARCHY_TRIANGLES
     triangle_ray tr = triangle_ray_setup(direction);
 #endif
-    int base = octant_base(direction);
     bool blocked = false;
     int node = hierarchy_node_count > 0 ? 0 : -1;
     int step = 0;
     int leaf;
-    while (!blocked && advance_to_leaf(origin, inv_direction, base, light_distance, node, step, leaf)) {
+    while (!blocked && advance_to_leaf(origin, inv_direction, light_distance, node, step, leaf)) {
         int count = (leaf >> 2) & 15;
         int first = leaf >> 6;
         int kind = leaf & 3;

@@ -1,12 +1,14 @@
 // The bounding hierarchy's build and refit (app/hierarchy): its invariants on random and
-// degenerate inputs and after spheres move, and the stackless layouts' walks. The traversal
+// degenerate inputs and after spheres move, and the stackless layout's walk. The traversal
 // itself is checked against brute force in both tracers by test_ray_renderer and
 // test_shader_numerics.
 #include "hierarchy/BoundingHierarchy.h"
+#include "hierarchy/EmbreeHierarchy.h"
 #include "hierarchy/SceneHierarchy.h"
 
 #include <QtTest>
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -79,6 +81,23 @@ std::vector<int> walkEnteringEverything(const std::vector<HierarchyNode> &nodes)
     return visited;
 }
 
+// Both builders, each asked directly (buildHierarchy picks between them by size): their
+// trees must keep the same invariants.
+struct NamedBuilder {
+    const char *name;
+    std::function<BoundingHierarchy(const std::vector<Bounds> &, int)> build;
+};
+std::vector<NamedBuilder> builders()
+{
+    return {{"binned SAH", buildBinnedSahHierarchy},
+        {"Embree", [](const std::vector<Bounds> &primitives, int leafSize) {
+             std::optional<BoundingHierarchy> built = buildHierarchyWithEmbree(primitives, leafSize);
+             if (!built)
+                 throw std::runtime_error("Embree did not build the hierarchy");
+             return std::move(*built);
+         }}};
+}
+
 // A scene of spheres, axis-aligned boxes, boxes with a transform and two meshes of random
 // triangles (fixed seed): the triangle subtree's cases.
 Scene sceneWithTriangles(unsigned seed)
@@ -141,13 +160,20 @@ class BoundingHierarchyTest : public QObject {
 private slots:
     void randomSpheresGiveAValidHierarchy()
     {
-        for (int leafSize : {1, 4, 15}) {
-            for (int count : {1, 2, 3, 17, 1000, 20000}) {
-                const std::vector<Bounds> primitives = randomSpheres(count, static_cast<unsigned>(count + leafSize));
-                const BoundingHierarchy h = buildHierarchy(primitives, leafSize);
-                const QString broken = brokenInvariant(h, primitives, leafSize);
-                QVERIFY2(broken.isEmpty(),
-                    qPrintable(QStringLiteral("%1 spheres, leaves of %2: %3").arg(count).arg(leafSize).arg(broken)));
+        for (const NamedBuilder &builder : builders()) {
+            for (int leafSize : {1, 4, 15}) {
+                for (int count : {1, 2, 3, 17, 1000, 20000}) {
+                    const std::vector<Bounds> primitives
+                        = randomSpheres(count, static_cast<unsigned>(count + leafSize));
+                    const BoundingHierarchy h = builder.build(primitives, leafSize);
+                    const QString broken = brokenInvariant(h, primitives, leafSize);
+                    QVERIFY2(broken.isEmpty(),
+                        qPrintable(QStringLiteral("%1: %2 spheres, leaves of %3: %4")
+                                       .arg(builder.name)
+                                       .arg(count)
+                                       .arg(leafSize)
+                                       .arg(broken)));
+                }
             }
         }
     }
@@ -155,10 +181,12 @@ private slots:
     void objectsAllAtOnePointStillMakeSmallLeaves()
     {
         const std::vector<Bounds> primitives(5000, sphereBounds({{3.0, -2.0, 7.0}, 0.5, 0}));
-        const BoundingHierarchy h = buildHierarchy(primitives, 4);
-        const QString broken = brokenInvariant(h, primitives, 4);
-        QVERIFY2(broken.isEmpty(), qPrintable(broken));
-        qInfo("5000 identical spheres: %zu nodes", h.nodes.size());
+        for (const NamedBuilder &builder : builders()) {
+            const BoundingHierarchy h = builder.build(primitives, 4);
+            const QString broken = brokenInvariant(h, primitives, 4);
+            QVERIFY2(broken.isEmpty(), qPrintable(QString(builder.name) + ": " + broken));
+            qInfo("%s, 5000 identical spheres: %zu nodes", builder.name, h.nodes.size());
+        }
     }
 
     void oneHugeObjectAmongTinyOnesStaysValid()
@@ -166,21 +194,25 @@ private slots:
         std::vector<Bounds> primitives = randomSpheres(3000, 7);
         primitives.push_back(sphereBounds({{0.0, -1e6, 0.0}, 1e6, 0})); // a ground sphere
         primitives.push_back(sphereBounds({{1e-3, 0.0, 0.0}, 1e-9, 0}));
-        const BoundingHierarchy h = buildHierarchy(primitives, 4);
-        const QString broken = brokenInvariant(h, primitives, 4);
-        QVERIFY2(broken.isEmpty(), qPrintable(broken));
+        for (const NamedBuilder &builder : builders()) {
+            const BoundingHierarchy h = builder.build(primitives, 4);
+            const QString broken = brokenInvariant(h, primitives, 4);
+            QVERIFY2(broken.isEmpty(), qPrintable(QString(builder.name) + ": " + broken));
+        }
     }
 
     void emptyAndFlatInputsAreHandled()
     {
-        QVERIFY(buildHierarchy({}, 4).nodes.empty());
         // Zero-volume bounds (planes in a coordinate plane), all in one plane.
         std::vector<Bounds> flat;
         flat.reserve(300);
         for (int i = 0; i < 300; ++i)
             flat.push_back(planeBounds({{i * 1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 0}));
-        const BoundingHierarchy h = buildHierarchy(flat, 2);
-        QVERIFY2(brokenInvariant(h, flat, 2).isEmpty(), qPrintable(brokenInvariant(h, flat, 2)));
+        for (const NamedBuilder &builder : builders()) {
+            QVERIFY(builder.build({}, 4).nodes.empty());
+            const BoundingHierarchy h = builder.build(flat, 2);
+            QVERIFY2(brokenInvariant(h, flat, 2).isEmpty(), qPrintable(brokenInvariant(h, flat, 2)));
+        }
     }
 
     void leafSizeOutsideTheGpuEncodingIsRefused()
@@ -189,7 +221,7 @@ private slots:
         QVERIFY_EXCEPTION_THROWN(buildHierarchy(randomSpheres(10, 1), maxHierarchyLeafSize + 1), std::invalid_argument);
     }
 
-    void everyOctantLayoutVisitsEachNodeOnceAndKeepsTheTree()
+    void theLayoutVisitsEachNodeOnceAndKeepsTheTree()
     {
         Scene scene;
         std::mt19937 random(11);
@@ -205,32 +237,21 @@ private slots:
         QCOMPARE(h.sphereOrder.size(), scene.spheres.size());
         QCOMPARE(h.planeOrder.size(), scene.planes.size());
         QCOMPARE(h.boxOrder.size(), scene.boxes.size());
-        for (int octant = 0; octant < directionOctants; ++octant) {
-            const std::vector<HierarchyNode> layout = orderedForOctant(h.nodes, octant);
-            QCOMPARE(layout.size(), h.nodes.size());
-            // The layouts the GPU gets are these, made once with the tree.
-            QCOMPARE(h.octantLayouts.size(), directionOctants * h.nodes.size());
-            for (std::size_t i = 0; i < layout.size(); ++i) {
-                const HierarchyNode &kept = h.octantLayouts[static_cast<std::size_t>(octant) * layout.size() + i];
-                QVERIFY(kept.skip == layout[i].skip && kept.first == layout[i].first && kept.count == layout[i].count
-                    && kept.bounds.lo == layout[i].bounds.lo && kept.bounds.hi == layout[i].bounds.hi);
-            }
-            const std::vector<int> visited = walkEnteringEverything(layout);
-            QCOMPARE(visited.size(), layout.size());
-            // The same leaves, each once, with its kind's objects.
-            int sphereSlots = 0, boxSlots = 0, planeSlots = 0;
-            for (const HierarchyNode &node : layout) {
-                if (node.count == 0)
-                    continue;
-                (node.kind == static_cast<int>(PrimitiveKind::Sphere)       ? sphereSlots
-                        : node.kind == static_cast<int>(PrimitiveKind::Box) ? boxSlots
-                                                                            : planeSlots)
-                    += node.count;
-            }
-            QCOMPARE(sphereSlots, 700);
-            QCOMPARE(boxSlots, 90);
-            QCOMPARE(planeSlots, 1);
+        const std::vector<int> visited = walkEnteringEverything(h.nodes);
+        QCOMPARE(visited.size(), h.nodes.size());
+        // The same leaves, each once, with its kind's objects.
+        int sphereSlots = 0, boxSlots = 0, planeSlots = 0;
+        for (const HierarchyNode &node : h.nodes) {
+            if (node.count == 0)
+                continue;
+            (node.kind == static_cast<int>(PrimitiveKind::Sphere)       ? sphereSlots
+                    : node.kind == static_cast<int>(PrimitiveKind::Box) ? boxSlots
+                                                                        : planeSlots)
+                += node.count;
         }
+        QCOMPARE(sphereSlots, 700);
+        QCOMPARE(boxSlots, 90);
+        QCOMPARE(planeSlots, 1);
     }
 
     void refitAfterSpheresMoveKeepsEveryInvariant()
@@ -278,11 +299,7 @@ private slots:
         const QString broken = brokenTriangleLeaves(h);
         QVERIFY2(broken.isEmpty(), qPrintable(broken));
         // The walk that enters everything still visits each node once (the chain holds).
-        for (int octant = 0; octant < directionOctants; ++octant) {
-            const std::vector<HierarchyNode> layout(h.octantLayouts.begin() + octant * std::ptrdiff_t(h.nodes.size()),
-                h.octantLayouts.begin() + (octant + 1) * std::ptrdiff_t(h.nodes.size()));
-            QCOMPARE(walkEnteringEverything(layout).size(), layout.size());
-        }
+        QCOMPARE(walkEnteringEverything(h.nodes).size(), h.nodes.size());
         // A scene of triangles alone (one transformed box) is a valid tree of them.
         Scene box;
         box.materials.resize(1);
@@ -328,11 +345,14 @@ private slots:
     {
         // Not a timed test: prints the build time for the note; checks the result.
         const std::vector<Bounds> primitives = randomSpheres(100000, 3);
-        QElapsedTimer timer;
-        timer.start();
-        const BoundingHierarchy h = buildHierarchy(primitives, sceneLeafSize);
-        qInfo("100 000 spheres: %zu nodes in %lld ms", h.nodes.size(), static_cast<long long>(timer.elapsed()));
-        QVERIFY2(brokenInvariant(h, primitives, sceneLeafSize).isEmpty(), "invariant");
+        for (const NamedBuilder &builder : builders()) {
+            QElapsedTimer timer;
+            timer.start();
+            const BoundingHierarchy h = builder.build(primitives, sceneLeafSize);
+            qInfo("%s, 100 000 spheres: %zu nodes in %lld ms", builder.name, h.nodes.size(),
+                static_cast<long long>(timer.elapsed()));
+            QVERIFY2(brokenInvariant(h, primitives, sceneLeafSize).isEmpty(), "invariant");
+        }
     }
 };
 

@@ -208,7 +208,7 @@ Image expectedMeshView(const Scene &scene, FrameView view, int width, int height
 {
     Scene withoutMeshes = scene;
     withoutMeshes.meshes.clear();
-    withoutMeshes.triangles.clear();
+    withoutMeshes.triangles = {};
     const Image depth = renderReferenceView(withoutMeshes, FrameView::Depth, width, height);
     Image result = renderReferenceView(withoutMeshes, view, width, height);
     const reference::CameraRays rays(scene.camera, width, height);
@@ -735,6 +735,52 @@ private slots:
         const Image full = m_renderer->renderImage(w, h);
         const QString why = test::imagesDisagree(QStringLiteral("unspecialised_mesh"), full, specialised, 1e-5, 0.0);
         QVERIFY2(why.isEmpty(), qPrintable(why));
+    }
+
+    // A reload that edited a light and a material (the loader hands over the same triangles
+    // where the meshes' files and transforms are unchanged: scene/MeshCache.h) builds no
+    // hierarchy, and with the camera where it was keeps the packed buffers too; the
+    // picture is the edited scene's as the CPU reference traces it. A moved mesh, or a
+    // moved sphere, is built again.
+    void aReloadWithTheSameShapesBuildsNoHierarchy()
+    {
+        constexpr int w = 96, h = 72;
+        Scene scene = triangleStage();
+        scene.spheres.push_back({{-1.6, 0.5, -1.0}, 0.5, 2});
+        test::addMesh(scene, test::icosphere(3), {0.0, 0.8, 0.0}, 0.8, 1, test::Normals::Smooth);
+        m_renderer->setScene(scene);
+        const int builds = m_renderer->hierarchyBuilds();
+        QVERIFY(!m_renderer->lastSetupTimes().hierarchyKept);
+
+        Scene edited = scene;
+        edited.lights.at(0).color = {0.9, 0.6, 0.3};
+        edited.materials.at(1).diffuse = {0.2, 0.7, 0.3};
+        m_renderer->setScene(edited);
+        QCOMPARE(m_renderer->hierarchyBuilds(), builds);
+        QVERIFY(m_renderer->lastSetupTimes().hierarchyKept && m_renderer->lastSetupTimes().buffersKept);
+        const Image image = m_renderer->renderImage(w, h);
+        const QString why = test::imagesDisagree(QStringLiteral("reload_kept_hierarchy"), image,
+            renderReference(edited, w, h), edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+
+        // Another material for the mesh: the same tree, its buffers packed again.
+        Scene recoloured = edited;
+        recoloured.meshes.at(0).material = 2;
+        m_renderer->setScene(recoloured);
+        QCOMPARE(m_renderer->hierarchyBuilds(), builds);
+        QVERIFY(m_renderer->lastSetupTimes().hierarchyKept && !m_renderer->lastSetupTimes().buffersKept);
+
+        // The mesh's triangles made again (a changed transform gives new ones): built again.
+        Scene moved = triangleStage();
+        moved.spheres.push_back({{-1.6, 0.5, -1.0}, 0.5, 2});
+        test::addMesh(moved, test::icosphere(3), {0.0, 0.9, 0.0}, 0.8, 1, test::Normals::Smooth);
+        m_renderer->setScene(moved);
+        QCOMPARE(m_renderer->hierarchyBuilds(), builds + 1);
+        QVERIFY(!m_renderer->lastSetupTimes().hierarchyKept);
+        const Image movedImage = m_renderer->renderImage(w, h);
+        const QString movedWhy = test::imagesDisagree(QStringLiteral("reload_moved_mesh"), movedImage,
+            renderReference(moved, w, h), edgeThreshold, maxEdgeFraction, referencePsnr);
+        QVERIFY2(movedWhy.isEmpty(), qPrintable(movedWhy));
     }
 
     // Meshes against the CPU reference's triangles (app/reference: exact-sign edge tests,

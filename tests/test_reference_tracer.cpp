@@ -702,7 +702,9 @@ private slots:
         Scene smooth = scene;
         const std::array<glm::dvec3, 3> normals {
             glm::dvec3(-0.6, 0, 0.8), glm::dvec3(0.6, 0, 0.8), glm::dvec3(0, 0.6, 0.8)};
-        smooth.triangles[0].normals = normals;
+        Triangle smoothTriangle = smooth.triangles[0];
+        smoothTriangle.normals = normals;
+        smooth.triangles.set(0, smoothTriangle);
         const Image rendered = renderReference(smooth, w, h);
         const double nDotL = 0.8 / std::sqrt(0.73);
         const glm::dvec3 centre = m.diffuse * nDotL + m.specular * std::pow(nDotL, m.shininess);

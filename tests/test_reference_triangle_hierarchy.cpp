@@ -56,6 +56,15 @@ glm::dvec3 randomDirection(std::mt19937_64 &random)
 
 // Triangles of sizes from 1e-3 to 3 (log-uniform) scattered through a cube of side 10,
 // some slivers among them.
+// The triangles as a scene holds them (each with corners of its own).
+TriangleList listOf(const std::vector<Triangle> &triangles)
+{
+    TriangleList list;
+    for (const Triangle &triangle : triangles)
+        list.push_back(triangle);
+    return list;
+}
+
 std::vector<Triangle> randomSoup(int count, std::mt19937_64 &random)
 {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -91,7 +100,8 @@ struct Agreement {
 template<class Origin>
 Agreement compare(const std::vector<Triangle> &triangles, int rays, std::mt19937_64 &random, Origin origin)
 {
-    const TriangleHierarchy hierarchy(triangles);
+    const TriangleList list = listOf(triangles);
+    const TriangleHierarchy hierarchy(list);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     Agreement agreement;
     for (int n = 0; n < rays; ++n) {
@@ -143,7 +153,8 @@ private slots:
         QCOMPARE(outside.closestDisagree + outside.anyDisagree, 0);
         QCOMPARE(inside.closestDisagree + inside.anyDisagree, 0);
         // Every unlimited ray from inside leaves through the surface.
-        const TriangleHierarchy hierarchy(sphere);
+        const TriangleList list = listOf(sphere);
+        const TriangleHierarchy hierarchy(list);
         for (int n = 0; n < 2000; ++n) {
             const Ray ray {center + 2.0 * unit(random) * randomDirection(random), randomDirection(random)};
             QVERIFY(hierarchy.closestHit(ray, unlimited));
@@ -182,7 +193,8 @@ private slots:
             cube.push_back(a);
             cube.push_back(b);
         }
-        const TriangleHierarchy hierarchy(cube);
+        const TriangleList list = listOf(cube);
+        const TriangleHierarchy hierarchy(list);
         std::mt19937_64 random(37);
         std::uniform_real_distribution<double> unit(-0.5, 1.5);
         int rays = 0, hits = 0, disagree = 0;
@@ -212,7 +224,8 @@ private slots:
         triangle.vertices = {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)};
         std::vector<Triangle> copies(5, triangle);
         copies[0].vertices[0].z = 5; // a tilted one first, hit elsewhere
-        const TriangleHierarchy hierarchy(copies);
+        const TriangleList list = listOf(copies);
+        const TriangleHierarchy hierarchy(list);
         const std::optional<IndexedTriangleHit> hit = hierarchy.closestHit({{0.2, 0.2, 1}, {0, 0, -1}}, unlimited);
         QVERIFY(hit);
         QCOMPARE(hit->triangle, bruteForceClosest({{0.2, 0.2, 1}, {0, 0, -1}}, copies, unlimited)->triangle);
@@ -222,7 +235,8 @@ private slots:
     void nothingToHitIsAMiss()
     {
         const std::vector<Triangle> none;
-        const TriangleHierarchy hierarchy(none);
+        const TriangleList list = listOf(none);
+        const TriangleHierarchy hierarchy(list);
         QVERIFY(!hierarchy.closestHit({{0, 0, 0}, {0, 0, -1}}, unlimited));
         QVERIFY(!hierarchy.anyHit({{0, 0, 0}, {0, 0, -1}}, unlimited));
     }
@@ -233,7 +247,8 @@ private slots:
         Triangle triangle;
         triangle.vertices = {glm::dvec3(-1, -1, -2), glm::dvec3(1, -1, -2), glm::dvec3(0, 1, -2)};
         const std::vector<Triangle> one {triangle};
-        const TriangleHierarchy hierarchy(one);
+        const TriangleList list = listOf(one);
+        const TriangleHierarchy hierarchy(list);
         const Ray ray {{0, 0, 0}, {0, 0, -1}};
         QVERIFY(hierarchy.anyHit(ray, 2.5));
         QVERIFY(!hierarchy.anyHit(ray, 2.0));

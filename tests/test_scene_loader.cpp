@@ -6,6 +6,7 @@
 #include "scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -18,7 +19,6 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
-#include <optional>
 
 using namespace rt;
 
@@ -606,6 +606,39 @@ private slots:
         QVERIFY(e);
         QVERIFY2(
             QString::fromStdString(e->problem()).contains(badScenesDir() + QStringLiteral("/quad.obj")), e->what());
+    }
+
+    void aReloadWithUnchangedMeshFilesSharesTheirTriangles()
+    {
+        // The loader's mesh cache (scene/MeshCache.h): the same files with the same
+        // transforms give the very triangles of the scene still held (the renderer then
+        // keeps what it built of them); another transform, or the file saved again, is read
+        // again.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString obj = dir.filePath(QStringLiteral("quad.obj"));
+        writeFile(obj, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+        const QByteArray mesh = R"("meshes": [ { "file": "quad.obj", "material": "red" } ])";
+        const std::string base = dir.path().toStdString();
+        const Scene first = parseScene(minimalScene(mesh), "a.json", base);
+        const Scene edited
+            = parseScene(minimalScene(R"("lights": [ { "position": [1, 2, 3] } ], )" + mesh), "a.json", base);
+        QVERIFY(edited.triangles.sharesDataWith(first.triangles));
+        QCOMPARE(edited.meshes[0].triangleCount, 2);
+        const Scene moved = parseScene(
+            minimalScene(R"("meshes": [ { "file": "quad.obj", "material": "red", "transform": { "scale": 2 } } ])"),
+            "a.json", base);
+        QVERIFY(!moved.triangles.sharesDataWith(first.triangles));
+        QCOMPARE_VEC(moved.triangles[0].vertices[1], glm::dvec3(2, 0, 0));
+
+        // Saved again (one more face) a second later: read again, the new face in it.
+        const Scene again = parseScene(minimalScene(mesh), "a.json", base);
+        QCOMPARE(again.triangles.size(), std::size_t(2));
+        writeFile(obj, "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 3 2\n");
+        QFile(obj).setFileTime(QDateTime::currentDateTime().addSecs(1), QFileDevice::FileModificationTime);
+        const Scene saved = parseScene(minimalScene(mesh), "a.json", base);
+        QVERIFY(!saved.triangles.sharesDataWith(again.triangles));
+        QCOMPARE(saved.triangles.size(), std::size_t(3));
     }
 
     void meshFilesOverTheByteLimitAreRefusedBeforeTheyAreRead()

@@ -168,7 +168,7 @@ private slots:
         Scene mesh;
         mesh.materials = {phong()};
         mesh.meshes = {{"m.obj", 0, {}, 0, 1}};
-        mesh.triangles.resize(1);
+        mesh.triangles.push_back(Triangle {});
         f = featuresFor(mesh);
         QVERIFY(f.triangles && f.triangleHierarchy && !f.triangleTextures && !f.textures && !f.boxes);
         QVERIFY(allFeatures(mesh).triangles && allFeatures(mesh).triangleHierarchy);

@@ -84,11 +84,12 @@ private slots:
         Triangle triangle;
         triangle.vertices = {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0)};
         triangle.normals = {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1), glm::dvec3(0, 0, 1)};
-        scene.triangles = {triangle, triangle, triangle};
-        scene.triangles[1].mesh = scene.triangles[2].mesh = 1;
+        Triangle second = triangle;
+        second.mesh = 1;
+        scene.triangles = {triangle, second, second};
         QCOMPARE(axisAlignedBoxCount(scene), 2);
         QVERIFY(hasTracedTriangles(scene));
-        const std::vector<TracedTriangle> traced = tracedTriangles(scene);
+        const TracedTriangleList traced(scene);
         QCOMPARE(traced.size(), std::size_t(3 + 12));
         QCOMPARE(traced[0].object, 2 + 1 + 3 + 0);
         QCOMPARE(traced[0].material, 2);
@@ -98,7 +99,7 @@ private slots:
             QCOMPARE(traced[t].object, 2 + 1 + 1); // the second box
             QCOMPARE(traced[t].material, 3);
         }
-        scene.triangles.clear();
+        scene.triangles = {};
         scene.meshes.clear();
         scene.boxes[1].transform.reset();
         QVERIFY(!hasTracedTriangles(scene));

@@ -5,6 +5,7 @@
 #include "bench/BenchReport.h"
 #include "bench/BenchRunner.h"
 #include "bench/MeshBench.h"
+#include "bench/MeshLoadBench.h"
 #include "bench/PovRayRun.h"
 #include "bench/ScalingScene.h"
 #include "bench/ScalingSweep.h"
@@ -166,8 +167,31 @@ int runScalingBench(const CliOptions &options)
     });
 }
 
+int runMeshLoadBenchCommand(const CliOptions &options)
+{
+    return runGeneratedSceneBench(options, [&](const QString &outDir) {
+        MeshBenchOptions mesh;
+        mesh.triangles = options.meshTriangles;
+        mesh.timing.width = options.width;
+        mesh.timing.height = options.height;
+        mesh.backend = options.backend;
+        mesh.outDir = options.benchOutDir;
+        const std::string loadAtStart = loadAverage();
+        const MeshLoadResult result = runMeshLoadBench(showcaseDocument(), sampleSceneDir(), mesh, printProgress);
+        const std::string machine = machineText(result.glRenderer, loadAtStart);
+        const std::string base = QDir(outDir).filePath(QStringLiteral("mesh-load")).toStdString();
+        writeTextFile(base + ".csv", meshLoadCsv(result));
+        const std::string markdown = meshLoadMarkdown(result, machine);
+        writeTextFile(base + ".md", markdown);
+        std::cout << markdown << "raytrace: wrote " << base << ".csv and .md" << std::endl;
+        return 0;
+    });
+}
+
 int runMeshBenchCommand(const CliOptions &options)
 {
+    if (options.benchMeshLoad)
+        return runMeshLoadBenchCommand(options);
     return runGeneratedSceneBench(options, [&](const QString &outDir) {
         MeshBenchOptions mesh;
         mesh.triangles = options.meshTriangles;

@@ -209,12 +209,12 @@ struct MeshCorners {
     std::vector<std::array<int, 3>> faces;
 };
 
-MeshCorners meshCorners(const std::vector<Triangle> &triangles, int first, int count)
+MeshCorners meshCorners(const TriangleList &triangles, int first, int count)
 {
     MeshCorners mesh;
     std::map<std::array<double, 8>, int> indexOf;
     for (int i = first; i < first + count; ++i) {
-        const Triangle &t = triangles[static_cast<std::size_t>(i)];
+        const Triangle t = triangles[static_cast<std::size_t>(i)];
         std::array<int, 3> face {};
         for (std::size_t k = 0; k < 3; ++k) {
             const glm::dvec3 &p = t.vertices[k], &n = t.normals[k];

@@ -84,6 +84,9 @@ struct Parser {
         QStringLiteral("--bench: time per frame of a generated glass mesh on the showcase floor, beside POV-Ray.")};
     QCommandLineOption triangles {QStringLiteral("triangles"),
         QStringLiteral("--bench --mesh: about how many triangles the mesh has (default 100000)."), QStringLiteral("N")};
+    QCommandLineOption load {QStringLiteral("load"),
+        QStringLiteral("--bench --mesh: time the mesh's loading, building, uploading and first frame, and a reload "
+                       "that edits its light.")};
     QCommandLineOption ballField {QStringLiteral("ball-field"),
         QStringLiteral("Write the generated sample scene of N small balls around three large ones to -o OUT.json."),
         QStringLiteral("N")};
@@ -94,7 +97,7 @@ struct Parser {
         parser.addOptions({render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view,
             effectsOff, camera, help, version});
         parser.addOptions({time, sequence});
-        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, mesh, triangles, ballField});
+        parser.addOptions({bench, out, rounds, knobs, scaling, counts, noPovRay, mesh, triangles, load, ballField});
         parser.addPositionalArgument(
             QStringLiteral("SCENE"), QStringLiteral("Scene to open in the window (default: the built-in scene)."));
     }
@@ -220,6 +223,11 @@ void parseMesh(const Parser &p, CliOptions &options)
     options.povRay = !p.parser.isSet(p.noPovRay);
     if (p.parser.isSet(p.triangles))
         options.meshTriangles = positiveInt(p.parser.value(p.triangles), "triangles", limits::maxTriangles);
+    options.benchMeshLoad = p.parser.isSet(p.load);
+    if (options.benchMeshLoad) {
+        options.width = 320; // the first frame
+        options.height = 240;
+    }
 }
 
 // --ball-field N -o OUT.json
@@ -259,6 +267,8 @@ CliOptions parseBench(const Parser &p)
     options.benchMesh = p.parser.isSet(p.mesh);
     if (!options.benchMesh && p.parser.isSet(p.triangles))
         throw UsageError("--triangles needs --mesh");
+    if (!options.benchMesh && p.parser.isSet(p.load))
+        throw UsageError("--load needs --mesh");
     if (options.benchMesh) {
         parseMesh(p, options);
     } else if (options.benchScaling) {
@@ -348,7 +358,7 @@ CliOptions parseCommandLine(const QStringList &arguments)
     if (p.parser.isSet(p.ballField))
         return parseBallField(p);
     for (const auto *benchOnly :
-        {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay, &p.mesh, &p.triangles})
+        {&p.out, &p.rounds, &p.knobs, &p.scaling, &p.counts, &p.noPovRay, &p.mesh, &p.triangles, &p.load})
         if (p.parser.isSet(*benchOnly))
             throw UsageError("--" + benchOnly->names().last().toStdString() + " needs --bench");
     const bool render = p.parser.isSet(p.render), reference = p.parser.isSet(p.reference);

@@ -55,6 +55,9 @@ struct CliOptions {
     // beside POV-Ray (app/bench/MeshBench.h); with --mesh, --size defaults to 640x480.
     bool benchMesh = false;
     int meshTriangles = 100000;
+    // --bench --mesh --load: the mesh's load, build, upload, first frame and a reload
+    // instead (app/bench/MeshLoadBench.h); --size defaults to 320x240.
+    bool benchMeshLoad = false;
 
     // --ball-field N -o OUT.json: writes the generated sample scene (app/bench/ScalingScene.h).
     int ballFieldBalls = 0;

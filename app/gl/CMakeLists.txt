@@ -1,3 +1,3 @@
 add_library(rt_gl STATIC SceneBuffers.cpp RayRenderer.cpp)
 target_include_directories(rt_gl PUBLIC ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(rt_gl PUBLIC rt_glcore rt_scene rt_hierarchy rt_shader PRIVATE rt_warnings)
+target_link_libraries(rt_gl PUBLIC rt_glcore rt_scene rt_hierarchy rt_shader PRIVATE Threads::Threads rt_warnings)

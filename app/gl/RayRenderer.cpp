@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -21,6 +22,11 @@
 namespace rt {
 
 namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 // The fewest pixels a frame needs for the renderer to learn from it the queue entries the
 // view fills, and so compile a second, smaller program. A smaller queue saves 5-20 % of
@@ -270,6 +276,8 @@ void RayRenderer::setSceneAndProgram(const Scene &scene, bool specialize)
     m_scene = scene;
     m_specialize = specialize;
     m_samplesPerDraw = 0; // another scene's rays may need another split
+    m_setupTimes = {};
+    auto started = std::chrono::steady_clock::now();
     try {
         selectProgram();
     } catch (...) {
@@ -277,15 +285,38 @@ void RayRenderer::setSceneAndProgram(const Scene &scene, bool specialize)
         m_specialize = previousSpecialize;
         throw;
     }
+    m_setupTimes.programMs = millisecondsSince(started);
     // Built once per scene in double precision (effects and views keep the kinds of
-    // object it holds); packed again relative to the camera whenever it moves.
-    m_hierarchy = m_features.hierarchy
-        ? buildSceneHierarchy(m_scene, {m_features.sphereHierarchy, m_features.planeHierarchy, m_features.boxHierarchy})
-        : SceneHierarchy {};
+    // object it holds); packed again relative to the camera whenever it moves. A scene
+    // whose objects have the shapes of the one before (a reload that edited a light or a
+    // material) keeps its tree, and its buffers too where nothing packed in them changed.
+    const ObjectKinds kinds {m_features.sphereHierarchy, m_features.planeHierarchy, m_features.boxHierarchy};
+    const bool sameKinds = kinds.spheres == m_hierarchyKinds.spheres && kinds.planes == m_hierarchyKinds.planes
+        && kinds.boxes == m_hierarchyKinds.boxes;
+    const bool keepTree = m_features.hierarchy && m_hierarchyBuilt && sameKinds && sameShapes(previous, m_scene);
+    const bool keepBuffers
+        = keepTree && sameObjects(previous, m_scene) && previous.camera.position == m_scene.camera.position;
+    started = std::chrono::steady_clock::now();
+    if (keepTree) {
+        m_hierarchy.triangles = TracedTriangleList(m_scene); // this scene's materials and object numbers
+    } else if (m_features.hierarchy) {
+        m_hierarchy = buildSceneHierarchy(m_scene, kinds);
+        m_hierarchyKinds = kinds;
+        ++m_hierarchyBuilds;
+    } else {
+        m_hierarchy = {};
+    }
+    m_hierarchyBuilt = m_features.hierarchy;
+    m_setupTimes.hierarchyMs = millisecondsSince(started);
+    m_setupTimes.hierarchyKept = keepTree;
+    m_setupTimes.buffersKept = keepBuffers;
+    previous = {}; // its images and triangles, where no longer shared, before the upload's own
+    started = std::chrono::steady_clock::now();
     if (imagesChanged)
         uploadImages();
     m_imagesUploaded = true;
-    uploadGeometry();
+    m_setupTimes.imagesMs = millisecondsSince(started);
+    uploadGeometry(keepBuffers);
     restartAccumulation();
 }
 
@@ -362,14 +393,17 @@ void RayRenderer::updateSpheres(const std::vector<int> &moved, const std::vector
     restartAccumulation();
 }
 
-void RayRenderer::uploadGeometry()
+void RayRenderer::uploadGeometry(bool hierarchyBuffersCurrent)
 {
+    auto started = std::chrono::steady_clock::now();
     const PackedScene packed = packScene(m_scene, m_scene.camera.position,
         {!m_features.sphereHierarchy, !m_features.planeHierarchy, !m_features.boxHierarchy});
     const GlFunctions &gl = m_gl->gl;
     const auto &blocks = m_gl->blocks;
-    if (m_features.hierarchy) {
+    if (m_features.hierarchy && !hierarchyBuffersCurrent) {
         const PackedHierarchy hierarchy = packHierarchy(m_scene, m_hierarchy, m_scene.camera.position);
+        m_setupTimes.packMs = millisecondsSince(started);
+        started = std::chrono::steady_clock::now();
         const auto upload = [&](HierarchyBinding binding, const auto &data) {
             uploadHierarchyBuffer(gl, m_gl->hierarchy[binding], m_gl->hierarchyTextures[binding], data, m_maxTexels);
         };
@@ -379,6 +413,9 @@ void RayRenderer::uploadGeometry()
         upload(HierarchyBoxes, hierarchy.boxes);
         upload(HierarchyTriangles, hierarchy.triangles);
         upload(HierarchyTriangleShading, hierarchy.triangleShading);
+    } else {
+        m_setupTimes.packMs = millisecondsSince(started);
+        started = std::chrono::steady_clock::now();
     }
     uploadBlock(gl, blocks[Materials], Materials, packed.materials, gpuCapacity::materials);
     uploadBlock(gl, blocks[Spheres], Spheres, packed.spheres, gpuCapacity::spheres);
@@ -386,6 +423,7 @@ void RayRenderer::uploadGeometry()
     uploadBlock(gl, blocks[Boxes], Boxes, packed.boxes, gpuCapacity::boxes);
     uploadBlock(gl, blocks[Lights], Lights, packed.lights, gpuCapacity::lights);
     gl.check("uploading the scene");
+    m_setupTimes.uploadMs = millisecondsSince(started);
 }
 
 void RayRenderer::uploadImages()

@@ -103,6 +103,22 @@ public:
                                     : m_scene.render.samplesPerPixel;
     }
 
+    // How long the last setScene took, step by step (the load benchmark's figures:
+    // raytrace --bench --mesh --load).
+    struct SetupTimes {
+        double programMs = 0.0; // choosing the program, and compiling it unless it is cached
+        double hierarchyMs = 0.0; // building the bounding hierarchy (0 where it was kept)
+        double imagesMs = 0.0; // packing and uploading textures and skybox (0 where unchanged)
+        double packMs = 0.0; // packing the geometry relative to the camera
+        double uploadMs = 0.0; // handing it to GL
+        bool hierarchyKept = false; // the previous scene's tree served this one (sameShapes)
+        bool buffersKept = false; // and its packed hierarchy buffers too (sameObjects, same camera)
+    };
+    const SetupTimes &lastSetupTimes() const { return m_setupTimes; }
+    // How many bounding hierarchies setScene has built (refits do not count): a reload that
+    // changed no object's shape builds none.
+    int hierarchyBuilds() const { return m_hierarchyBuilds; }
+
     const ShaderFeatures &features() const { return m_features; }
     std::string glRenderer() const;
     std::string glVersion() const;
@@ -119,7 +135,9 @@ private:
     // program of those features grew to before); throws what programFor throws.
     void setSceneAndProgram(const Scene &scene, bool specialize);
     void selectProgram();
-    void uploadGeometry();
+    // Packs and uploads the scene relative to the camera; the hierarchy's buffers only where
+    // they are not current (what is uploaded is what packing would give again).
+    void uploadGeometry(bool hierarchyBuffersCurrent = false);
     void uploadImages();
     // What glsl.frag's counters say of a draw: pixels that wanted more queue entries than
     // the program has (the draw is then not the contract's image and must be traced
@@ -168,6 +186,10 @@ private:
     Scene m_scene;
     ShaderFeatures m_features;
     SceneHierarchy m_hierarchy; // built when m_features.hierarchy
+    bool m_hierarchyBuilt = false; // m_hierarchy is the tree of m_scene's objects of m_hierarchyKinds
+    ObjectKinds m_hierarchyKinds;
+    int m_hierarchyBuilds = 0;
+    SetupTimes m_setupTimes;
     FrameView m_view = FrameView::Shaded;
     Effects m_effects;
     bool m_specialize = true;

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 namespace rt {
 
@@ -102,10 +104,27 @@ GpuSphere packSphere(const Sphere &sphere, const glm::dvec3 &origin)
 PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarchy, const glm::dvec3 &origin)
 {
     PackedHierarchy packed;
-    // One layout per ray octant, one after the other: a ray walks the one of its
-    // direction's signs.
-    packed.nodes.reserve(hierarchy.octantLayouts.size());
-    for (const HierarchyNode &node : hierarchy.octantLayouts)
+    // The triangles (a mesh's million) on a second thread, the rest on this one: each
+    // writes arrays of its own.
+    std::exception_ptr failure;
+    std::thread triangles([&]() noexcept {
+        try {
+            // The shading records in the same leaf order: triangle i's is record i.
+            const std::size_t count = hierarchy.triangleOrder.size();
+            packed.triangles.resize(count);
+            packed.triangleShading.resize(count);
+            for (std::size_t i = 0; i < count; ++i) {
+                const TracedTriangle triangle
+                    = hierarchy.triangles[static_cast<std::size_t>(hierarchy.triangleOrder[i])];
+                packed.triangles[i] = packTriangle(triangle, origin, static_cast<int>(i));
+                packed.triangleShading[i] = packTriangleShading(triangle);
+            }
+        } catch (...) {
+            failure = std::current_exception(); // out of memory: thrown again on this thread
+        }
+    });
+    packed.nodes.reserve(hierarchy.nodes.size());
+    for (const HierarchyNode &node : hierarchy.nodes)
         packed.nodes.push_back(packNode(node, origin));
     // In leaf order, each with its number in the scene (the object-id view's).
     for (int index : hierarchy.sphereOrder) {
@@ -118,14 +137,9 @@ PackedHierarchy packHierarchy(const Scene &scene, const SceneHierarchy &hierarch
     }
     for (int index : hierarchy.boxOrder)
         packed.boxes.push_back(packBox(scene.boxes[static_cast<std::size_t>(index)], index, origin));
-    // The shading records in the same leaf order: triangle i's is record i.
-    packed.triangles.reserve(hierarchy.triangleOrder.size());
-    packed.triangleShading.reserve(hierarchy.triangleOrder.size());
-    for (int index : hierarchy.triangleOrder) {
-        const TracedTriangle &triangle = hierarchy.triangles[static_cast<std::size_t>(index)];
-        packed.triangles.push_back(packTriangle(triangle, origin, static_cast<int>(packed.triangleShading.size())));
-        packed.triangleShading.push_back(packTriangleShading(triangle));
-    }
+    triangles.join();
+    if (failure)
+        std::rethrow_exception(failure);
     return packed;
 }
 

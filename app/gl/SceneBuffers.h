@@ -131,7 +131,7 @@ GpuTriangle packTriangle(const TracedTriangle &triangle, const glm::dvec3 &origi
 // The objects carry their number in the scene (for the object-id view): a sphere's
 // materialIndex.y, a plane's width.w, a box's max.w, a triangle's object.
 struct PackedHierarchy {
-    std::vector<GpuNode> nodes; // directionOctants layouts of the hierarchy's nodes, in octant order
+    std::vector<GpuNode> nodes; // the hierarchy's nodes, in its depth-first layout
     std::vector<GpuSphere> spheres;
     std::vector<GpuPlane> planes;
     std::vector<GpuBox> boxes;

@@ -1,7 +1,10 @@
 #include "hierarchy/BoundingHierarchy.h"
 
+#include "hierarchy/EmbreeHierarchy.h"
+
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <stdexcept>
 
 namespace rt {
@@ -189,43 +192,32 @@ private:
     BoundingHierarchy m_hierarchy;
 };
 
-// Appends the subtree at `node` of the depth-first `nodes` to `out`, nearer child first.
-void appendOrdered(const std::vector<HierarchyNode> &nodes, int node, int octant, std::vector<HierarchyNode> &out)
-{
-    const HierarchyNode &source = nodes[static_cast<std::size_t>(node)];
-    const std::size_t index = out.size();
-    out.push_back(source);
-    if (source.count == 0) {
-        const int lower = node + 1; // the first child: the lower centroids on source.axis
-        const int upper = nodes[static_cast<std::size_t>(lower)].skip;
-        const bool negative = (octant >> source.axis & 1) != 0;
-        appendOrdered(nodes, negative ? upper : lower, octant, out);
-        appendOrdered(nodes, negative ? lower : upper, octant, out);
-    }
-    out[index].skip = static_cast<int>(out.size());
-}
-
 } // namespace
 
-std::vector<HierarchyNode> orderedForOctant(const std::vector<HierarchyNode> &nodes, int octant)
-{
-    std::vector<HierarchyNode> out;
-    out.reserve(nodes.size());
-    for (int root = nodes.empty() ? -1 : 0; root >= 0; root = nodes[static_cast<std::size_t>(root)].skip)
-        appendOrdered(nodes, root, octant, out);
-    const int end = static_cast<int>(out.size());
-    for (HierarchyNode &node : out) {
-        if (node.skip == end)
-            node.skip = -1;
-    }
-    return out;
-}
+namespace {
 
-BoundingHierarchy buildHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize)
+void checkLeafSize(int maxLeafSize)
 {
     if (maxLeafSize < 1 || maxLeafSize > maxHierarchyLeafSize)
         throw std::invalid_argument(
             "hierarchy leaves hold 1 to " + std::to_string(maxHierarchyLeafSize) + " primitives");
+}
+
+} // namespace
+
+BoundingHierarchy buildBinnedSahHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize)
+{
+    checkLeafSize(maxLeafSize);
+    return Builder(primitives, maxLeafSize).build();
+}
+
+BoundingHierarchy buildHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize)
+{
+    checkLeafSize(maxLeafSize);
+    if (primitives.size() >= embreeMinimumPrimitives) {
+        if (std::optional<BoundingHierarchy> built = buildHierarchyWithEmbree(primitives, maxLeafSize))
+            return std::move(*built);
+    }
     return Builder(primitives, maxLeafSize).build();
 }
 

@@ -7,11 +7,13 @@
 // last). A traversal that enters a node goes to node + 1 (inner) or tests the leaf's
 // primitives and goes to skip; one that misses it goes to skip. No stack: llvmpipe runs
 // a per-lane stack as scattered memory (docs/performance.md), and a GPU saves the
-// registers. The price is a fixed visiting order (not nearest child first).
+// registers. The price is a fixed visiting order (the lower child first, for every ray:
+// docs/performance.md measures it against per-direction orders).
 #pragma once
 
 #include "hierarchy/Bounds.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace rt {
@@ -33,19 +35,21 @@ struct BoundingHierarchy {
 // Leaves hold at most maxLeafSize primitives (1 .. 15, the count's bits on the GPU).
 constexpr int maxHierarchyLeafSize = 15;
 
-// Ray directions by the signs of their components: octant bit k is set when component k
-// is negative.
-constexpr int directionOctants = 8;
-
-// The same nodes (a forest of subtrees chained by skip, in depth-first order) laid out
-// again so that, at every inner node, the child nearer to a ray of the given octant comes
-// first (along the node's split axis): the stackless walk then finds near hits early and
-// skips what lies behind them, as an ordered stack traversal would.
-std::vector<HierarchyNode> orderedForOctant(const std::vector<HierarchyNode> &nodes, int octant);
-
-// Builds the hierarchy of `primitives` (each one's bounds). A leaf is made where the
-// SAH finds splitting no cheaper (and the leaf small enough) or the centroids cannot be
-// told apart (all at one point: then the range is halved by index, so leaves stay small).
+// Builds the hierarchy of `primitives` (each one's bounds): with Embree's builder
+// (EmbreeHierarchy.h) from embreeMinimumPrimitives on, with the project's own below that or
+// where Embree cannot build it. Throws std::invalid_argument for a leaf size outside
+// 1 .. maxHierarchyLeafSize.
 BoundingHierarchy buildHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize);
+
+// Below this many primitives the project's builder is as quick as starting Embree's
+// threads (a scene's few dozen spheres, a transformed box's twelve triangles), and its
+// tree the same from run to run.
+constexpr std::size_t embreeMinimumPrimitives = 4096;
+
+// The project's own builder, on one core: binned SAH, 16 bins per axis over the centroids.
+// A leaf is made where the SAH finds splitting no cheaper (and the leaf small enough) or
+// the centroids cannot be told apart (all at one point: then the range is halved by index,
+// so leaves stay small).
+BoundingHierarchy buildBinnedSahHierarchy(const std::vector<Bounds> &primitives, int maxLeafSize);
 
 } // namespace rt

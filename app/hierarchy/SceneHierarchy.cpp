@@ -1,5 +1,7 @@
 #include "hierarchy/SceneHierarchy.h"
 
+#include <algorithm>
+
 namespace rt {
 
 Bounds sphereBounds(const Sphere &sphere)
@@ -28,26 +30,26 @@ Bounds boxBounds(const Box &box)
     return b;
 }
 
-Bounds triangleBounds(const TracedTriangle &triangle)
+Bounds triangleBounds(const std::array<glm::dvec3, 3> &vertices)
 {
     Bounds b;
-    for (const glm::dvec3 &vertex : triangle.vertices)
+    for (const glm::dvec3 &vertex : vertices)
         b.grow(vertex);
     return b;
 }
 
+Bounds triangleBounds(const TracedTriangle &triangle)
+{
+    return triangleBounds(triangle.vertices);
+}
+
 namespace {
 
-// Appends the subtree over objects' bounds (of the given kind) and returns its leaf order:
-// leaf position -> index into objects.
-template<typename Object>
-std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> &objects,
-    Bounds (*boundsOf)(const Object &), PrimitiveKind kind, int leafSize)
+// Appends the subtree over the primitives' bounds (of the given kind) and returns its leaf
+// order: leaf position -> index into them.
+std::vector<int> appendSubtree(
+    SceneHierarchy &scene, const std::vector<Bounds> &bounds, PrimitiveKind kind, int leafSize)
 {
-    std::vector<Bounds> bounds;
-    bounds.reserve(objects.size());
-    for (const Object &object : objects)
-        bounds.push_back(boundsOf(object));
     BoundingHierarchy subtree = buildHierarchy(bounds, leafSize);
     if (subtree.nodes.empty())
         return {};
@@ -57,22 +59,35 @@ std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> 
         if (node.skip < 0)
             node.skip = offset;
     }
-    for (HierarchyNode node : subtree.nodes) {
+    for (HierarchyNode &node : subtree.nodes) {
         node.skip = node.skip < 0 ? -1 : node.skip + offset;
         node.kind = static_cast<int>(kind);
-        scene.nodes.push_back(node);
     }
+    // The first subtree (a mesh's million triangles, often the only one) is taken as it is.
+    if (scene.nodes.empty())
+        scene.nodes = std::move(subtree.nodes);
+    else
+        scene.nodes.insert(scene.nodes.end(), subtree.nodes.begin(), subtree.nodes.end());
     return std::move(subtree.order);
 }
 
-void layOutOctants(SceneHierarchy &hierarchy)
+template<typename Object>
+std::vector<int> appendSubtree(SceneHierarchy &scene, const std::vector<Object> &objects,
+    Bounds (*boundsOf)(const Object &), PrimitiveKind kind, int leafSize)
 {
-    hierarchy.octantLayouts.clear();
-    hierarchy.octantLayouts.reserve(directionOctants * hierarchy.nodes.size());
-    for (int octant = 0; octant < directionOctants; ++octant) {
-        const std::vector<HierarchyNode> layout = orderedForOctant(hierarchy.nodes, octant);
-        hierarchy.octantLayouts.insert(hierarchy.octantLayouts.end(), layout.begin(), layout.end());
-    }
+    std::vector<Bounds> bounds;
+    bounds.reserve(objects.size());
+    for (const Object &object : objects)
+        bounds.push_back(boundsOf(object));
+    return appendSubtree(scene, bounds, kind, leafSize);
+}
+
+std::vector<int> appendTriangleSubtree(SceneHierarchy &scene, int leafSize)
+{
+    std::vector<Bounds> bounds(scene.triangles.size());
+    for (std::size_t i = 0; i < bounds.size(); ++i)
+        bounds[i] = triangleBounds(scene.triangles.vertices(i));
+    return appendSubtree(scene, bounds, PrimitiveKind::Triangle, leafSize);
 }
 
 } // namespace
@@ -98,10 +113,8 @@ SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds, int le
         for (int &index : hierarchy.boxOrder)
             index = sceneIndex[static_cast<std::size_t>(index)];
     }
-    hierarchy.triangles = tracedTriangles(scene);
-    hierarchy.triangleOrder
-        = appendSubtree(hierarchy, hierarchy.triangles, triangleBounds, PrimitiveKind::Triangle, leafSize);
-    layOutOctants(hierarchy);
+    hierarchy.triangles = TracedTriangleList(scene);
+    hierarchy.triangleOrder = appendTriangleSubtree(hierarchy, leafSize);
     return hierarchy;
 }
 
@@ -123,8 +136,8 @@ Bounds leafBounds(const HierarchyNode &leaf, const SceneHierarchy &hierarchy, co
             bounds.grow(boxBounds(scene.boxes.at(static_cast<std::size_t>(hierarchy.boxOrder.at(position)))));
             break;
         case PrimitiveKind::Triangle:
-            bounds.grow(
-                triangleBounds(hierarchy.triangles.at(static_cast<std::size_t>(hierarchy.triangleOrder.at(position)))));
+            bounds.grow(triangleBounds(
+                hierarchy.triangles.vertices(static_cast<std::size_t>(hierarchy.triangleOrder.at(position)))));
             break;
         }
     }
@@ -149,7 +162,44 @@ void refitSceneHierarchy(SceneHierarchy &hierarchy, const Scene &scene)
         bounds.grow(nodes.at(static_cast<std::size_t>(lower.skip)).bounds);
         node.bounds = bounds;
     }
-    layOutOctants(hierarchy);
+}
+
+bool sameShapes(const Scene &built, const Scene &next)
+{
+    const auto sameSphere
+        = [](const Sphere &a, const Sphere &b) { return a.center == b.center && a.radius == b.radius; };
+    const auto samePlane = [](const Plane &a, const Plane &b) {
+        return a.point == b.point && a.width == b.width && a.height == b.height;
+    };
+    const auto sameBox = [](const Box &a, const Box &b) {
+        const bool sameTransform = a.transform.has_value() == b.transform.has_value()
+            && (!a.transform
+                || (a.transform->linear == b.transform->linear
+                    && a.transform->translation == b.transform->translation));
+        return a.min == b.min && a.max == b.max && sameTransform;
+    };
+    const auto sameMesh = [](const Mesh &a, const Mesh &b) {
+        return a.firstTriangle == b.firstTriangle && a.triangleCount == b.triangleCount;
+    };
+    const bool sameTriangles
+        = built.triangles.empty() ? next.triangles.empty() : built.triangles.sharesDataWith(next.triangles);
+    return sameTriangles
+        && std::equal(built.spheres.begin(), built.spheres.end(), next.spheres.begin(), next.spheres.end(), sameSphere)
+        && std::equal(built.planes.begin(), built.planes.end(), next.planes.begin(), next.planes.end(), samePlane)
+        && std::equal(built.boxes.begin(), built.boxes.end(), next.boxes.begin(), next.boxes.end(), sameBox)
+        && std::equal(built.meshes.begin(), built.meshes.end(), next.meshes.begin(), next.meshes.end(), sameMesh);
+}
+
+bool sameObjects(const Scene &built, const Scene &next)
+{
+    const auto materialOf = [](const auto &object) { return object.material; };
+    const auto sameMaterials = [&](const auto &a, const auto &b) {
+        return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+            [&](const auto &x, const auto &y) { return materialOf(x) == materialOf(y); });
+    };
+    return sameShapes(built, next) && sameMaterials(built.spheres, next.spheres)
+        && sameMaterials(built.planes, next.planes) && sameMaterials(built.boxes, next.boxes)
+        && sameMaterials(built.meshes, next.meshes);
 }
 
 } // namespace rt

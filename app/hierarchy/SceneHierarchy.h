@@ -26,19 +26,16 @@ struct SceneHierarchy {
     // leaf), and so on. Only axis-aligned boxes are in boxOrder: a box with a transform is
     // traced as its twelve triangles.
     std::vector<int> sphereOrder, planeOrder, boxOrder, triangleOrder;
-    // The scene's tracedTriangles (meshes', then transformed boxes'), made once with the
+    // The scene's traced triangles (meshes', then transformed boxes'), made once with the
     // tree: they do not move, and a camera move only re-packs them.
-    std::vector<TracedTriangle> triangles;
-    // nodes laid out again for each octant of ray directions (orderedForOctant), one
-    // after the other: what the GPU walks. Made with the tree (build and refit), so
-    // that a camera move only re-packs them relative to the camera.
-    std::vector<HierarchyNode> octantLayouts;
+    TracedTriangleList triangles;
 };
 
 Bounds sphereBounds(const Sphere &sphere);
 Bounds planeBounds(const Plane &plane);
 Bounds boxBounds(const Box &box); // an axis-aligned box's
 Bounds triangleBounds(const TracedTriangle &triangle);
+Bounds triangleBounds(const std::array<glm::dvec3, 3> &vertices);
 
 // A choice of kinds of object: those the hierarchy holds (the others are the shader's
 // brute-force loops' job), or those packed for the loops. Triangles have no loop: they
@@ -48,6 +45,16 @@ struct ObjectKinds {
 };
 
 SceneHierarchy buildSceneHierarchy(const Scene &scene, ObjectKinds kinds = {}, int leafSize = sceneLeafSize);
+
+// Whether a tree built over `built`'s objects is the one `next` would get: the same spheres,
+// planes and boxes where they are and as large, and the same meshes' triangles (both
+// scenes share them: TriangleList::sharesDataWith, as a reload whose meshes' files and
+// transforms did not change gets them from the loader). Materials, lights, the camera and
+// the rest may differ: a reload that edits a light or a material keeps the tree.
+bool sameShapes(const Scene &built, const Scene &next);
+// The same, and every object with the same material: the packed objects are the same too
+// (for a camera at the same place).
+bool sameObjects(const Scene &built, const Scene &next);
 
 // The same tree with every node's bounds recomputed, bottom up, from the objects as they
 // are now in scene (moved spheres; triangles as the tree holds them): a leaf's from its objects, an inner node's from

@@ -68,7 +68,7 @@ std::optional<SurfaceHit> SceneIntersector::closestHit(const Ray &ray) const
     hit.point = ray.at(nearest);
     if (triangleHit) {
         // Two normals and interpolated uvs (conventions, "Triangles"); eps_S = 0 as for planes.
-        const Triangle &triangle = m_triangles[static_cast<std::size_t>(triangleHit->triangle)];
+        const Triangle triangle = m_triangles[static_cast<std::size_t>(triangleHit->triangle)];
         const glm::dvec3 &barycentric = triangleHit->hit.barycentric;
         hit.normal = triangleGeometricNormal(triangle);
         hit.shadingNormal = triangleShadingNormal(triangle, barycentric, hit.normal);

@@ -49,7 +49,7 @@ private:
 
     const std::vector<Sphere> &m_spheres;
     std::vector<PlaneSurface> m_planes; // the scene's planes, then every box's six faces
-    const std::vector<Triangle> &m_triangles;
+    const TriangleList &m_triangles;
     const std::vector<Mesh> &m_meshes;
     TriangleHierarchy m_triangleHierarchy;
     int m_firstMeshObject; // the object number of mesh 0: after every sphere, plane and box

@@ -34,12 +34,12 @@ Bounds padded(const Bounds &bounds)
 
 } // namespace
 
-TriangleHierarchy::TriangleHierarchy(const std::vector<Triangle> &triangles)
+TriangleHierarchy::TriangleHierarchy(const TriangleList &triangles)
     : m_triangles(triangles)
 {
     std::vector<Bounds> bounds(triangles.size());
     for (std::size_t i = 0; i < triangles.size(); ++i) {
-        for (const glm::dvec3 &vertex : triangles[i].vertices)
+        for (const glm::dvec3 &vertex : triangles.vertices(i))
             bounds[i].grow(vertex);
     }
     m_tree = buildHierarchy(bounds, leafSize);
@@ -87,7 +87,7 @@ std::optional<IndexedTriangleHit> TriangleHierarchy::closestHit(const Ray &ray, 
             for (int k = node.first; k < node.first + node.count; ++k) {
                 const int triangle = m_tree.order[static_cast<std::size_t>(k)];
                 const std::optional<TriangleHit> hit
-                    = intersectTriangle(ray, m_triangles[static_cast<std::size_t>(triangle)].vertices);
+                    = intersectTriangle(ray, m_triangles.vertices(static_cast<std::size_t>(triangle)));
                 if (!hit)
                     continue;
                 const bool nearer = hit->t < bound || (nearest && hit->t == bound && triangle < nearest->triangle);
@@ -128,7 +128,7 @@ bool TriangleHierarchy::anyHit(const Ray &ray, double maxDistance) const
             for (int k = node.first; k < node.first + node.count; ++k) {
                 const int triangle = m_tree.order[static_cast<std::size_t>(k)];
                 const std::optional<TriangleHit> hit
-                    = intersectTriangle(ray, m_triangles[static_cast<std::size_t>(triangle)].vertices);
+                    = intersectTriangle(ray, m_triangles.vertices(static_cast<std::size_t>(triangle)));
                 if (hit && hit->t < maxDistance)
                     return true;
             }

@@ -31,7 +31,7 @@ struct IndexedTriangleHit {
 class TriangleHierarchy {
 public:
     // Keeps a reference to triangles, which must outlive the hierarchy.
-    explicit TriangleHierarchy(const std::vector<Triangle> &triangles);
+    explicit TriangleHierarchy(const TriangleList &triangles);
 
     // The nearest triangle hit with 0 < t < maxDistance (on a tie in t, the lowest index), or nothing.
     std::optional<IndexedTriangleHit> closestHit(const Ray &ray, double maxDistance) const;
@@ -44,7 +44,7 @@ private:
     bool entersNode(const HierarchyNode &node, const Ray &ray, const glm::dvec3 &inverseDirection, double rayPadding,
         double maxDistance) const;
 
-    const std::vector<Triangle> &m_triangles;
+    const TriangleList &m_triangles;
     BoundingHierarchy m_tree; // each node's bounds padded by its own share of the slack
 };
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "image/Image.h"
+#include "scene/TriangleList.h"
 #include "skybox/CubeMap.h"
 
 #include <glm/mat3x3.hpp>
@@ -31,7 +32,8 @@ constexpr int maxPlanes = 65536;
 constexpr int maxBoxes = 262144;
 // Meshes (docs/scene-format.md, "Meshes"): the triangles of all of a scene's meshes
 // together, and the bytes of all its OBJ files (a million triangles with normals and
-// texture coordinates is about 130 MB of OBJ text). A triangle takes 200 bytes in Scene.
+// texture coordinates is about 130 MB of OBJ text). A smooth triangle of a closed mesh
+// takes about 72 bytes in Scene (TriangleList.h).
 constexpr int maxMeshes = 256;
 constexpr int maxTriangles = 1 << 20; // 1 048 576
 constexpr long long maxSceneMeshFileBytes = 256LL * 1024 * 1024;
@@ -141,22 +143,6 @@ struct Box {
     std::optional<Transform> transform {}; // empty: axis-aligned in world coordinates
 };
 
-// One triangle of a mesh, in world coordinates (the loader applies the mesh's transform).
-// Its outward side is the one its vertices turn counter-clockwise around (OBJ's
-// convention): the geometric normal is normalize((v1 - v0) x (v2 - v0)). The loader keeps
-// that true under a mirroring transform (it swaps v1 and v2) and drops triangles of zero
-// area, so every Triangle has a geometric normal.
-struct Triangle {
-    std::array<glm::dvec3, 3> vertices {};
-    // Unit vertex normals in world coordinates, for smooth shading: the file's where the
-    // face gives one at each of its corners, else the geometric normal at all three (flat).
-    std::array<glm::dvec3, 3> normals {};
-    // Texture coordinates at the vertices: the file's where the face gives them at each of
-    // its corners, else (0, 0), (1, 0), (0, 1) (so u, v are the barycentric coordinates).
-    std::array<glm::dvec2, 3> uvs {glm::dvec2(0.0, 0.0), glm::dvec2(1.0, 0.0), glm::dvec2(0.0, 1.0)};
-    int mesh = 0; // index into Scene::meshes: its material and its object number
-};
-
 // A triangle mesh read from an OBJ file (scene format, "Meshes").
 struct Mesh {
     std::string file; // as the scene file names it, for messages
@@ -196,7 +182,9 @@ struct Scene {
     std::vector<Plane> planes;
     std::vector<Box> boxes;
     std::vector<Mesh> meshes;
-    std::vector<Triangle> triangles; // all meshes' triangles, mesh after mesh
+    // All meshes' triangles, mesh after mesh, indexed into shared vertex arrays: copies of a
+    // Scene share them (TriangleList.h).
+    TriangleList triangles;
     // The spheres that move, ascending by sphere index, one entry per moving sphere; the
     // others stand still. Kept apart from Sphere so that still scenes and every
     // renderer's sphere data are untouched by motion.

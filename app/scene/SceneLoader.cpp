@@ -1,6 +1,7 @@
 #include "scene/SceneLoader.h"
 
 #include "image/ImageFile.h"
+#include "scene/MeshCache.h"
 #include "scene/ObjFile.h"
 #include "scene/RenderSettingRanges.h"
 #include "skybox/SkyboxLoader.h"
@@ -363,6 +364,13 @@ constexpr double maxDampedRestitution = 0.999;
 // The window's keys 1 to 9 choose among a sphere's key_materials.
 constexpr int maxKeyMaterials = 9;
 
+// What all of a scene's images share (docs/image-loading.md).
+ImageBudgetLimits imageBudgetLimits()
+{
+    return {limits::maxImageSide, limits::maxSceneTexels, limits::maxSceneImageFileBytes,
+        std::chrono::milliseconds(limits::maxImageLoadMilliseconds)};
+}
+
 // Reads one validated Scene; every check throws a SceneError on the first problem.
 // Cheap checks of the whole document come first, images are read last.
 class SceneReader {
@@ -370,8 +378,7 @@ public:
     SceneReader(std::string fileName, std::string baseDir)
         : m_file(std::move(fileName))
         , m_baseDir(std::move(baseDir))
-        , m_imageBudget({limits::maxImageSide, limits::maxSceneTexels, limits::maxSceneImageFileBytes,
-              std::chrono::milliseconds(limits::maxImageLoadMilliseconds)})
+        , m_imageBudget(imageBudgetLimits())
     {
     }
 
@@ -436,7 +443,8 @@ private:
     std::optional<QString> readSkyboxName(const QJsonObject &root) const;
     std::vector<Image> loadTextures(std::vector<Material> &materials);
     void loadMeshes(Scene &scene);
-    void appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &pending) const;
+    void appendTriangles(
+        TriangleList::Data &triangles, const ObjMesh &obj, const PendingMesh &pending, int meshIndex) const;
 
     std::string m_file;
     std::string m_baseDir;
@@ -982,8 +990,29 @@ std::vector<Image> SceneReader::loadTextures(std::vector<Material> &materials)
 // adds its triangles, placed by its own transform.
 void SceneReader::loadMeshes(Scene &scene)
 {
+    // The files stamped before they are read: one saved again while it is read is read
+    // again by the next load.
+    std::vector<std::string> files;
+    std::vector<Transform> transforms;
+    for (const PendingMesh &pending : m_meshes) {
+        files.push_back(QDir(QString::fromStdString(m_baseDir)).filePath(pending.file).toStdString());
+        transforms.push_back(pending.mesh.transform);
+    }
+    const std::string key = m_meshes.empty() ? std::string() : MeshCache::keyOf(files, transforms);
+    if (const std::optional<CachedMeshes> cached = MeshCache::find(key)) {
+        for (std::size_t i = 0; i < m_meshes.size(); ++i) {
+            Mesh mesh = m_meshes[i].mesh;
+            mesh.firstTriangle = cached->meshes.at(i).firstTriangle;
+            mesh.triangleCount = cached->meshes.at(i).triangleCount;
+            scene.meshes.push_back(std::move(mesh));
+        }
+        scene.triangles = cached->triangles;
+        return;
+    }
+
     std::map<QString, ObjMesh> objOfFile; // canonical path -> the file, read
     long long bytes = 0;
+    TriangleList::Data triangles;
     for (const PendingMesh &pending : m_meshes) {
         const std::string filePath = memberPath(pending.path, "file");
         const std::string name = printable(pending.file);
@@ -993,7 +1022,7 @@ void SceneReader::loadMeshes(Scene &scene)
         // A FIFO or device would block or never end: only plain files are meshes.
         if (!info.isFile())
             fail(filePath, name + ": not a regular file");
-        const int triangleRoom = limits::maxTriangles - static_cast<int>(scene.triangles.size());
+        const int triangleRoom = limits::maxTriangles - static_cast<int>(triangles.triangles.size());
         const QString key = info.canonicalFilePath();
         auto it = objOfFile.find(key);
         if (it == objOfFile.end()) {
@@ -1016,57 +1045,68 @@ void SceneReader::loadMeshes(Scene &scene)
                     + " triangles together (the program's limit)");
         }
         Mesh mesh = pending.mesh;
-        mesh.firstTriangle = static_cast<int>(scene.triangles.size());
-        appendTriangles(scene, it->second, pending);
-        mesh.triangleCount = static_cast<int>(scene.triangles.size()) - mesh.firstTriangle;
+        mesh.firstTriangle = static_cast<int>(triangles.triangles.size());
+        appendTriangles(triangles, it->second, pending, static_cast<int>(scene.meshes.size()));
+        mesh.triangleCount = static_cast<int>(triangles.triangles.size()) - mesh.firstTriangle;
         scene.meshes.push_back(std::move(mesh));
     }
+    triangles.triangles.shrink_to_fit();
+    if (!triangles.triangles.empty())
+        scene.triangles = TriangleList(std::move(triangles));
+    MeshCache::keep(key, {scene.triangles, scene.meshes});
 }
 
 // The file's triangles in the world: the transform applied, turned around where it mirrors
-// (so that outward stays outward), zero-area ones dropped, normals and uvs filled in.
-void SceneReader::appendTriangles(Scene &scene, const ObjMesh &obj, const PendingMesh &pending) const
+// (so that outward stays outward), zero-area ones dropped. The file's positions, normals
+// and texture coordinates are kept once each, as the file has them (transformed), and the
+// triangles index them: a closed mesh's corners are shared by six triangles.
+void SceneReader::appendTriangles(
+    TriangleList::Data &triangles, const ObjMesh &obj, const PendingMesh &pending, int meshIndex) const
 {
     const std::string filePath = memberPath(pending.path, "file");
     const std::string transformPath = memberPath(pending.path, "transform");
     const std::string name = printable(pending.file);
     const Transform &transform = pending.mesh.transform;
     const bool mirrored = mirrors(transform);
-    const int meshIndex = static_cast<int>(scene.meshes.size());
 
-    std::vector<glm::dvec3> positions;
-    positions.reserve(obj.positions.size());
+    const int firstPosition = static_cast<int>(triangles.positions.size());
+    const int firstNormal = static_cast<int>(triangles.normals.size());
+    const int firstUv = static_cast<int>(triangles.uvs.size());
+    triangles.positions.reserve(triangles.positions.size() + obj.positions.size());
     for (const glm::dvec3 &p : obj.positions)
-        positions.push_back(transformPoint(transform, p));
-    std::vector<glm::dvec3> normals;
-    normals.reserve(obj.normals.size());
+        triangles.positions.push_back(transformPoint(transform, p));
+    // transformNormal's inverse transpose, once for all of them (the same arithmetic).
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(transform.linear));
+    triangles.normals.reserve(triangles.normals.size() + obj.normals.size());
     for (const glm::dvec3 &n : obj.normals) {
         // The file's normals are finite and not zero (ObjFile), so they have a direction.
-        normals.push_back(transformNormal(transform, *direction(n)));
-        if (!isFinite(normals.back()))
+        triangles.normals.push_back(glm::normalize(normalMatrix * *direction(n)));
+        if (!isFinite(triangles.normals.back()))
             fail(
                 transformPath, "takes " + name + "'s vertex normals outside what a double holds (too extreme a scale)");
     }
+    triangles.uvs.insert(triangles.uvs.end(), obj.uvs.begin(), obj.uvs.end());
+    const glm::dvec3 *positions = triangles.positions.data() + firstPosition;
 
     // Grown by doubling, not to the exact size: a scene of many meshes would copy the ones
     // before each time.
-    const std::size_t needed = scene.triangles.size() + obj.triangles.size();
-    if (scene.triangles.capacity() < needed)
-        scene.triangles.reserve(std::max(needed, 2 * scene.triangles.capacity()));
-    const std::size_t first = scene.triangles.size();
+    std::vector<TriangleList::Indexed> &out = triangles.triangles;
+    const std::size_t needed = out.size() + obj.triangles.size();
+    if (out.capacity() < needed)
+        out.reserve(std::max(needed, 2 * out.capacity()));
+    const std::size_t first = out.size();
     for (const ObjTriangle &objTriangle : obj.triangles) {
         std::array<ObjCorner, 3> corners = objTriangle.corners;
         if (mirrored)
             std::swap(corners[1], corners[2]);
-        Triangle triangle;
-        for (int k = 0; k < 3; ++k)
-            triangle.vertices[k] = positions[static_cast<std::size_t>(corners[k].position)];
-        const glm::dvec3 cross
-            = glm::cross(triangle.vertices[1] - triangle.vertices[0], triangle.vertices[2] - triangle.vertices[0]);
+        std::array<glm::dvec3, 3> vertices;
+        for (std::size_t k = 0; k < 3; ++k)
+            vertices[k] = positions[corners[k].position];
+        const glm::dvec3 cross = glm::cross(vertices[1] - vertices[0], vertices[2] - vertices[0]);
         const double length = glm::length(cross);
         if (!std::isfinite(length)) {
             const std::string at = name + ":" + std::to_string(objTriangle.line) + ": ";
-            for (const glm::dvec3 &v : triangle.vertices) {
+            for (const glm::dvec3 &v : vertices) {
                 if (!isFinite(v))
                     fail(transformPath, at + "takes this face outside what a double holds");
             }
@@ -1076,18 +1116,20 @@ void SceneReader::appendTriangles(Scene &scene, const ObjMesh &obj, const Pendin
         // no ray can hit it.
         if (!(length > 0.0))
             continue;
-        const glm::dvec3 geometricNormal = cross / length;
         const bool smooth = corners[0].normal >= 0 && corners[1].normal >= 0 && corners[2].normal >= 0;
         const bool mapped = corners[0].uv >= 0 && corners[1].uv >= 0 && corners[2].uv >= 0;
-        for (int k = 0; k < 3; ++k) {
-            triangle.normals[k] = smooth ? normals[static_cast<std::size_t>(corners[k].normal)] : geometricNormal;
+        TriangleList::Indexed triangle;
+        for (std::size_t k = 0; k < 3; ++k) {
+            triangle.position[k] = firstPosition + corners[k].position;
+            if (smooth)
+                triangle.normal[k] = firstNormal + corners[k].normal;
             if (mapped)
-                triangle.uvs[k] = obj.uvs[static_cast<std::size_t>(corners[k].uv)];
+                triangle.uv[k] = firstUv + corners[k].uv;
         }
         triangle.mesh = meshIndex;
-        scene.triangles.push_back(triangle);
+        out.push_back(triangle);
     }
-    if (scene.triangles.size() == first)
+    if (out.size() == first)
         fail(filePath,
             name + ": every face has zero area" + (pending.hasTransform ? " (after the transform)" : "")
                 + ": nothing to draw");
@@ -1186,6 +1228,8 @@ Scene SceneReader::read(const QByteArray &json)
 
     // The files, after every cheap check: the meshes' OBJ files, the textures, the skybox.
     loadMeshes(scene);
+    // The images' time budget starts here: a large mesh's reading is not theirs to pay.
+    m_imageBudget = ImageBudget(imageBudgetLimits());
     scene.textures = loadTextures(scene.materials);
     if (skyboxName)
         scene.skybox = loadSkybox(*skyboxName);

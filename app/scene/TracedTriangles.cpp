@@ -3,6 +3,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace rt {
 
@@ -35,15 +37,13 @@ int axisAlignedBoxCount(const Scene &scene)
         std::count_if(scene.boxes.begin(), scene.boxes.end(), [](const Box &box) { return !tracedAsTriangles(box); }));
 }
 
-std::vector<TracedTriangle> tracedTriangles(const Scene &scene)
+TracedTriangleList::TracedTriangleList(const Scene &scene)
+    : m_meshTriangles(scene.triangles)
 {
-    std::vector<TracedTriangle> traced;
-    const int boxTriangleCount = 12 * (static_cast<int>(scene.boxes.size()) - axisAlignedBoxCount(scene));
-    traced.reserve(scene.triangles.size() + static_cast<std::size_t>(boxTriangleCount));
     const int firstMeshObject = static_cast<int>(scene.spheres.size() + scene.planes.size() + scene.boxes.size());
-    for (const Triangle &t : scene.triangles) {
-        const int material = scene.meshes.at(static_cast<std::size_t>(t.mesh)).material;
-        traced.push_back({t.vertices, t.normals, t.uvs, material, firstMeshObject + t.mesh});
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        m_meshMaterial.push_back(scene.meshes[m].material);
+        m_meshObject.push_back(firstMeshObject + static_cast<int>(m));
     }
     const int firstBoxObject = static_cast<int>(scene.spheres.size() + scene.planes.size());
     for (std::size_t b = 0; b < scene.boxes.size(); ++b) {
@@ -51,9 +51,37 @@ std::vector<TracedTriangle> tracedTriangles(const Scene &scene)
             continue;
         const std::array<TracedTriangle, 12> triangles
             = boxTriangles(scene.boxes[b], firstBoxObject + static_cast<int>(b));
-        traced.insert(traced.end(), triangles.begin(), triangles.end());
+        m_boxTriangles.insert(m_boxTriangles.end(), triangles.begin(), triangles.end());
     }
-    return traced;
+}
+
+TracedTriangle TracedTriangleList::operator[](std::size_t i) const
+{
+    if (i >= m_meshTriangles.size())
+        return m_boxTriangles[i - m_meshTriangles.size()];
+    const Triangle t = m_meshTriangles[i];
+    const auto mesh = static_cast<std::size_t>(t.mesh);
+    return {t.vertices, t.normals, t.uvs, m_meshMaterial[mesh], m_meshObject[mesh]};
+}
+
+TracedTriangle TracedTriangleList::at(std::size_t i) const
+{
+    if (i >= size())
+        throw std::out_of_range("TracedTriangleList::at: " + std::to_string(i) + " of " + std::to_string(size()));
+    return (*this)[i];
+}
+
+bool TracedTriangleList::sameAs(const TracedTriangleList &other) const
+{
+    const auto sameTriangle = [](const TracedTriangle &a, const TracedTriangle &b) {
+        return a.vertices == b.vertices && a.normals == b.normals && a.uvs == b.uvs && a.material == b.material
+            && a.object == b.object;
+    };
+    const bool sameMeshes = m_meshTriangles.empty() ? other.m_meshTriangles.empty()
+                                                    : m_meshTriangles.sharesDataWith(other.m_meshTriangles);
+    return sameMeshes && m_meshMaterial == other.m_meshMaterial && m_meshObject == other.m_meshObject
+        && std::equal(m_boxTriangles.begin(), m_boxTriangles.end(), other.m_boxTriangles.begin(),
+            other.m_boxTriangles.end(), sameTriangle);
 }
 
 bool hasTracedTriangles(const Scene &scene)
