@@ -9,6 +9,8 @@
 
 #include <sys/resource.h>
 
+#include <ctime>
+
 #include <algorithm>
 #include <chrono>
 #include <optional>
@@ -23,6 +25,13 @@ using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double processCpuMilliseconds()
+{
+    timespec t {};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 long long peakResidentKilobytes()
@@ -74,8 +83,10 @@ MeshLoadResult runMeshLoadBench(const QJsonObject &showcase, const std::string &
 
     progress(name + ": loading, building, uploading, the first frame and a reload ...");
     auto started = Clock::now();
+    double cpu = processCpuMilliseconds();
     std::optional<Scene> scene(loadSceneFile(sceneFile));
     result.loadMs = millisecondsSince(started);
+    result.loadCpuMs = processCpuMilliseconds() - cpu;
     result.triangles = static_cast<int>(scene->triangles.size());
     result.sceneTriangleBytes = scene->triangles.byteSize();
 
@@ -86,13 +97,17 @@ MeshLoadResult runMeshLoadBench(const QJsonObject &showcase, const std::string &
     result.glRenderer = renderer->glRenderer();
 
     started = Clock::now();
+    cpu = processCpuMilliseconds();
     renderer->setScene(*scene);
     result.setupMs = millisecondsSince(started);
+    result.setupCpuMs = processCpuMilliseconds() - cpu;
     result.setup = renderer->lastSetupTimes();
     const int width = options.timing.width, height = options.timing.height;
     started = Clock::now();
+    cpu = processCpuMilliseconds();
     renderer->renderImage(width, height);
     result.firstFrameMs = millisecondsSince(started);
+    result.firstFrameCpuMs = processCpuMilliseconds() - cpu;
     result.warmFrameMs = 1e300;
     for (int i = 0; i < 2; ++i) {
         started = Clock::now();
@@ -173,6 +188,9 @@ std::string meshLoadMarkdown(const MeshLoadResult &r, const std::string &machine
     row("reload: setting the scene (hierarchy " + std::string(r.reloadSetup.hierarchyKept ? "kept" : "rebuilt")
             + ", buffers " + (r.reloadSetup.buffersKept ? "kept" : "uploaded again") + ")",
         r.reloadSetupMs);
+    md += "\nCPU time of the process (all threads): loading " + formatted("%.0f", r.loadCpuMs)
+        + " ms, setting the scene " + formatted("%.0f", r.setupCpuMs) + " ms, the first frame "
+        + formatted("%.0f", r.firstFrameCpuMs) + " ms.\n";
     md += "\nScene triangles: " + std::to_string(r.sceneTriangleBytes) + " bytes ("
         + formatted("%.1f", double(r.sceneTriangleBytes) / std::max(1, r.triangles)) + " a triangle); hierarchy "
         + "builds: " + std::to_string(r.hierarchyBuilds) + "; peak resident memory "

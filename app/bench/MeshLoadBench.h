@@ -34,6 +34,10 @@ struct MeshLoadResult {
     int hierarchyBuilds = 0; // after the reload: 1 where the reload kept the tree
     std::size_t sceneTriangleBytes = 0; // Scene::triangles (TriangleList::byteSize)
     long long peakResidentKb = 0; // the process's, at the end (getrusage)
+    // The process's CPU time (all its threads) from the start of the load to the end of the
+    // first frame: on a machine shared with other work, what the wall times would be alone
+    // on idle cores, at most.
+    double loadCpuMs = 0.0, setupCpuMs = 0.0, firstFrameCpuMs = 0.0;
 };
 
 // Throws what runMeshBench throws.
