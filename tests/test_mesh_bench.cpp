@@ -123,6 +123,30 @@ private slots:
         QCOMPARE(QFile::exists(name + QStringLiteral("-povray.png")), m_povRay);
     }
 
+    void loadBenchTimesTheStepsAndKeepsTheTreeOnReload()
+    {
+        // --load: every step timed, and the reload of the file with its light edited keeps
+        // the hierarchy and the buffers (one build in all).
+        const QString dir = test::outputDir() + QStringLiteral("/mesh-load");
+        QDir(dir).removeRecursively();
+        const CliOptions options
+            = parseCommandLine({QStringLiteral("raytrace"), QStringLiteral("--bench"), QStringLiteral("--mesh"),
+                QStringLiteral("--load"), QStringLiteral("--triangles"), QString::number(askedTriangles),
+                QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--out"), dir});
+        QVERIFY(options.benchMeshLoad);
+        QCOMPARE(runBench(options), 0);
+        QFile csv(dir + QStringLiteral("/mesh-load.csv"));
+        QVERIFY2(csv.open(QIODevice::ReadOnly), qPrintable(csv.fileName()));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.first(), QStringLiteral("step,ms"));
+        QCOMPARE(lines.size(), 12);
+        QFile md(dir + QStringLiteral("/mesh-load.md"));
+        QVERIFY(md.open(QIODevice::ReadOnly));
+        const QString markdown = QString::fromUtf8(md.readAll());
+        QVERIFY2(markdown.contains(QStringLiteral("hierarchy kept, buffers kept")), qPrintable(markdown));
+        QVERIFY2(markdown.contains(QStringLiteral("hierarchy builds: 1;")), qPrintable(markdown));
+    }
+
     void argumentsThatDoNotGoWithMeshAreRefused_data()
     {
         QTest::addColumn<QStringList>("arguments");
@@ -135,6 +159,8 @@ private slots:
         QTest::newRow("over the limit") << QStringList {"--bench", "--mesh", "--triangles", "1048577"};
         QTest::newRow("mesh without bench") << QStringList {"--mesh"};
         QTest::newRow("triangles without bench") << QStringList {"--triangles", "10"};
+        QTest::newRow("load without mesh") << QStringList {"--bench", "--scaling", "--load"};
+        QTest::newRow("load without bench") << QStringList {"--load"};
     }
     void argumentsThatDoNotGoWithMeshAreRefused()
     {
