@@ -4,8 +4,11 @@
 
 #include <tiny_obj_loader.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <istream>
@@ -416,6 +419,17 @@ private:
     std::optional<ObjError> m_failure;
 };
 
+// bytes of memory aligned to 2 MiB and marked for transparent huge pages, or null.
+char *hugePageBuffer(std::size_t bytes)
+{
+    constexpr std::size_t hugePage = std::size_t(2) << 20;
+    const std::size_t rounded = std::max(hugePage, (bytes + hugePage - 1) / hugePage * hugePage);
+    auto *buffer = static_cast<char *>(std::aligned_alloc(hugePage, rounded));
+    if (buffer)
+        madvise(buffer, rounded, MADV_HUGEPAGE); // advice only: without it, 4 KiB pages
+    return buffer;
+}
+
 } // namespace
 
 ObjError::ObjError(int line, const std::string &problem)
@@ -437,8 +451,12 @@ ObjMesh readObjFile(const std::string &path, std::int64_t maxBytes, int triangle
     const std::streamoff size = file.tellg();
     if (size < 0 || size > maxBytes)
         throw ObjError(0, "grew past the meshes' size limit after it was measured");
-    // Not zero-filled first: a file of a hundred megabytes is read straight into it.
-    const std::unique_ptr<char[]> text(new char[static_cast<std::size_t>(size)]);
+    // Not zero-filled first: a file of a hundred megabytes is read straight into it, in
+    // huge pages where the kernel gives them (a 4 KiB page's fault is slow in a virtual
+    // machine: docs/performance.md, "A million triangles").
+    const std::unique_ptr<char, decltype(&std::free)> text(hugePageBuffer(static_cast<std::size_t>(size)), &std::free);
+    if (!text)
+        throw ObjError(0, "cannot read: out of memory");
     file.seekg(0);
     file.read(text.get(), static_cast<std::streamsize>(size));
     if (file.bad())
