@@ -90,6 +90,7 @@ const std::map<QString, QStringList> &sampleValues()
         {QStringLiteral("no-povray"), {}},
         {QStringLiteral("mesh"), {}},
         {QStringLiteral("triangles"), {QStringLiteral("1000")}},
+        {QStringLiteral("load"), {}},
         {QStringLiteral("ball-field"), {QStringLiteral("10")}},
     };
     return values;

@@ -93,6 +93,9 @@ struct Parser {
         QStringLiteral("--bench: time per frame of a generated glass mesh on the showcase floor, beside POV-Ray.")};
     QCommandLineOption triangles {QStringLiteral("triangles"),
         QStringLiteral("--bench --mesh: about how many triangles the mesh has (default 100000)."), QStringLiteral("N")};
+    QCommandLineOption load {QStringLiteral("load"),
+        QStringLiteral("--bench --mesh: time the mesh's loading, building, uploading and first frame, and a reload "
+                       "that edits its light.")};
     QCommandLineOption ballField {QStringLiteral("ball-field"),
         QStringLiteral("Write the generated sample scene of N small balls around three large ones to -o OUT.json."),
         QStringLiteral("N")};
@@ -110,7 +113,7 @@ struct Parser {
     {
         return {render, reference, output, size, backend, frames, stats, noSpecialize, threads, lang, view, effectsOff,
             camera, explain, json, rayTree, help, version, time, sequence, bench, out, rounds, knobs, scaling, counts,
-            noPovRay, mesh, triangles, ballField};
+            noPovRay, mesh, triangles, load, ballField};
     }
 
     bool isSet(const std::string &longName) const { return parser.isSet(QString::fromStdString(longName)); }
@@ -286,6 +289,7 @@ void parseMesh(const Parser &p, CliOptions &options)
     options.povRay = !p.parser.isSet(p.noPovRay);
     if (p.parser.isSet(p.triangles))
         options.meshTriangles = positiveInt(p.parser.value(p.triangles), "triangles", limits::maxTriangles);
+    options.benchMeshLoad = p.parser.isSet(p.load);
 }
 
 // --ball-field N -o OUT.json
