@@ -18,7 +18,7 @@ const std::vector<CliMode> &cliModes()
         {Kind::Help, "--help", "raytrace --help", {"help"}, {"help"}, 0},
         {Kind::Version, "--version", "raytrace --version", {"version"}, {"version"}, 0},
         {Kind::BenchMesh, "--bench --mesh", "raytrace --bench --mesh", {"bench", "mesh"},
-            {"bench", "mesh", "triangles", "no-povray", "out", "size", "rounds", "backend"}, 0},
+            {"bench", "mesh", "triangles", "load", "no-povray", "out", "size", "rounds", "backend"}, 0},
         {Kind::BenchScaling, "--bench --scaling", "raytrace --bench --scaling", {"bench", "scaling"},
             {"bench", "scaling", "counts", "no-povray", "out", "size", "rounds", "backend"}, 0},
         {Kind::Bench, "--bench", "raytrace --bench SCENE...", {"bench"},
