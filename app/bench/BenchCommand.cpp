@@ -152,7 +152,7 @@ int runMeshLoadBenchCommand(const CliOptions &options)
         mesh.timing.height = options.height;
         mesh.backend = options.backend;
         mesh.outDir = options.benchOutDir;
-        const std::string loadAtStart = loadAverage();
+        const std::string loadAtStart = platform::loadAverage();
         const MeshLoadResult result = runMeshLoadBench(showcaseDocument(), sampleSceneDir(), mesh, printProgress);
         const std::string machine = machineText(result.glRenderer, loadAtStart);
         const std::string base = QDir(outDir).filePath(QStringLiteral("mesh-load")).toStdString();

@@ -2,12 +2,11 @@
 
 #include "bench/BenchReport.h"
 #include "meshgen/ObjWriter.h"
+#include "platform/SystemFacts.h"
 #include "scene/SceneLoader.h"
 
 #include <QDir>
 #include <QJsonArray>
-
-#include <sys/resource.h>
 
 #include <ctime>
 
@@ -27,18 +26,10 @@ double millisecondsSince(Clock::time_point start)
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The process's CPU time, all threads together (std::clock: standard C++).
 double processCpuMilliseconds()
 {
-    timespec t {};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-long long peakResidentKilobytes()
-{
-    rusage usage {};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_maxrss; // kilobytes on Linux
+    return 1e3 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 // The document with its first light's colour changed: what a user editing the light saves.
@@ -91,7 +82,7 @@ MeshLoadResult runMeshLoadBench(const QJsonObject &showcase, const std::string &
     result.sceneTriangleBytes = scene->triangles.byteSize();
 
     started = Clock::now();
-    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core45);
+    const std::unique_ptr<HeadlessContext> context = createHeadlessContext(options.backend, GlProfile::Core);
     std::optional<RayRenderer> renderer(std::in_place, context->resolver());
     result.contextMs = millisecondsSince(started);
     result.glRenderer = renderer->glRenderer();
@@ -128,7 +119,7 @@ MeshLoadResult runMeshLoadBench(const QJsonObject &showcase, const std::string &
     result.reloadSetup = renderer->lastSetupTimes();
     result.hierarchyBuilds = renderer->hierarchyBuilds();
     scene.reset();
-    result.peakResidentKb = peakResidentKilobytes();
+    result.peakResidentKb = platform::peakResidentKilobytes();
 
     progress(name + ": load " + formatted("%.0f", result.loadMs) + " ms, set " + formatted("%.0f", result.setupMs)
         + " ms, first frame " + formatted("%.0f", result.firstFrameMs) + " ms, reload "

@@ -20,4 +20,8 @@ std::string cpuModel();
 // The 1-minute load average as the system prints it, or "unknown".
 std::string loadAverage();
 
+// The process's peak resident memory so far in kilobytes, or -1 where the system does
+// not say.
+long long peakResidentKilobytes();
+
 } // namespace rt::platform

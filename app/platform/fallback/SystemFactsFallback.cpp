@@ -26,4 +26,9 @@ std::string loadAverage()
     return "unknown";
 }
 
+long long peakResidentKilobytes()
+{
+    return -1;
+}
+
 } // namespace rt::platform

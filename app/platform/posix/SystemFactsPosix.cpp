@@ -2,6 +2,8 @@
 // without /proc each answer is the "unknown" one.
 #include "platform/SystemFacts.h"
 
+#include <sys/resource.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +46,14 @@ std::string loadAverage()
     std::ifstream loadavg("/proc/loadavg");
     std::string oneMinute;
     return loadavg >> oneMinute ? oneMinute : std::string("unknown");
+}
+
+long long peakResidentKilobytes()
+{
+    rusage usage {};
+    if (getrusage(RUSAGE_SELF, &usage) != 0)
+        return -1;
+    return usage.ru_maxrss; // kilobytes on Linux
 }
 
 } // namespace rt::platform
