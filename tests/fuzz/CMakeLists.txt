@@ -42,6 +42,8 @@ add_library(rt_fuzz_loaders STATIC
   ${RT_ROOT}/app/scene/Scene.cpp
   ${RT_ROOT}/app/scene/SceneLoader.cpp
   ${RT_ROOT}/app/scene/ObjFile.cpp
+  ${RT_ROOT}/app/scene/MeshCache.cpp
+  ${RT_ROOT}/app/scene/TriangleList.cpp
   ${RT_ROOT}/app/image/ImageFile.cpp
   ${RT_ROOT}/app/image/ImageHeader.cpp
   ${RT_ROOT}/app/image/MetadataStripping.cpp
