@@ -55,20 +55,11 @@ struct TracerBackend {
     }
 };
 
-struct ProcessResult {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using test::ProcessResult;
 
 ProcessResult runRaytrace(const QStringList &arguments, const QProcessEnvironment &environment)
 {
-    QProcess raytrace;
-    raytrace.setProcessEnvironment(environment);
-    raytrace.start(QStringLiteral(RT_RAYTRACE_BINARY), arguments);
-    if (!raytrace.waitForFinished(processTimeoutMs))
-        raytrace.kill();
-    return {raytrace.exitStatus() == QProcess::NormalExit ? raytrace.exitCode() : -1, raytrace.readAllStandardOutput(),
-        raytrace.readAllStandardError()};
+    return test::runProcess(QStringLiteral(RT_RAYTRACE_BINARY), arguments, environment, processTimeoutMs);
 }
 
 QStringList renderArguments(const QString &out)

@@ -4,6 +4,7 @@
 #include "image/ImageFile.h"
 
 #include <QDir>
+#include <QProcess>
 
 #include <glm/geometric.hpp>
 
@@ -69,6 +70,18 @@ CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)>
         cube.faces[static_cast<std::size_t>(f)] = face;
     }
     return cube;
+}
+
+ProcessResult runProcess(
+    const QString &program, const QStringList &arguments, const QProcessEnvironment &environment, int timeoutMs)
+{
+    QProcess process;
+    process.setProcessEnvironment(environment);
+    process.start(program, arguments);
+    if (!process.waitForFinished(timeoutMs))
+        process.kill();
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1, process.readAllStandardOutput(),
+        process.readAllStandardError()};
 }
 
 } // namespace rt::test

@@ -7,7 +7,10 @@
 
 #include <glm/vec3.hpp>
 
+#include <QByteArray>
+#include <QProcessEnvironment>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 #include <limits>
@@ -37,5 +40,14 @@ QString imagesDisagree(const QString &name, const Image &rendered, const Image &
 // 8.19 solved for the direction, as the scene format tells a generator to paint one), so
 // the sky has whatever symmetry or smoothness the function has.
 CubeMap paintedSky(int size, const std::function<glm::dvec3(const glm::dvec3 &)> &color);
+
+// A program run to its end: its exit code (-1 where it crashed or was killed at the
+// timeout) and what it printed.
+struct ProcessResult {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+ProcessResult runProcess(
+    const QString &program, const QStringList &arguments, const QProcessEnvironment &environment, int timeoutMs);
 
 } // namespace rt::test
